@@ -13,6 +13,7 @@ add_library(sartor_geom
   src/loft.cpp
   src/mannequin.cpp
   src/mannequin_defaults.cpp
+  src/mannequin_fit.cpp
   src/mannequin_sections.cpp
   src/mesh.cpp
   src/measurement_set.cpp

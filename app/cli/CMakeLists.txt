@@ -4,6 +4,7 @@ add_executable(sartor_cli
   curve_command.cpp
   demo_command.cpp
   input_frame_options.cpp
+  mannequin_command.cpp
   measure_command.cpp
   mesh_command.cpp
   output.cpp

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   addSectionCommand(app, output, action);
   addMeasureCommand(app, output, action);
   addCurveCommand(app, output, action);
+  addMannequinCommand(app, output, action);
 
   try {
     app.parse(argc, argv);

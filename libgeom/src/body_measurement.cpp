@@ -4,6 +4,7 @@
 // then girths by the published NURBS + convex-hull method.
 #include "sartor/geom/body_measurement.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -238,24 +239,52 @@ class BodyMeasurer {
 
   // The natural waist: the level of the least trunk girth between 0.58 and 0.70 of the height.
   void findWaist() {
-    double best = 0.0, bestLength = 1e300;
-    const Level* bestLevel = nullptr;
+    std::vector<std::pair<double, double>> girths;  // (y, convex length) of each level
+    size_t least = 0;
     const auto crotch = at("crotch");
     for (const Level& level : sweep_.levels()) {
       if (level.y < 0.58 * stature_ || level.y > 0.70 * stature_) continue;
       if (crotch && level.y < crotch->y() + 0.05 * stature_) continue;
       const auto t = sweep_.trunk(level);
       if (!t) continue;
-      const double length = convexEnvelope(level.loops[*t].points).length;
-      if (length < bestLength) bestLength = length, best = level.y, bestLevel = &level;
+      girths.emplace_back(level.y, convexEnvelope(level.loops[*t].points).length);
+      if (girths.back().second < girths[least].second) least = girths.size() - 1;
     }
-    if (!bestLevel) {
+    if (girths.empty()) {
       missing("waist_side_left", "no trunk between 0.58 and 0.70 of the height"), missing("waist_side_right", "no trunk between 0.58 and 0.70 of the height");
       return;
     }
-    const LoopInfo& t = bestLevel->loops[*sweep_.trunk(*bestLevel)];
-    found("waist_side_left", {t.max.x(), best, t.centroid.y()}, 0.7);
-    found("waist_side_right", {t.min.x(), best, t.centroid.y()}, 0.7);
+    const double y = leastOfParabola(girths, least);
+    const Level level = sweep_.levelAt(y);
+    const auto t = sweep_.trunk(level);
+    if (!t) {
+      missing("waist_side_left", "the trunk breaks at the waist level"), missing("waist_side_right", "the trunk breaks at the waist level");
+      return;
+    }
+    const LoopInfo& loop = level.loops[*t];
+    found("waist_side_left", {loop.max.x(), y, loop.centroid.y()}, 0.7);
+    found("waist_side_right", {loop.min.x(), y, loop.centroid.y()}, 0.7);
+  }
+
+  // The level of least girth between the sweep's levels: a parabola fitted by least squares
+  // to the girths within ±20 mm of the least sample, its vertex kept inside that window (the
+  // sweep's spacing would otherwise step the level by 5 mm; noise moves a fitted vertex less).
+  static double leastOfParabola(const std::vector<std::pair<double, double>>& girths, size_t least) {
+    constexpr double kWindow = 20.0;
+    const double y0 = girths[least].first;
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    double lo = y0, hi = y0;
+    for (const auto& [y, g] : girths) {
+      if (std::abs(y - y0) > kWindow) continue;
+      const Eigen::Vector3d row(1.0, y - y0, (y - y0) * (y - y0));
+      normal += row * row.transpose(), rhs += row * g;
+      lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+    if (hi - lo < 2.0 * kWindow * 0.75) return y0;  // at the end of the range: no window to fit
+    const Eigen::Vector3d c = normal.ldlt().solve(rhs);
+    if (!(c(2) > 0.0)) return y0;
+    return std::clamp(y0 - c(1) / (2.0 * c(2)), lo, hi);
   }
 
   // The hip level: the most rearward trunk point between the crotch and the waist.

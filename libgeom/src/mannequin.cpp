@@ -60,7 +60,8 @@ TriangleMesh closedTube(const nurbs::SurfaceTessellation& t) {
   return m;
 }
 
-TriangleMesh partMesh(const MannequinLimb& frame, const std::vector<MannequinSection>& sections, double tolerance, const char* name) {
+TriangleMesh partMesh(const MannequinLimb& frame, const std::vector<MannequinSection>& sections, double tolerance, double maxEdge,
+                      const char* name) {
   if (sections.size() < 4) throw InvalidInput(std::string("mannequin: the ") + name + " needs at least 4 sections");
   std::vector<nurbs::Curve> curves;
   curves.reserve(sections.size());
@@ -69,7 +70,21 @@ TriangleMesh partMesh(const MannequinLimb& frame, const std::vector<MannequinSec
     curves.push_back(sectionCurve(frame, s));
   }
   const nurbs::Skinning skinning = nurbs::skin(curves);
-  return closedTube(nurbs::tessellate(skinning.surface, {.chordalTolerance = tolerance}));
+  return closedTube(nurbs::tessellate(skinning.surface, {.chordalTolerance = tolerance, .maxEdgeLength = maxEdge}));
+}
+
+TriangleMesh concatenated(const std::vector<TriangleMesh>& meshes) {
+  TriangleMesh out;
+  Eigen::Index nv = 0, nf = 0;
+  for (const TriangleMesh& m : meshes) nv += m.nVertices(), nf += m.nFaces();
+  out.vertices.resize(nv, 3), out.faces.resize(nf, 3);
+  nv = 0, nf = 0;
+  for (const TriangleMesh& m : meshes) {
+    out.vertices.middleRows(nv, m.nVertices()) = m.vertices;
+    out.faces.middleRows(nf, m.nFaces()) = m.faces.array() + static_cast<int>(nv);
+    nv += m.nVertices(), nf += m.nFaces();
+  }
+  return out;
 }
 
 TriangleMesh mirrored(TriangleMesh m) {
@@ -80,14 +95,16 @@ TriangleMesh mirrored(TriangleMesh m) {
 
 }  // namespace
 
-TriangleMesh buildMannequin(const MannequinParameters& p, double chordalTolerance) {
+TriangleMesh buildMannequin(const MannequinParameters& p, double chordalTolerance, double maxEdgeLength) {
   if (!(p.stature > 0.0)) throw InvalidInput("mannequin: the stature must be positive");
   if (!(chordalTolerance > 0.0)) throw InvalidInput("mannequin: the chordal tolerance must be positive");
-  const TriangleMesh leg = partMesh(p.leg, p.leg.sections, chordalTolerance, "leg");
-  const TriangleMesh foot = partMesh(p.foot, p.foot.sections, chordalTolerance, "foot");
-  const TriangleMesh arm = partMesh(p.arm, p.arm.sections, chordalTolerance, "arm");
-  std::vector<TriangleMesh> parts{partMesh(trunkFrame(), p.trunk, chordalTolerance, "trunk"), leg, mirrored(leg), foot, mirrored(foot),
-                                  arm, mirrored(arm)};
+  const TriangleMesh leg = partMesh(p.leg, p.leg.sections, chordalTolerance, maxEdgeLength, "leg");
+  const TriangleMesh foot = partMesh(p.foot, p.foot.sections, chordalTolerance, maxEdgeLength, "foot");
+  const TriangleMesh arm = partMesh(p.arm, p.arm.sections, chordalTolerance, maxEdgeLength, "arm");
+  // Parts that do not touch each other go into the union as one mesh of several shells: two
+  // corefinements instead of six (the legs and arms are apart, and so are the feet).
+  std::vector<TriangleMesh> parts{partMesh(trunkFrame(), p.trunk, chordalTolerance, maxEdgeLength, "trunk"),
+                                  concatenated({leg, mirrored(leg), arm, mirrored(arm)}), concatenated({foot, mirrored(foot)})};
   TriangleMesh body = meshUnion(parts);
   // Soles exactly on the floor and the crown exactly at the stature (the loft between the
   // sections may stray a little from their nominal heights).

@@ -75,36 +75,54 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   const double chestD = 0.5 * m("chestdepth", 0.261 * chestGirth);
   const MannequinSection hip = withGirth(section(hipY, 0.5 * m("hipbreadth", 0.3466 * hipGirth), 0.5 * m("buttockdepth", 0.2268 * hipGirth), -0.1), hipGirth);
   const MannequinSection waist = withGirth(section(waistY, 0.5 * m("waistbreadth", 0.350 * waistGirth), 0.5 * m("waistdepth", 0.245 * waistGirth), female ? 0.0 : 0.05), waistGirth);
-  const MannequinSection chest = withGirth(section(chestY, 0.5 * m("chestbreadth", 0.285 * chestGirth), chestD, female ? 0.12 : 0.05), chestGirth);
+  // The survey's chest girth is taken over the bust points: the bust section. A woman's has
+  // breasts standing forward of it (GarmentCode's mean woman: underbust 0.83 of the bust).
+  MannequinSection chest = section(chestY, 0.5 * m("chestbreadth", 0.285 * chestGirth), chestD, female ? 0.05 : 0.05);
+  chest.bust = female ? 0.2 * chestD : 0.0;
+  chest = withGirth(chest, chestGirth);
+  // Above the waist, whose level is the trunk's narrowest.
+  const double underbustGirth = m("underbustcircumference", std::max((female ? 0.83 : 0.905) * chestGirth, waistGirth + 0.05 * chestGirth));
 
   std::vector<MannequinSection> t;
   // The bottom closes like a bowl between the thighs: the legs, lofted apart, fill its sides.
   t.push_back(section(crotch + 0.15 * (hipY - crotch), 0.25 * hip.halfWidth, 0.55 * hip.halfDepth, -0.1));
   t.push_back(lerp(hip, hip, 0.0, crotch + 0.55 * (hipY - crotch)));
   t.back().halfWidth *= 0.97, t.back().halfDepth *= 0.9;
-  t.push_back(hip);
+  t.push_back(hip), t.back().name = "hip";
   t.push_back(lerp(hip, waist, 0.45, 0.5 * (hipY + waistY)));
-  t.push_back(waist);
-  t.push_back(lerp(waist, chest, 0.35, waistY + 0.45 * (chestY - waistY)));
-  t.push_back(chest);
+  // The natural waist is the trunk's narrowest level: a section a little wider just below and
+  // above it keeps the loft's least girth at the waist section's own level.
+  MannequinSection nearWaist = waist;
+  nearWaist.halfWidth *= 1.012, nearWaist.halfDepth *= 1.012, nearWaist.height = waistY - 0.025 * h;
+  t.push_back(nearWaist);
+  t.push_back(waist), t.back().name = "waist";
+  nearWaist.height = waistY + 0.025 * h;
+  t.push_back(nearWaist);
+  // The underbust, at the level the measurement takes it when no fold shows (0.035 of the
+  // stature below the bust): a section of its own, so that a fit can set that girth alone.
+  MannequinSection underbust = lerp(waist, chest, 0.5, chestY - 0.035 * h);
+  underbust.bust = 0.0, underbust.name = "underbust";
+  t.push_back(withGirth(underbust, underbustGirth));
+  t.push_back(chest), t.back().name = "bust";
   MannequinSection armpit = chest;
-  armpit.height = axillaY, armpit.halfDepth *= 0.92, armpit.asymmetry = 0.05;
+  armpit.height = axillaY, armpit.halfDepth *= 0.92, armpit.asymmetry = 0.05, armpit.bust *= 0.3;
+  armpit.name = "armpit";
   t.push_back(armpit);
   // The shoulders: wide enough at the acromion that the arm's top lies inside the trunk.
   t.push_back(section(0.5 * (axillaY + acromialY), chest.halfWidth + 0.6 * (shoulder - chest.halfWidth), 0.8 * chestD, 0.0, -0.05 * chestD));
   t.back().squareness = 0.3;
   t.push_back(section(acromialY - 0.01 * h, shoulder + 0.003 * h, 0.55 * chestD, 0.0, -0.1 * chestD));
-  t.back().squareness = 0.3;
+  t.back().squareness = 0.3, t.back().name = "acromion";
   t.push_back(section(cervicaleY - 0.012 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD));
   // Neck and head: the head proportions (breadth, length, girth) of the female medians.
   const double headHeight = 0.13 * h, chin = h - headHeight;
   const double headBreadth = m("headbreadth", 0.0904 * h), headLength = m("headlength", 0.1168 * h);
   const double headGirth = m("headcircumference", 0.3444 * h);
-  t.push_back(oval(cervicaleY, m("neckcircumferencebase"), 0.9, 0.0, 0.0, -0.1 * chestD));
-  t.push_back(oval(cervicaleY + 0.015 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.06 * chestD));
+  t.push_back(oval(cervicaleY, m("neckcircumferencebase"), 0.9, 0.0, 0.0, -0.1 * chestD)), t.back().name = "neck_base";
+  t.push_back(oval(cervicaleY + 0.015 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.06 * chestD)), t.back().name = "neck";
   const double jawY = std::max(chin + 0.12 * headHeight, cervicaleY + 0.04 * h);
   const double front = 0.475 * headLength, back = 0.3 * headLength;
-  t.push_back(section(jawY, 0.42 * headBreadth, 0.5 * (front + back), (front - back) / (front + back), 0.0));
+  t.push_back(section(jawY, 0.42 * headBreadth, 0.5 * (front + back), (front - back) / (front + back), 0.0)), t.back().name = "jaw";
   const MannequinSection head = withGirth(section(chin + 0.5 * headHeight, 0.5 * headBreadth, 0.5 * headLength, 0.0, 0.1 * headLength), headGirth);
   t.push_back(head);
   t.push_back(head), t.back().height = chin + 0.78 * headHeight, t.back().halfWidth *= 0.93, t.back().halfDepth *= 0.9;
@@ -125,14 +143,14 @@ MannequinLimb legLimb(const Table& m, const MannequinSection& hip) {
   auto& s = leg.sections;
   s.push_back(oval(0.012 * h, 0.9 * ankle, 1.1, 0.0, xAnkle));
   s.push_back(oval(m("lateralmalleolusheight", 0.0387 * h), 1.12 * ankle, 1.1, 0.0, xAnkle));
-  s.push_back(oval(0.065 * h, ankle, 1.15, -0.1, xAnkle));
+  s.push_back(oval(0.065 * h, ankle, 1.15, -0.1, xAnkle)), s.back().name = "ankle";
   s.push_back(oval(0.14 * h, 0.5 * (ankle + calf), 1.1, -0.1, 0.5 * (xAnkle + xKnee)));
-  s.push_back(oval(0.21 * h, calf, 1.08, -0.15, 0.5 * (xAnkle + xKnee) + 0.3 * (xKnee - xAnkle), -0.02 * calf));
-  s.push_back(oval(knee, 0.97 * calf, 1.0, 0.0, xKnee));
+  s.push_back(oval(0.21 * h, calf, 1.08, -0.15, 0.5 * (xAnkle + xKnee) + 0.3 * (xKnee - xAnkle), -0.02 * calf)), s.back().name = "calf";
+  s.push_back(oval(knee, 0.97 * calf, 1.0, 0.0, xKnee)), s.back().name = "knee";
   s.push_back(oval(knee + 0.06 * h, lowerThigh, 1.05, 0.0, xKnee + 0.25 * (xTop - xKnee)));
   s.push_back(oval(knee + 0.55 * (crotch - knee), lowerThigh + 0.6 * (thigh - lowerThigh), 1.15, 0.0, xKnee + 0.6 * (xTop - xKnee)));
   // The thighs are deeper than wide so that, side by side, they stay apart below the crotch.
-  s.push_back(oval(crotch - 0.03 * h, thigh, 1.25, 0.0, xTop));
+  s.push_back(oval(crotch - 0.03 * h, thigh, 1.25, 0.0, xTop)), s.back().name = "thigh";
   s.push_back(oval(crotch, 0.98 * thigh, 1.25, 0.0, xTop));
   // Above the crotch the leg shrinks into the trunk, where the union hides it.
   MannequinSection top = s.back();
@@ -177,11 +195,11 @@ MannequinLimb armLimb(const Table& m, double shoulder, double acromialY) {
   auto& s = arm.sections;
   s.push_back(section(-0.3 * deltoid, 0.7 * deltoid, 0.7 * deltoid));
   s.push_back(section(0.0, deltoid, 0.95 * deltoid));
-  s.push_back(oval(0.25 * upper, 0.95 * biceps, 1.05));  // a relaxed arm: below the flexed girth
+  s.push_back(oval(0.25 * upper, 0.95 * biceps, 1.05)), s.back().name = "upper_arm";  // relaxed: below the flexed girth
   s.push_back(oval(0.55 * upper, 0.92 * biceps, 1.05));
-  s.push_back(oval(upper, 0.8 * biceps, 1.1));
+  s.push_back(oval(upper, 0.8 * biceps, 1.1)), s.back().name = "elbow";
   s.push_back(oval(upper + 0.3 * lower, forearm, 1.15));
-  s.push_back(oval(upper + lower, wrist, 1.3));
+  s.push_back(oval(upper + lower, wrist, 1.3)), s.back().name = "wrist";
   // A mitt hand, palm towards the thigh: thin along the width axis, broad along z.
   const double wristT = upper + lower;
   const double hand[][3] = {{0.25, 0.16, 0.5}, {0.55, 0.15, 0.5}, {0.85, 0.12, 0.42}, {0.95, 0.09, 0.32}, {1.0, 0.04, 0.14}};
@@ -189,6 +207,7 @@ MannequinLimb armLimb(const Table& m, double shoulder, double acromialY) {
     s.push_back(section(wristT + r[0] * handLength, r[1] * handBreadth, r[2] * handBreadth));
     s.back().squareness = 0.3;
   }
+  s[s.size() - 5].name = "hand";
   return arm;
 }
 
@@ -206,7 +225,7 @@ nlohmann::json readJson(const std::filesystem::path& path) {
 
 std::filesystem::path defaultResourcesDir() { return SARTOR_RESOURCES_DIR; }
 
-MannequinParameters defaultMannequin(Sex sex, const std::filesystem::path& resourcesDir) {
+std::map<std::string, double> surveyTable(Sex sex, const std::filesystem::path& resourcesDir) {
   const std::filesystem::path path = resourcesDir / "mannequin" / (sex == Sex::Female ? "female.json" : "male.json");
   const nlohmann::json doc = readJson(path);
   std::map<std::string, double> values;
@@ -215,6 +234,14 @@ MannequinParameters defaultMannequin(Sex sex, const std::filesystem::path& resou
   } catch (const nlohmann::json::exception& e) {
     throw FileError("mannequin proportions: " + path.string() + ": \"measurements\" must map column names to numbers (" + e.what() + ")");
   }
+  return values;
+}
+
+MannequinParameters defaultMannequin(Sex sex, const std::filesystem::path& resourcesDir) {
+  return mannequinFromSurveyTable(sex, surveyTable(sex, resourcesDir));
+}
+
+MannequinParameters mannequinFromSurveyTable(Sex sex, const std::map<std::string, double>& values) {
   const Table m(values);
   MannequinParameters p;
   p.sex = sex;

@@ -1,11 +1,18 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "mannequin_sections.hpp"
+#include "sartor/geom/convex_envelope.hpp"
 
 namespace sartor::geom {
 namespace {
+
+// The breasts' bumps: centred this far (rad) either side of the front, this wide (rad, σ).
+// Bust points about 0.7 of the half-breadth from the midline, as on an adult woman.
+constexpr double kBustAngle = 0.65;
+constexpr double kBustSpread = 0.3;
 
 // Signed power: keeps the quadrant, so that a superellipse is traced like its ellipse.
 double signedPow(double c, double e) { return std::copysign(std::pow(std::abs(c), e), c); }
@@ -21,16 +28,26 @@ Eigen::MatrixX2d sectionOutline(const MannequinSection& s, int n) {
     const double depth = s.halfDepth * (d >= 0.0 ? 1.0 + s.asymmetry : 1.0 - s.asymmetry);
     p(k, 0) = s.centreX + s.halfWidth * signedPow(c, e);
     p(k, 1) = s.centreZ + depth * signedPow(d, e);
+    if (s.bust > 0.0) {
+      // Two breasts, as bumps in angle about the front (t = π/2), standing forward.
+      const auto bump = [&](double at) { return std::exp(-0.5 * std::pow((t - at) / kBustSpread, 2)); };
+      p(k, 1) += s.bust * (bump(0.5 * std::numbers::pi - kBustAngle) + bump(0.5 * std::numbers::pi + kBustAngle));
+    }
   }
   return p;
 }
 
 double sectionGirth(const MannequinSection& section) {
-  // The outline is convex for squareness ≥ 0, so its perimeter is the tape's girth.
   const Eigen::MatrixX2d p = sectionOutline(section, 720);
-  double length = 0.0;
-  for (Eigen::Index k = 0; k < p.rows(); ++k) length += (p.row((k + 1) % p.rows()) - p.row(k)).norm();
-  return length;
+  if (section.bust <= 0.0) {
+    // Convex for squareness ≥ 0: its perimeter is the tape's girth.
+    double length = 0.0;
+    for (Eigen::Index k = 0; k < p.rows(); ++k) length += (p.row((k + 1) % p.rows()) - p.row(k)).norm();
+    return length;
+  }
+  std::vector<Eigen::Vector2d> loop(static_cast<size_t>(p.rows()));
+  for (Eigen::Index k = 0; k < p.rows(); ++k) loop[static_cast<size_t>(k)] = p.row(k).transpose();
+  return convexEnvelope(loop).length;
 }
 
 double squarenessForGirth(MannequinSection section, double girth) {

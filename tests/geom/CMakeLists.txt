@@ -6,6 +6,7 @@ sartor_add_gtest(test_geom unit
   test_input_frame.cpp
   test_loft.cpp
   test_mannequin.cpp
+  test_mannequin_fit.cpp
   test_mesh_formats.cpp
   test_mesh_io.cpp
   test_mesh_validation.cpp

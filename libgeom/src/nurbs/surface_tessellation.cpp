@@ -25,7 +25,7 @@ std::vector<double> initialGrid(const Knots& knots, double lo, double hi, int pe
 // Splits intervals of `grid` (in the direction `alongU`) until the midpoint sag along every
 // line of `other` is within tolerance.
 bool refine(const Surface& s, std::vector<double>& grid, const std::vector<double>& other, bool alongU,
-            double tolerance, int maxSegments) {
+            double tolerance, double maxEdge, int maxSegments) {
   std::vector<double> next{grid.front()};
   bool split = false;
   for (size_t i = 0; i + 1 < grid.size(); ++i) {
@@ -33,18 +33,20 @@ bool refine(const Surface& s, std::vector<double>& grid, const std::vector<doubl
     const double b = grid[i + 1];
     const double mid = 0.5 * (a + b);
     double sag = 0.0;
+    bool tooLong = false;
     // Also between the other direction's lines, where a triangle's diagonal runs.
-    for (size_t j = 0; j < other.size() && sag <= tolerance; ++j) {
+    for (size_t j = 0; j < other.size() && sag <= tolerance && !tooLong; ++j) {
       const double t = other[j];
       const auto at = [&](double x) { return alongU ? s.point(x, t) : s.point(t, x); };
       sag = std::max(sag, (at(mid) - 0.5 * (at(a) + at(b))).norm());
+      tooLong = maxEdge > 0.0 && (at(b) - at(a)).norm() > maxEdge;
       if (j + 1 < other.size()) {
         const double tm = 0.5 * (other[j] + other[j + 1]);
         const auto atm = [&](double x) { return alongU ? s.point(x, tm) : s.point(tm, x); };
         sag = std::max(sag, (atm(mid) - 0.5 * (atm(a) + atm(b))).norm());
       }
     }
-    if (sag > tolerance && static_cast<int>(grid.size()) + static_cast<int>(i) < maxSegments) {
+    if ((sag > tolerance || tooLong) && static_cast<int>(grid.size()) + static_cast<int>(i) < maxSegments) {
       next.push_back(mid);
       split = true;
     }
@@ -87,13 +89,14 @@ SurfaceTessellation tessellate(const Surface& surface, const TessellationOptions
   if (!(options.chordalTolerance > 0.0)) {
     throw InvalidInput("tessellation: chordal tolerance " + std::to_string(options.chordalTolerance) + " mm, expected > 0");
   }
+  if (!(options.maxEdgeLength >= 0.0)) throw InvalidInput("tessellation: a longest edge must be ≥ 0 mm (0: no limit)");
   const auto [u0, u1] = surface.domainU();
   const auto [v0, v1] = surface.domainV();
   std::vector<double> us = initialGrid(surface.knotsU(), u0, u1, surface.degreeU() > 1 ? 2 : 1);
   std::vector<double> vs = initialGrid(surface.knotsV(), v0, v1, surface.degreeV() > 1 ? 2 : 1);
   for (int pass = 0; pass < 32; ++pass) {
-    const bool splitU = refine(surface, us, vs, true, options.chordalTolerance, options.maxSegmentsPerDirection);
-    const bool splitV = refine(surface, vs, us, false, options.chordalTolerance, options.maxSegmentsPerDirection);
+    const bool splitU = refine(surface, us, vs, true, options.chordalTolerance, options.maxEdgeLength, options.maxSegmentsPerDirection);
+    const bool splitV = refine(surface, vs, us, false, options.chordalTolerance, options.maxEdgeLength, options.maxSegmentsPerDirection);
     if (splitU || splitV) continue;
     if (!refineDiagonals(surface, us, vs, options.chordalTolerance, options.maxSegmentsPerDirection)) break;
   }

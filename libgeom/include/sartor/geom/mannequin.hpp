@@ -27,6 +27,12 @@ struct MannequinSection {
   double asymmetry = 0.0;
   /// 0 an ellipse; towards 1 a rounded rectangle (superellipse exponent 2 / (1 − squareness)).
   double squareness = 0.0;
+  /// mm: how far two breasts stand forward of the section's front, at kBustAngle either side
+  /// of the front (0: none). The section is then not convex; its girth is its hull's, the tape's.
+  double bust = 0.0;
+  /// The body level the section stands for ("waist", "knee", "wrist"…), where it has one:
+  /// what a fit to measurements steers. Empty for the sections between.
+  std::string name;
 };
 
 /// A limb on the body's left (x > 0); the right one is its mirror image in x = 0.
@@ -63,6 +69,17 @@ struct MannequinParameters {
 /// missing or malformed.
 [[nodiscard]] MannequinParameters defaultMannequin(Sex sex, const std::filesystem::path& resourcesDir = defaultResourcesDir());
 
+/// The survey medians of a sex as stored in resourcesDir/mannequin/{female,male}.json:
+/// survey column name → mm. Throws sartor::FileError as defaultMannequin does.
+[[nodiscard]] std::map<std::string, double> surveyTable(Sex sex, const std::filesystem::path& resourcesDir = defaultResourcesDir());
+
+/// The mannequin that the default proportion rules make of a table of survey measurements
+/// (column names as in the resource files). stature, crotchheight, buttockheight,
+/// waist_height_iso, cervicaleheight, kneeheightmidpatella, the trunk, neck, leg and wrist
+/// girths and biacromialbreadth are required (sartor::FileError naming the first missing);
+/// the others are estimated from the female medians' proportions.
+[[nodiscard]] MannequinParameters mannequinFromSurveyTable(Sex sex, const std::map<std::string, double>& table);
+
 /// The same body scaled uniformly to another stature (mm).
 [[nodiscard]] MannequinParameters scaledToStature(const MannequinParameters& parameters, double stature);
 
@@ -70,14 +87,15 @@ struct MannequinParameters {
 /// from +width; all sections start and turn alike so that lofts correspond.
 [[nodiscard]] Eigen::MatrixX2d sectionOutline(const MannequinSection& section, int n);
 
-/// The girth of a section: the perimeter of its convex outline (mm), as a tape would take it.
+/// The girth of a section: the perimeter of its outline's convex hull (mm), as a tape takes it.
 [[nodiscard]] double sectionGirth(const MannequinSection& section);
 
 /// The mannequin as one watertight, manifold, outward-oriented triangle mesh: every part
 /// lofted (NURBS skinning through its sections), tessellated within chordalTolerance (mm),
-/// capped, and joined by a boolean union. Soles at y = 0, crown at y = stature.
+/// capped, and joined by a boolean union. Soles at y = 0, crown at y = stature. With
+/// maxEdgeLength > 0 (mm), no edge of the lofts' grids is longer (denser, more even triangles).
 /// Throws sartor::InvalidInput for parameters that give a self-intersecting part.
 /// Cost: about a second.
-[[nodiscard]] TriangleMesh buildMannequin(const MannequinParameters& parameters, double chordalTolerance = 0.5);
+[[nodiscard]] TriangleMesh buildMannequin(const MannequinParameters& parameters, double chordalTolerance = 0.5, double maxEdgeLength = 0.0);
 
 }  // namespace sartor::geom

@@ -8,6 +8,7 @@ namespace sartor::geom::nurbs {
 struct TessellationOptions {
   double chordalTolerance = 0.1;  ///< largest distance (mm) between the surface and a triangle edge
   int maxSegmentsPerDirection = 4096;
+  double maxEdgeLength = 0.0;     ///< mm: grid edges longer than this are split too (0: no limit)
 };
 
 /// A triangle mesh of a surface with its exact unit normals, one per vertex.
@@ -20,7 +21,8 @@ struct SurfaceTessellation {
 
 /// Tessellates on a rectilinear parameter grid that contains every knot, splitting a grid
 /// interval while the surface strays from its chord at the interval's middle by more than
-/// the tolerance (checked along every grid line of the other direction), and both intervals
+/// the tolerance or is longer than maxEdgeLength (checked along every grid line of the other
+/// direction), and both intervals
 /// of a cell whose diagonal strays by more (checked at its middle). Each grid cell gives
 /// two triangles, counter-clockwise seen from the side Su × Sv points to. O(grid size).
 [[nodiscard]] SurfaceTessellation tessellate(const Surface& surface, const TessellationOptions& options = {});

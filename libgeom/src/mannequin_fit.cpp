@@ -1,0 +1,339 @@
+// The standard mannequin deformed to a user's measurements: the survey table completed by
+// regression gives the first body, then Gauss–Newton steps on the section parameters, each
+// checked by building the body and measuring it with the project's own engine.
+#include "sartor/geom/mannequin_fit.hpp"
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sartor/geom/error.hpp"
+
+namespace sartor::geom {
+namespace {
+
+enum class Kind { Height, Length, Girth };
+
+// Our key, the survey column it fills in the table, and its kind.
+struct KeyColumn {
+  const char* key;
+  const char* column;
+  Kind kind;
+};
+constexpr KeyColumn kColumns[] = {
+    {"stature", "stature", Kind::Height},
+    {"cervicale_height", "cervicaleheight", Kind::Height},
+    {"waist_height", "waist_height_iso", Kind::Height},
+    {"hip_height", "buttockheight", Kind::Height},
+    {"crotch_height", "crotchheight", Kind::Height},
+    {"inside_leg_length", "crotchheight", Kind::Height},
+    {"knee_height", "kneeheightmidpatella", Kind::Height},
+    {"neck_girth", "neckcircumference", Kind::Girth},
+    {"neck_base_girth", "neckcircumferencebase", Kind::Girth},
+    {"bust_girth", "chestcircumference", Kind::Girth},  // the survey's chest is taken over the bust points
+    {"underbust_girth", "underbustcircumference", Kind::Girth},  // not in ANSUR II: estimated from the bust
+    {"waist_girth", "waistcircumference", Kind::Girth},
+    {"hip_girth", "buttockcircumference", Kind::Girth},
+    {"thigh_girth", "thighcircumference", Kind::Girth},
+    {"calf_girth", "calfcircumference", Kind::Girth},
+    {"ankle_girth", "anklecircumference", Kind::Girth},
+    {"wrist_girth", "wristcircumference", Kind::Girth},
+    {"shoulder_width", "biacromialbreadth", Kind::Length},
+};
+
+const KeyColumn* columnOf(const std::string& key) {
+  for (const KeyColumn& c : kColumns) {
+    if (key == c.key) return &c;
+  }
+  return nullptr;
+}
+
+Kind kindOf(const std::string& key) {
+  if (const KeyColumn* c = columnOf(key)) return c->kind;
+  const MeasurementDefinition* d = findMeasurement(key);
+  return d && (d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth) ? Kind::Girth : Kind::Length;
+}
+
+// A section that a girth steers, on the trunk (y), a leg (y) or the arm (along its axis).
+enum class Part { Trunk, Leg, Arm };
+struct SectionControl {
+  Part part;
+  const char* section;  // MannequinSection::name
+  const char* key;      // the girth it sets; none for an anchor that keeps its size
+};
+constexpr SectionControl kControls[] = {
+    {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},   {Part::Trunk, "underbust", nullptr},
+    {Part::Trunk, "bust", "bust_girth"},     {Part::Trunk, "armpit", "chest_girth"},  {Part::Trunk, "acromion", nullptr},
+    {Part::Trunk, "neck_base", "neck_base_girth"}, {Part::Trunk, "neck", "neck_girth"}, {Part::Trunk, "jaw", nullptr},
+    {Part::Leg, "ankle", "ankle_girth"},     {Part::Leg, "calf", "calf_girth"},       {Part::Leg, "knee", "knee_girth"},
+    {Part::Leg, "thigh", "thigh_girth"},     {Part::Arm, "upper_arm", "upper_arm_girth"}, {Part::Arm, "elbow", "elbow_girth"},
+    {Part::Arm, "wrist", "wrist_girth"},     {Part::Arm, "hand", nullptr},
+};
+
+// The heights the fit moves: key and the landmark whose y the engine reports for it.
+constexpr const char* kSteeredHeights[] = {"crotch_height", "hip_height", "waist_height", "cervicale_height"};
+
+double tolerance(const std::string& key, const MannequinFitOptions& o) { return kindOf(key) == Kind::Girth ? o.girthTolerance : o.lengthTolerance; }
+
+std::vector<MannequinSection>& sectionsOf(MannequinParameters& p, Part part) {
+  return part == Part::Trunk ? p.trunk : part == Part::Leg ? p.leg.sections : p.arm.sections;
+}
+
+// Piecewise-linear hat functions over the nodes' heights (a partition of unity, constant
+// beyond the end nodes): the weight of node j at height y.
+double hat(const std::vector<double>& nodes, size_t j, double y) {
+  const size_t n = nodes.size();
+  if (y <= nodes.front()) return j == 0 ? 1.0 : 0.0;
+  if (y >= nodes.back()) return j == n - 1 ? 1.0 : 0.0;
+  for (size_t k = 0; k + 1 < n; ++k) {
+    if (y >= nodes[k] && y <= nodes[k + 1]) {
+      const double t = (y - nodes[k]) / (nodes[k + 1] - nodes[k]);
+      return j == k ? 1.0 - t : j == k + 1 ? t : 0.0;
+    }
+  }
+  return 0.0;
+}
+
+class Fitter {
+ public:
+  explicit Fitter(const std::map<std::string, double>& requests) : requests_(requests) {}
+
+  // One Gauss–Newton step from the body `p` that measured `m`.
+  void step(MannequinParameters& p, const BodyMeasurement& m) const {
+    for (Part part : {Part::Trunk, Part::Leg, Part::Arm}) scaleSections(p, m, part);
+    moveHeights(p, m);
+  }
+
+ private:
+  std::optional<double> requested(const std::string& key) const {
+    const auto it = requests_.find(key);
+    return it == requests_.end() ? std::nullopt : std::optional(it->second);
+  }
+
+  // Where the engine took a girth, in its part's coordinate (y, or the distance along the
+  // arm's axis); none where the landmarks do not say, and the section's own level is used.
+  static std::optional<double> levelOf(const std::string& key, const BodyMeasurement& m, const MannequinParameters& p) {
+    const auto y = [&](const char* name) -> std::optional<Eigen::Vector3d> {
+      const Landmark* l = m.landmarks.find(name);
+      return l ? std::optional(l->position) : std::nullopt;
+    };
+    const auto along = [&](const Eigen::Vector3d& right) {  // the right arm, mirrored onto the left
+      const Eigen::Vector3d left(-right.x(), right.y(), right.z());
+      return (left - p.arm.origin).dot(p.arm.axis);
+    };
+    if (key == "hip_girth") return y("hip_back") ? std::optional(y("hip_back")->y()) : std::nullopt;
+    if (key == "waist_girth") return y("waist_side_left") ? std::optional(y("waist_side_left")->y()) : std::nullopt;
+    if (key == "bust_girth" && y("bust_point_left") && y("bust_point_right")) return 0.5 * (y("bust_point_left")->y() + y("bust_point_right")->y());
+    if (key == "chest_girth" && y("armpit_left") && y("armpit_right")) return 0.5 * (y("armpit_left")->y() + y("armpit_right")->y()) - 15.0;
+    if (key == "knee_girth" && y("knee_right")) return y("knee_right")->y();
+    if (key == "wrist_girth" && y("wrist_right")) return along(*y("wrist_right"));
+    if (key == "elbow_girth" && y("elbow_right")) return along(*y("elbow_right"));
+    if (key == "upper_arm_girth" && y("wrist_right") && y("arm_top_right")) {
+      return along(*y("arm_top_right") + 0.175 * (*y("wrist_right") - *y("arm_top_right")));
+    }
+    return std::nullopt;
+  }
+
+  // The girths of one part: J Δ = r with J_ij = m_i φ_j(y_i), Δ_j the relative change of
+  // control section j's size and φ_j its hat function over the controlled sections' levels.
+  void scaleSections(MannequinParameters& p, const BodyMeasurement& m, Part part) const {
+    std::vector<MannequinSection>& sections = sectionsOf(p, part);
+    std::vector<double> nodes;          // levels of the named sections, increasing
+    std::vector<std::string> nodeKeys;  // the key each steers, empty where it stays
+    for (const SectionControl& c : kControls) {
+      if (c.part != part) continue;
+      const auto s = std::find_if(sections.begin(), sections.end(), [&](const MannequinSection& x) { return x.name == c.section; });
+      if (s == sections.end()) continue;
+      const bool steered = c.key && requested(c.key) && m.measurements.valueMm(c.key);
+      nodes.push_back(s->height), nodeKeys.push_back(steered ? c.key : "");
+    }
+    std::vector<size_t> unknowns;
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      if (!nodeKeys[j].empty()) unknowns.push_back(j);
+    }
+    if (unknowns.empty()) return;
+    const auto n = static_cast<Eigen::Index>(unknowns.size());
+    Eigen::MatrixXd J(n, n);
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::string& key = nodeKeys[unknowns[i]];
+      const double measured = *m.measurements.valueMm(key);
+      const double level = levelOf(key, m, p).value_or(nodes[unknowns[i]]);
+      for (Eigen::Index j = 0; j < n; ++j) J(i, j) = measured * hat(nodes, unknowns[j], level);
+      r(i) = *requested(key) - measured;
+    }
+    Eigen::VectorXd delta = J.colPivHouseholderQr().solve(r);
+    // A step that changes a section by more than a quarter is the linear model's guess far
+    // from where it holds: take it in parts.
+    const double largest = delta.cwiseAbs().maxCoeff();
+    if (largest > 0.25) delta *= 0.25 / largest;
+    std::vector<double> nodeDelta(nodes.size(), 0.0);
+    for (Eigen::Index j = 0; j < n; ++j) nodeDelta[unknowns[j]] = delta(j);
+    const auto factor = [&](double y) {
+      double f = 1.0;
+      for (size_t j = 0; j < nodes.size(); ++j) f += nodeDelta[j] * hat(nodes, j, y);
+      return f;
+    };
+    if (part == Part::Trunk) {
+      // The legs sit in the hips and the arms on the shoulders: they move out as these grow.
+      const double hipFactor = factor(sectionNamed(sections, "hip").height);
+      const auto acromion = std::find_if(sections.begin(), sections.end(), [](const MannequinSection& s) { return s.name == "acromion"; });
+      const MannequinSection& shoulder = *(acromion - 1);
+      p.arm.origin.x() += (factor(shoulder.height) - 1.0) * shoulder.halfWidth;
+      for (MannequinSection& s : p.leg.sections) s.centreX *= hipFactor;
+    }
+    for (MannequinSection& s : sections) {
+      const double f = factor(s.height);
+      s.halfWidth *= f, s.halfDepth *= f, s.bust *= f;
+      if (part == Part::Trunk) s.centreZ *= f;
+    }
+    if (part == Part::Leg) {
+      // The thighs must stay apart, or the crotch is not where the legs join.
+      for (MannequinSection& s : p.leg.sections) s.centreX = std::max(s.centreX, s.halfWidth + 3.0);
+      for (MannequinSection& s : p.foot.sections) s.centreX = p.leg.sections.front().centreX;
+    }
+  }
+
+  static const MannequinSection& sectionNamed(const std::vector<MannequinSection>& sections, const char* name) {
+    for (const MannequinSection& s : sections) {
+      if (s.name == name) return s;
+    }
+    throw InvalidInput(std::string("mannequin fit: the body has no section named ") + name);
+  }
+
+  // The heights: a piecewise-linear map of y through (measured, requested) at each steered
+  // level, from the floor to the crown, moves every horizontal section and the arms.
+  void moveHeights(MannequinParameters& p, const BodyMeasurement& m) const {
+    std::vector<std::pair<double, double>> points{{0.0, 0.0}};
+    const auto add = [&](const std::string& key, std::optional<double> target) {
+      if (const auto measured = m.measurements.valueMm(key); measured && target) points.emplace_back(*measured, *target);
+    };
+    add("crotch_height", requested("crotch_height") ? requested("crotch_height") : requested("inside_leg_length"));
+    for (const char* key : {"hip_height", "waist_height", "cervicale_height"}) add(key, requested(key));
+    const double crown = m.measurements.valueMm("stature").value_or(p.stature);
+    points.emplace_back(crown, requested("stature").value_or(p.stature));
+    std::sort(points.begin(), points.end());
+    for (size_t k = 1; k < points.size(); ++k) {
+      if (!(points[k].second > points[k - 1].second + 20.0)) {
+        std::ostringstream s;
+        s << "mannequin fit: the requested heights are out of order (" << points[k - 1].second << " mm must be below " << points[k].second
+          << " mm by the body's own order: crotch, hip, waist, cervicale, stature)";
+        throw InvalidInput(s.str());
+      }
+    }
+    const auto map = [&](double y) {
+      size_t k = 1;
+      while (k + 1 < points.size() && y > points[k].first) ++k;
+      const auto& [x0, y0] = points[k - 1];
+      const auto& [x1, y1] = points[k];
+      return y0 + (y - x0) * (y1 - y0) / (x1 - x0);
+    };
+    for (MannequinSection& s : p.trunk) s.height = map(s.height);
+    for (MannequinSection& s : p.leg.sections) s.height = map(s.height);
+    p.arm.origin.y() = map(p.arm.origin.y());
+    p.stature = points.back().second;
+  }
+
+  const std::map<std::string, double>& requests_;
+};
+
+void checkRequests(const std::map<std::string, double>& measurements) {
+  for (const auto& [key, value] : measurements) {
+    if (!findMeasurement(key)) throw InvalidInput("mannequin: \"" + key + "\" is not a body measurement key (sartor-cli measure lists them)");
+    const double lo = kindOf(key) == Kind::Girth ? 50.0 : 20.0;
+    if (!(value >= lo && value <= 2500.0)) {
+      throw InvalidInput("mannequin: " + key + " = " + std::to_string(value) + " mm is not a human measurement (" + std::to_string(static_cast<int>(lo)) +
+                         "–2500 mm)");
+    }
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& steeredMeasurementKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k{"stature", "inside_leg_length"};
+    k.insert(k.end(), std::begin(kSteeredHeights), std::end(kSteeredHeights));
+    for (const SectionControl& c : kControls) {
+      if (c.key) k.emplace_back(c.key);
+    }
+    return k;
+  }();
+  return keys;
+}
+
+std::map<std::string, double> completedSurveyTable(Sex sex, const std::map<std::string, double>& measurements, const std::filesystem::path& resourcesDir) {
+  checkRequests(measurements);
+  std::map<std::string, double> table = surveyTable(sex, resourcesDir);
+  const auto given = [&](const char* key) {
+    const auto it = measurements.find(key);
+    return it == measurements.end() ? std::nullopt : std::optional(it->second);
+  };
+  // Regression through the medians: the ratio of what is given to the median.
+  const double stature = table.at("stature");
+  const double byStature = given("stature") ? *given("stature") / stature : 1.0;
+  const auto ratio = [&](const char* key, const char* column) -> std::optional<double> {
+    const auto it = table.find(column);
+    if (!given(key) || it == table.end()) return std::nullopt;
+    return *given(key) / it->second;
+  };
+  const auto bust = ratio("bust_girth", "chestcircumference"), waist = ratio("waist_girth", "waistcircumference"),
+             hip = ratio("hip_girth", "buttockcircumference");
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& r : {bust, waist, hip}) {
+    if (r) sum += *r, ++n;
+  }
+  const double byGirths = n ? sum / n : byStature;
+  std::map<std::string, double> out;
+  for (const auto& [column, value] : table) {
+    const bool girth = column.find("circumference") != std::string::npos;
+    const auto starts = [&](const char* prefix) { return column.rfind(prefix, 0) == 0 && column.find("height") == std::string::npos; };
+    double k = girth ? byGirths : byStature;
+    // A trunk breadth or depth goes with its own girth, so that its section keeps its shape.
+    if (starts("chest")) k = bust.value_or(byGirths);
+    if (starts("waist") && column != "waistbacklength") k = waist.value_or(byGirths);
+    if (starts("hip") || starts("buttock")) k = hip.value_or(byGirths);
+    if (column == "chestcircumference") k = bust.value_or(byGirths);
+    if (column == "waistcircumference") k = waist.value_or(byGirths);
+    if (column == "buttockcircumference") k = hip.value_or(byGirths);
+    out[column] = value * k;
+  }
+  for (const auto& [key, value] : measurements) {
+    if (const KeyColumn* c = columnOf(key); c && !(key == "inside_leg_length" && given("crotch_height"))) out[c->column] = value;
+  }
+  return out;
+}
+
+MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurements, const MannequinFitOptions& options, const Progress& progress) {
+  if (options.maxBuilds < 1) throw InvalidInput("mannequin fit: at least one build is needed");
+  const std::map<std::string, double> table = completedSurveyTable(sex, measurements, options.resourcesDir);
+  const std::vector<std::string>& steeredKeys = steeredMeasurementKeys();
+  const auto steered = [&](const std::string& key) { return std::find(steeredKeys.begin(), steeredKeys.end(), key) != steeredKeys.end(); };
+  MannequinFit fit;
+  fit.parameters = mannequinFromSurveyTable(sex, table);
+  const Fitter fitter(measurements);
+  for (int build = 1;; ++build) {
+    const Progress stage = progress.subRange(static_cast<double>(build - 1) / options.maxBuilds, static_cast<double>(build) / options.maxBuilds);
+    stage.report(0.0, "building the body");
+    fit.mesh = buildMannequin(fit.parameters, options.chordalTolerance, options.maxEdgeLength);
+    stage.report(0.7, "measuring it");
+    fit.measurement = measureBody(fit.mesh);
+    fit.builds = build;
+    fit.converged = true;
+    for (const auto& [key, value] : measurements) {
+      const auto achieved = fit.measurement.measurements.valueMm(key);
+        if (steered(key) && (!achieved || std::abs(*achieved - value) > tolerance(key, options))) fit.converged = false;
+    }
+    if (fit.converged || build == options.maxBuilds) break;
+    fitter.step(fit.parameters, fit.measurement);
+  }
+  progress.report(1.0, "done");
+  for (const auto& [key, value] : measurements) fit.measurements[key].requestedMm = value;
+  for (const auto& [key, value] : fit.measurement.measurements.values) fit.measurements[key].achievedMm = value.valueMm;
+  for (auto& [key, m] : fit.measurements) m.steered = steered(key) && m.requestedMm.has_value();
+  return fit;
+}
+
+}  // namespace sartor::geom
