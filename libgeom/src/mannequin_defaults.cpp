@@ -1,6 +1,7 @@
 // The default mannequins: survey medians (resources/mannequin/*.json) turned into sections by
 // fixed rules of proportion. The rules place each section at a survey height and give it the
 // survey's breadth, depth and girth there; the sections between are interpolated.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -194,7 +195,7 @@ MannequinLimb armLimb(const Table& m, double shoulder, double acromialY) {
   const double deltoid = 1.15 * biceps / (2.0 * kPi);
   auto& s = arm.sections;
   s.push_back(section(-0.3 * deltoid, 0.7 * deltoid, 0.7 * deltoid));
-  s.push_back(section(0.0, deltoid, 0.95 * deltoid));
+  s.push_back(section(0.0, deltoid, 0.95 * deltoid)), s.back().name = "deltoid";
   s.push_back(oval(0.25 * upper, 0.95 * biceps, 1.05)), s.back().name = "upper_arm";  // relaxed: below the flexed girth
   s.push_back(oval(0.55 * upper, 0.92 * biceps, 1.05));
   s.push_back(oval(upper, 0.8 * biceps, 1.1)), s.back().name = "elbow";
@@ -248,11 +249,53 @@ MannequinParameters mannequinFromSurveyTable(Sex sex, const std::map<std::string
   p.stature = m("stature");
   p.sourceMeasurements = values;
   p.trunk = trunkSections(m, sex);
-  const MannequinSection& hip = p.trunk[2];
+  const MannequinSection& hip = *std::find_if(p.trunk.begin(), p.trunk.end(), [](const MannequinSection& s) { return s.name == "hip"; });
   p.leg = legLimb(m, hip);
   p.foot = footLimb(m, p.leg.sections.front().centreX);
   p.arm = armLimb(m, 0.5 * m("biacromialbreadth"), m("acromialheight", 0.819 * p.stature));
+  keepArmsApart(p);
   return p;
+}
+
+namespace {
+
+// The body's half-breadth at height y: the trunk's and the leg's outer side, each linear
+// between its sections.
+double outerHalfBreadth(const MannequinParameters& p, double y) {
+  const auto across = [y](const std::vector<MannequinSection>& sections, bool offset) {
+    for (size_t k = 0; k + 1 < sections.size(); ++k) {
+      const MannequinSection& a = sections[k];
+      const MannequinSection& b = sections[k + 1];
+      if (y < a.height || y > b.height) continue;
+      const double t = (y - a.height) / (b.height - a.height);
+      const double outerA = (offset ? a.centreX : 0.0) + a.halfWidth, outerB = (offset ? b.centreX : 0.0) + b.halfWidth;
+      return outerA + t * (outerB - outerA);
+    }
+    return 0.0;
+  };
+  return std::max(across(p.trunk, false), across(p.leg.sections, true));
+}
+
+// The least gap (mm) between the arm's inner side and the body beside it, from the elbow down.
+double armGap(const MannequinParameters& p) {
+  double gap = 1e300;
+  const MannequinLimb& arm = p.arm;
+  const auto elbow = std::find_if(arm.sections.begin(), arm.sections.end(), [](const MannequinSection& s) { return s.name == "elbow"; });
+  for (auto s = elbow == arm.sections.end() ? arm.sections.begin() : elbow; s != arm.sections.end(); ++s) {
+    const Eigen::Vector3d c = arm.origin + s->height * arm.axis + s->centreX * arm.widthAxis + s->centreZ * arm.depthAxis;
+    gap = std::min(gap, c.x() - s->halfWidth * std::abs(arm.widthAxis.x()) - outerHalfBreadth(p, c.y()));
+  }
+  return gap;
+}
+
+}  // namespace
+
+void keepArmsApart(MannequinParameters& p, double gap) {
+  // Turn the arm out about its origin (in the frontal plane) a degree at a time.
+  const Eigen::AngleAxisd step(std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ());
+  for (int degrees = 0; degrees < 30 && armGap(p) < gap; ++degrees) {
+    p.arm.axis = step * p.arm.axis, p.arm.widthAxis = step * p.arm.widthAxis;
+  }
 }
 
 MannequinParameters scaledToStature(const MannequinParameters& parameters, double stature) {

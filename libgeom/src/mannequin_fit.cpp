@@ -6,6 +6,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "sartor/geom/error.hpp"
@@ -67,7 +68,8 @@ constexpr SectionControl kControls[] = {
     {Part::Trunk, "bust", "bust_girth"},     {Part::Trunk, "armpit", "chest_girth"},  {Part::Trunk, "acromion", nullptr},
     {Part::Trunk, "neck_base", "neck_base_girth"}, {Part::Trunk, "neck", "neck_girth"}, {Part::Trunk, "jaw", nullptr},
     {Part::Leg, "ankle", "ankle_girth"},     {Part::Leg, "calf", "calf_girth"},       {Part::Leg, "knee", "knee_girth"},
-    {Part::Leg, "thigh", "thigh_girth"},     {Part::Arm, "upper_arm", "upper_arm_girth"}, {Part::Arm, "elbow", "elbow_girth"},
+    {Part::Leg, "thigh", "thigh_girth"},     {Part::Arm, "deltoid", nullptr},  // the arm's top stays inside the shoulder
+    {Part::Arm, "upper_arm", "upper_arm_girth"}, {Part::Arm, "elbow", "elbow_girth"},
     {Part::Arm, "wrist", "wrist_girth"},     {Part::Arm, "hand", nullptr},
 };
 
@@ -103,6 +105,7 @@ class Fitter {
   void step(MannequinParameters& p, const BodyMeasurement& m) const {
     for (Part part : {Part::Trunk, Part::Leg, Part::Arm}) scaleSections(p, m, part);
     moveHeights(p, m);
+    keepArmsApart(p);
   }
 
  private:
@@ -238,6 +241,31 @@ class Fitter {
   const std::map<std::string, double>& requests_;
 };
 
+// The parameters a + t (b − a), section by section (both from the same defaults).
+MannequinParameters blended(const MannequinParameters& a, const MannequinParameters& b, double t) {
+  MannequinParameters out = b;
+  const auto mix = [t](double p, double q) { return p + t * (q - p); };
+  const auto sections = [&](const std::vector<MannequinSection>& x, std::vector<MannequinSection>& y) {
+    for (size_t k = 0; k < y.size() && k < x.size(); ++k) {
+      MannequinSection& s = y[k];
+      const MannequinSection& r = x[k];
+      s.height = mix(r.height, s.height), s.centreX = mix(r.centreX, s.centreX), s.centreZ = mix(r.centreZ, s.centreZ);
+      s.halfWidth = mix(r.halfWidth, s.halfWidth), s.halfDepth = mix(r.halfDepth, s.halfDepth);
+      s.asymmetry = mix(r.asymmetry, s.asymmetry), s.squareness = mix(r.squareness, s.squareness), s.bust = mix(r.bust, s.bust);
+    }
+  };
+  sections(a.trunk, out.trunk);
+  const auto limb = [&](const MannequinLimb& x, MannequinLimb& y) {
+    sections(x.sections, y.sections);
+    y.origin = x.origin + t * (y.origin - x.origin);
+    y.axis = (x.axis + t * (y.axis - x.axis)).normalized();
+    y.widthAxis = (x.widthAxis + t * (y.widthAxis - x.widthAxis)).normalized();
+  };
+  limb(a.leg, out.leg), limb(a.foot, out.foot), limb(a.arm, out.arm);
+  out.stature = mix(a.stature, b.stature);
+  return out;
+}
+
 void checkRequests(const std::map<std::string, double>& measurements) {
   for (const auto& [key, value] : measurements) {
     if (!findMeasurement(key)) throw InvalidInput("mannequin: \"" + key + "\" is not a body measurement key (sartor-cli measure lists them)");
@@ -314,20 +342,56 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   MannequinFit fit;
   fit.parameters = mannequinFromSurveyTable(sex, table);
   const Fitter fitter(measurements);
+  // The best body so far by the sum of squared errors in tolerances: a step that makes it
+  // worse (the linear model's guess too far from where it holds) is halved back towards it.
+  std::optional<MannequinFit> best;
+  double bestCost = std::numeric_limits<double>::infinity();
+  int halvings = 0;
   for (int build = 1;; ++build) {
     const Progress stage = progress.subRange(static_cast<double>(build - 1) / options.maxBuilds, static_cast<double>(build) / options.maxBuilds);
     stage.report(0.0, "building the body");
-    fit.mesh = buildMannequin(fit.parameters, options.chordalTolerance, options.maxEdgeLength);
+    // The first, coarser body only where a step will follow it.
+    const bool coarse = build == 1 && !measurements.empty() && options.maxBuilds > 1 && options.firstBuildTolerance > options.chordalTolerance;
+    fit.mesh = buildMannequin(fit.parameters, coarse ? options.firstBuildTolerance : options.chordalTolerance, coarse ? 0.0 : options.maxEdgeLength);
     stage.report(0.7, "measuring it");
     fit.measurement = measureBody(fit.mesh);
     fit.builds = build;
     fit.converged = true;
+    double cost = 0.0;
+    std::pair<std::string, double> largest{"", 0.0};
     for (const auto& [key, value] : measurements) {
+      if (!steered(key)) continue;
       const auto achieved = fit.measurement.measurements.valueMm(key);
-        if (steered(key) && (!achieved || std::abs(*achieved - value) > tolerance(key, options))) fit.converged = false;
+      const double error = achieved ? *achieved - value : std::numeric_limits<double>::infinity();
+      if (!(std::abs(error) <= tolerance(key, options))) fit.converged = false;
+      cost += achieved ? std::pow(error / tolerance(key, options), 2) : 1e6;
+      if (std::abs(error) > std::abs(largest.second) || largest.first.empty()) largest = {key, error};
     }
-    if (fit.converged || build == options.maxBuilds) break;
+    fit.largestErrors.push_back(largest);
+    if ((fit.converged && !coarse) || build == options.maxBuilds) break;
+    if (!coarse && cost > bestCost && halvings < 3) {
+      fit.parameters = blended(best->parameters, fit.parameters, 0.5);
+      ++halvings;
+      continue;
+    }
+    if (!coarse && cost <= bestCost) best = fit, bestCost = cost;
+    halvings = 0;
     fitter.step(fit.parameters, fit.measurement);
+  }
+  if (best && !fit.converged && bestCost < std::numeric_limits<double>::infinity()) {
+    // The last body may be a halved step that was still worse: keep the best one.
+    double cost = 0.0;
+    for (const auto& [key, value] : measurements) {
+      if (!steered(key)) continue;
+      const auto achieved = fit.measurement.measurements.valueMm(key);
+      cost += achieved ? std::pow((*achieved - value) / tolerance(key, options), 2) : 1e6;
+    }
+    if (bestCost < cost) {
+      const int builds = fit.builds;
+      auto errors = std::move(fit.largestErrors);
+      fit = std::move(*best);
+      fit.builds = builds, fit.largestErrors = std::move(errors);
+    }
   }
   progress.report(1.0, "done");
   for (const auto& [key, value] : measurements) fit.measurements[key].requestedMm = value;

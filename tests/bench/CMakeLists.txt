@@ -26,3 +26,6 @@ target_compile_definitions(bench_sections PRIVATE
 sartor_add_benchmark(bench_body_measurement bench_body_measurement.cpp)
 target_link_libraries(bench_body_measurement PRIVATE sartor::geom)
 target_compile_definitions(bench_body_measurement PRIVATE SARTOR_SHARED_DATA_DIR="${SARTOR_SHARED_DATA_DIR}")
+
+sartor_add_benchmark(bench_mannequin bench_mannequin.cpp)
+target_link_libraries(bench_mannequin PRIVATE sartor::geom)

@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin_fit.hpp"
+#include "sartor/geom/mesh_io.hpp"
 
 using namespace sartor::geom;
 
@@ -17,7 +19,9 @@ namespace {
 
 
 void printFit(const char* title, const MannequinFit& fit, double ms) {
-  std::printf("%s: %d builds, %.0f ms, %s\n", title, fit.builds, ms, fit.converged ? "converged" : "NOT converged");
+  std::printf("%s: %d builds, %.0f ms, %s; largest error after each build:", title, fit.builds, ms, fit.converged ? "converged" : "NOT converged");
+  for (const auto& [key, error] : fit.largestErrors) std::printf(" %s %+.1f", key.c_str(), error);
+  std::printf("\n");
   for (const auto& [key, m] : fit.measurements) {
     if (!m.requestedMm) continue;
     std::printf("  %-18s %9.1f %9.1f %+7.2f%s\n", key.c_str(), *m.requestedMm, m.achievedMm.value_or(NAN),
@@ -66,7 +70,17 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
       const auto start = std::chrono::steady_clock::now();
       const MannequinFit fit = fitMannequin(sex, request);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      std::printf("%-7s %3d %d builds, %.0f ms%s\n", sex == Sex::Female ? "female" : "male", i, fit.builds, ms, fit.converged ? "" : "  NOT converged");
+      std::printf("%-7s %3d %d builds, %.0f ms%s; largest error after each build:", sex == Sex::Female ? "female" : "male", i, fit.builds, ms,
+                  fit.converged ? "" : "  NOT converged");
+      for (const auto& [key, error] : fit.largestErrors) std::printf(" %s %+.1f", key.c_str(), error);
+      std::printf("\n");
+      if (!fit.converged) {
+        // Kept for looking at, with what the engine could not find on it.
+        const std::string file = std::string("fit_") + (sex == Sex::Female ? "female_" : "male_") + std::to_string(i) + ".ply";
+        std::filesystem::create_directories(SARTOR_TEST_OUTPUT_DIR);
+        writeMesh(std::filesystem::path(SARTOR_TEST_OUTPUT_DIR) / file, fit.mesh);
+        for (const auto& [name, why] : fit.measurement.landmarks.missing) std::printf("        %s not found: %s\n", name.c_str(), why.c_str());
+      }
       for (const auto& [key, value] : request) {
         const double got = fit.measurements.at(key).achievedMm.value_or(NAN);
         const MeasurementDefinition* d = findMeasurement(key);

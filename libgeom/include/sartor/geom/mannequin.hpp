@@ -80,6 +80,11 @@ struct MannequinParameters {
 /// the others are estimated from the female medians' proportions.
 [[nodiscard]] MannequinParameters mannequinFromSurveyTable(Sex sex, const std::map<std::string, double>& table);
 
+/// Turns the arms out from the body (A-pose a little wider) until, from the elbow down, they
+/// are at least `gap` mm from the trunk and the legs beside them: a hand against the thigh
+/// joins the two in the body's sections, and the arm is no longer found.
+void keepArmsApart(MannequinParameters& parameters, double gap = 40.0);
+
 /// The same body scaled uniformly to another stature (mm).
 [[nodiscard]] MannequinParameters scaledToStature(const MannequinParameters& parameters, double stature);
 

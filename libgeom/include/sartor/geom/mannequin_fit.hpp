@@ -15,8 +15,11 @@ namespace sartor::geom {
 struct MannequinFitOptions {
   double girthTolerance = 2.0;   ///< mm: a fitted girth this close to its request is done
   double lengthTolerance = 3.0;  ///< mm: the same for heights, breadths and lengths
-  int maxBuilds = 6;             ///< bodies built and measured at most
-  double chordalTolerance = 0.5; ///< of the built body's tessellation (mm)
+  int maxBuilds = 8;             ///< bodies built and measured at most
+  double chordalTolerance = 1.0; ///< of the built body's tessellation (mm)
+  /// The first body is built coarser: its measurements only steer the first step, and a
+  /// body of 2 mm tolerance builds in a quarter of the time.
+  double firstBuildTolerance = 2.0;
   double maxEdgeLength = 0.0;    ///< of the built body's lofts (mm; 0: as the tolerance needs)
   std::filesystem::path resourcesDir = defaultResourcesDir();
 };
@@ -35,6 +38,8 @@ struct MannequinFit {
   BodyMeasurement measurement;    ///< of `mesh`, by measureBody
   std::map<std::string, FittedMeasurement> measurements;  ///< every key asked or measured
   int builds = 0;                 ///< bodies built and measured
+  /// For each build, the steered key farthest from its request and how far (mm, signed).
+  std::vector<std::pair<std::string, double>> largestErrors;
   bool converged = false;         ///< every steered request within its tolerance
 };
 
