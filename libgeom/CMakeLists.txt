@@ -62,6 +62,7 @@ add_library(sartor_geom
   src/straight_length.cpp
   src/subdivision.cpp
   src/surface_curve_length.cpp
+  src/shoulder_neck.cpp
   src/upper_body.cpp)
 add_library(sartor::geom ALIAS sartor_geom)
 target_include_directories(sartor_geom PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -11,6 +11,7 @@
 
 #include "body_record.hpp"
 #include "body_sweep.hpp"
+#include "shoulder_neck.hpp"
 #include "upper_body.hpp"
 #include "sartor/geom/convex_envelope.hpp"
 #include "sartor/geom/error.hpp"
@@ -52,12 +53,14 @@ class BodyMeasurer {
     findCervicale();
     const BodyInputs inputs{mesh_, sweep_, stature_, options_.girth};
     findUpperBodyLandmarks(inputs, record_);
+    findShoulderAndNeckLandmarks(inputs, record_);
     progress_.report(0.7, "measurements");
     measureHeights();
     measureTrunkGirths();
     measureLegGirths();
     measureBreadths();
     measureUpperBody(inputs, record_);
+    measureShoulderAndNeck(inputs, record_);
     listTheRest();
     progress_.report(1.0, "done");
     return std::move(record_.result);
@@ -492,12 +495,8 @@ class BodyMeasurer {
     for (const MeasurementDefinition& d : bodyMeasurementKeys()) {
       const std::string key(d.key);
       if (!record_.result.measurements.values.count(key) && !record_.result.measurements.notMeasured.count(key)) {
-        cannot(key, "not measured yet: needs landmarks (acromion, side and front neck points, armpit fold points) that this version does not find");
+        cannot(key, "not measured yet by this version");
       }
-    }
-    for (const char* name : {"acromion_left", "acromion_right", "front_neck_point", "side_neck_point_left", "side_neck_point_right",
-                             "armpit_fold_front_right", "armpit_fold_back_right"}) {
-      if (!record_.result.landmarks.found.count(name)) missing(name, "not found yet by this version");
     }
   }
 

@@ -14,6 +14,9 @@ sartor_add_gtest(test_geom unit
   test_seamly_measurements.cpp
   test_section.cpp
   test_subdivision.cpp
-  test_surface_lengths.cpp)
+  test_surface_lengths.cpp
+  test_upper_body_measurement.cpp)
 target_link_libraries(test_geom PRIVATE sartor::geom)
+# The upper-body tests check libgeom's private tape and oblique-girth helpers on closed forms.
+target_include_directories(test_geom PRIVATE ${PROJECT_SOURCE_DIR}/libgeom/src)
 add_subdirectory(nurbs)

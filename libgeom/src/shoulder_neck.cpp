@@ -1,0 +1,633 @@
+// The shoulders, the neck base and the armpit folds of a standing body, after the rules of
+// MEASUREMENTS.md: on each shoulder's top profile in the neck's coronal plane, the side neck
+// point in the fillet from the neck into the shoulder and the acromion at the bend down into
+// the arm; the front neck point at the bend of the front midline into the neck; the fold
+// points at the creases between arm and trunk just above the armpit. Then the measurements
+// between them, as a tape lies (convex hulls of sections and profiles). Every cut is local
+// (the sweep's levels, MeshSlicer::sectionNear): no pass over the whole mesh.
+#include "shoulder_neck.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "sartor/geom/convex_envelope.hpp"
+#include "sartor/geom/convex_hull_2d.hpp"
+#include "sartor/geom/straight_length.hpp"
+
+namespace sartor::geom {
+namespace {
+
+constexpr int kLeft = 1;    // x > 0
+constexpr int kRight = -1;  // x < 0
+
+std::string side(int s) { return s == kLeft ? "left" : "right"; }
+
+// The parameters t where the line o + t·d (plane frame) crosses the contours of `section`.
+std::vector<double> lineCrossings(const std::vector<std::vector<Eigen::Vector2d>>& contours, const std::vector<bool>& closed,
+                                  const Eigen::Vector2d& o, const Eigen::Vector2d& d) {
+  std::vector<double> ts;
+  const Eigen::Vector2d n(-d.y(), d.x());
+  for (size_t c = 0; c < contours.size(); ++c) {
+    const auto& p = contours[c];
+    const size_t m = p.size();
+    for (size_t i = 0; i + (closed[c] ? 0 : 1) < m; ++i) {
+      const Eigen::Vector2d& a = p[i];
+      const Eigen::Vector2d& b = p[(i + 1) % m];
+      const double sa = n.dot(a - o), sb = n.dot(b - o);
+      if ((sa > 0.0) == (sb > 0.0) || sa == sb) continue;
+      const Eigen::Vector2d x = a + (sa / (sa - sb)) * (b - a);
+      ts.push_back(d.dot(x - o));
+    }
+  }
+  return ts;
+}
+
+struct Contours2d {
+  std::vector<std::vector<Eigen::Vector2d>> points;
+  std::vector<bool> closed;
+};
+Contours2d inPlane(const Section& section) {
+  Contours2d out;
+  for (const SectionContour& c : section.contours) {
+    out.points.push_back(contourInPlane(c, section.plane));
+    out.closed.push_back(c.isLoop());
+  }
+  return out;
+}
+
+// The loop of `section` that encloses `point` (even-odd rule in the plane).
+std::optional<size_t> loopAround(const Section& section, const Eigen::Vector3d& point) {
+  const Eigen::Vector2d q = section.plane.toPlane(point);
+  for (size_t k = 0; k < section.contours.size(); ++k) {
+    const SectionContour& c = section.contours[k];
+    if (!c.isLoop() || c.points.size() < 8) continue;
+    const auto p = contourInPlane(c, section.plane);
+    bool inside = false;
+    for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+      if ((p[i].y() > q.y()) != (p[j].y() > q.y()) && q.x() < (p[j].x() - p[i].x()) * (q.y() - p[i].y()) / (p[j].y() - p[i].y()) + p[i].x()) {
+        inside = !inside;
+      }
+    }
+    if (inside) return k;
+  }
+  return std::nullopt;
+}
+
+// The signed turn (radians, counter-clockwise positive) of a polyline at each point, over
+// chords `window` long either side, after resampling it every `spacing` by arc length.
+struct Bend {
+  Eigen::Vector2d at;
+  double turn;
+};
+std::vector<Bend> bends(const std::vector<Eigen::Vector2d>& polyline, double spacing, double window) {
+  std::vector<Eigen::Vector2d> r;
+  if (polyline.size() < 2) return {};
+  r.push_back(polyline.front());
+  double carry = 0.0;
+  for (size_t i = 1; i < polyline.size(); ++i) {
+    const Eigen::Vector2d a = polyline[i - 1], b = polyline[i];
+    const double len = (b - a).norm();
+    double s = spacing - carry;
+    while (s <= len) {
+      r.push_back(a + (s / len) * (b - a));
+      s += spacing;
+    }
+    carry = len - (s - spacing);
+  }
+  const int w = std::max(1, static_cast<int>(std::lround(window / spacing)));
+  std::vector<Bend> out;
+  for (int i = w; i + w < static_cast<int>(r.size()); ++i) {
+    const Eigen::Vector2d u = r[i] - r[i - w], v = r[i + w] - r[i];
+    out.push_back({r[i], std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v))});
+  }
+  return out;
+}
+
+// The middle of the peak of `sign`·turn (the points within 80 % of the extreme, weighted),
+// and the extreme turn itself: noise moves a peak's top, not its middle.
+std::optional<std::pair<Eigen::Vector2d, double>> peakOf(const std::vector<Bend>& b, int sign) {
+  double best = 0.0;
+  size_t at = 0;
+  for (size_t i = 0; i < b.size(); ++i) {
+    if (sign * b[i].turn > best) best = sign * b[i].turn, at = i;
+  }
+  if (!(best > 0.0)) return std::nullopt;
+  // The contiguous run round the extreme.
+  size_t lo = at, hi = at;
+  while (lo > 0 && sign * b[lo - 1].turn >= 0.8 * best) --lo;
+  while (hi + 1 < b.size() && sign * b[hi + 1].turn >= 0.8 * best) ++hi;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0.0;
+  for (size_t i = lo; i <= hi; ++i) sum += sign * b[i].turn * b[i].at, weight += sign * b[i].turn;
+  return std::make_pair(Eigen::Vector2d(sum / weight), best);
+}
+
+// The neck: the narrowest trunk loop between 0.80 and 0.90 of the height.
+struct Neck {
+  double y;
+  Eigen::Vector2d centre;  // (x, z)
+  double halfWidth;
+};
+std::optional<Neck> findNeck(const BodyInputs& body) {
+  const double H = body.stature;
+  std::optional<Neck> neck;
+  double narrowest = 1e300;
+  for (const Level& level : body.sweep.levels()) {
+    if (level.y < 0.80 * H || level.y > 0.90 * H) continue;
+    const auto t = body.sweep.trunk(level);
+    if (!t) continue;
+    const LoopInfo& l = level.loops[*t];
+    const double length = convexEnvelope(l.points).length;
+    if (length < narrowest) narrowest = length, neck = Neck{level.y, l.centroid, 0.5 * (l.max.x() - l.min.x())};
+  }
+  return neck;
+}
+
+// The top profile of one shoulder in the coronal plane z = neck centre: for each distance u
+// out from the neck's centre, the highest crossing below the neck's narrowest level, (u, y).
+std::vector<Eigen::Vector2d> shoulderProfile(const Contours2d& coronal, const Plane& plane, const Neck& neck, int s, double reach) {
+  std::vector<Eigen::Vector2d> profile;
+  // From just outside the neck at its narrowest level, where a vertical line first meets the
+  // neck's flaring side below.
+  for (double u = neck.halfWidth + 2.0; u <= reach; u += 1.0) {
+    // The vertical line at x = s·u, in the plane's frame (u along x, v along y).
+    const Eigen::Vector3d top(neck.centre.x() + s * u, neck.y, neck.centre.y()), bottom(top - Eigen::Vector3d::UnitY());
+    const Eigen::Vector2d o = plane.toPlane(top), d = (plane.toPlane(bottom) - o).normalized();
+    double best = 1e300;
+    for (double t : lineCrossings(coronal.points, coronal.closed, o, d)) {
+      if (t > 0.0) best = std::min(best, t);
+    }
+    if (best < 1e299) profile.emplace_back(u, neck.y - best);
+  }
+  // Smoothed over ±5 mm: a scan's noise roughens each crossing by a millimetre or so, which
+  // the bends over 20 mm would otherwise read as turns.
+  std::vector<Eigen::Vector2d> smooth = profile;
+  constexpr int k = 5;
+  for (size_t i = 0; i < profile.size(); ++i) {
+    const size_t lo = i >= k ? i - k : 0, hi = std::min(profile.size() - 1, i + k);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (size_t j = lo; j <= hi; ++j) sum += profile[j];
+    smooth[i] = sum / static_cast<double>(hi - lo + 1);
+  }
+  return smooth;
+}
+
+// The side neck point on a shoulder's top profile (u, y): the middle of the fillet from the
+// steep side of the neck into the shallow shoulder, where the tangent (over chords 8 mm
+// either side) has turned to 45°. The bend's sharpest point is not used: on a smooth
+// mannequin the fillet's curvature is flat and its peak wanders to the fillet's outer end.
+std::optional<Eigen::Vector2d> filletMiddle(const std::vector<Eigen::Vector2d>& profile) {
+  if (profile.size() < 12) return std::nullopt;
+  // Resampled every 1 mm along the profile.
+  std::vector<Eigen::Vector2d> r{profile.front()};
+  for (size_t i = 1; i < profile.size(); ++i) {
+    const Eigen::Vector2d a = r.back(), b = profile[i];
+    const double len = (b - a).norm();
+    for (int k = 1; k <= static_cast<int>(len); ++k) r.push_back(a + (k / len) * (b - a));
+  }
+  constexpr int w = 8;
+  for (size_t i = w; i + w < r.size(); ++i) {
+    const Eigen::Vector2d t = r[i + w] - r[i - w];
+    if (i == w && -t.y() <= t.x()) return std::nullopt;  // no steep neck at the start
+    if (-t.y() <= t.x()) return r[i];
+  }
+  return std::nullopt;
+}
+
+void findShouldersAndSideNeck(const BodyInputs& body, BodyRecord& record, const Neck& neck) {
+  const double H = body.stature;
+  const double reach = 0.20 * H;
+  const Plane coronal(Eigen::Vector3d(0.0, neck.y, neck.centre.y()), Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d centre(0.0, neck.y - 0.05 * H, neck.centre.y());
+  const Contours2d contours = inPlane(body.sweep.slicer().sectionNear(coronal, centre, reach + 0.05 * H));
+  for (int s : {kLeft, kRight}) {
+    const auto armpit = record.at("armpit_" + side(s));
+    const std::vector<Eigen::Vector2d> profile = shoulderProfile(contours, coronal, neck, s, reach);
+    // The profile runs down the side of the neck, along the shoulder, and down the arm: it
+    // turns counter-clockwise (in (|x|, y)) into the shoulder at the side neck point and
+    // clockwise into the arm at the acromion.
+    const std::vector<Bend> b = bends(profile, 1.0, 20.0);
+    std::vector<Bend> armPart;
+    // Where the neck's side is too short to be steep (a coarse mesh), the sharpest turn
+    // into the shoulder instead.
+    std::optional<Eigen::Vector2d> snp = filletMiddle(profile);
+    if (!snp) {
+      std::vector<Bend> neckPart;
+      for (const Bend& x : b) {
+        if (x.at.x() < neck.halfWidth + 0.04 * H) neckPart.push_back(x);
+      }
+      if (const auto peak = peakOf(neckPart, +1)) snp = peak->first;
+    }
+    if (!snp) {
+      record.missing("side_neck_point_" + side(s), "the " + side(s) + " shoulder's top profile does not turn from the neck into the shoulder");
+    } else {
+      record.found("side_neck_point_" + side(s), {neck.centre.x() + s * snp->x(), snp->y(), neck.centre.y()}, 0.5);
+    }
+    if (!armpit) {
+      record.missing("acromion_" + side(s), "needs the " + side(s) + " armpit (the arm never separates from the trunk)");
+      continue;
+    }
+    // The acromion lies above the armpit, out from the side neck point.
+    const double from = snp ? snp->x() + 0.03 * H : neck.halfWidth + 0.05 * H;
+    for (const Bend& x : b) {
+      if (x.at.x() >= from && x.at.x() <= std::abs(armpit->x() - neck.centre.x()) + 0.05 * H && x.at.y() > armpit->y()) armPart.push_back(x);
+    }
+    // The profile may bend convexly more than once (a bump on top of the shoulder, then the
+    // turn into the arm): the acromion is at the outermost of the bends that reach half the
+    // sharpest one.
+    double sharpest = 0.0;
+    for (const Bend& x : armPart) sharpest = std::max(sharpest, -x.turn);
+    size_t start = 0;
+    for (size_t i = 0; i < armPart.size(); ++i) {
+      if (-armPart[i].turn >= 0.5 * sharpest && (i == 0 || -armPart[i - 1].turn < 0.5 * sharpest)) start = i;
+    }
+    const auto acromion = peakOf(std::vector<Bend>(armPart.begin() + static_cast<long>(start), armPart.end()), -1);
+    if (!acromion) {
+      record.missing("acromion_" + side(s), "the " + side(s) + " shoulder's top profile does not turn down into the arm above the armpit");
+    } else {
+      record.found("acromion_" + side(s), {neck.centre.x() + s * acromion->first.x(), acromion->first.y(), neck.centre.y()}, 0.5);
+    }
+  }
+}
+
+// The front midline profile z(y) of a sagittal section: the most forward crossing at y.
+double frontAt(const Contours2d& sagittal, const Plane& plane, double y) {
+  const Eigen::Vector2d o = plane.toPlane({0.0, y, -1e4}), d = (plane.toPlane({0.0, y, 1.0}) - plane.toPlane({0.0, y, 0.0})).normalized();
+  double best = -1e300;
+  for (double t : lineCrossings(sagittal.points, sagittal.closed, o, d)) best = std::max(best, t);
+  return best < -1e299 ? -1e300 : best - 1e4;
+}
+
+void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& neck) {
+  const double H = body.stature;
+  const auto cervicale = record.at("cervicale");
+  const double top = std::min(cervicale ? cervicale->y() - 0.01 * H : 0.845 * H, 0.845 * H), bottom = 0.785 * H;
+  const Plane sagittal(Eigen::Vector3d(0.0, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
+  const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {0.0, 0.5 * (top + bottom), neck.centre.y()}, 0.10 * H));
+  // Going up, the front recedes from the chest and then rises up the neck: the notch is the
+  // sharpest concave bend of z(y) between them.
+  constexpr double kWindow = 15.0;
+  std::vector<Bend> b;
+  for (double y = bottom; y <= top; y += 1.0) {
+    const double below = frontAt(c, sagittal, y - kWindow), here = frontAt(c, sagittal, y), above = frontAt(c, sagittal, y + kWindow);
+    if (below < -1e299 || here < -1e299 || above < -1e299) continue;
+    b.push_back({{y, here}, (above - here) / kWindow - (here - below) / kWindow});
+  }
+  const auto notch = peakOf(b, +1);
+  if (!notch) {
+    record.missing("front_neck_point", "the front midline does not bend into the neck between 0.785 and 0.845 of the height");
+    return;
+  }
+  const double y = notch->first.x();
+  record.found("front_neck_point", {0.0, y, frontAt(c, sagittal, y)}, 0.6);
+}
+
+// The crease between the arm and the trunk on one side (s) of a merged section loop, on the
+// front (+1) or the back (−1) of `midZ`: the pocket of the loop under its hull that is
+// deepest there, and in it the depth-weighted middle of the points within 80 % of its depth
+// (a flat-bottomed crease has no single deepest point).
+std::optional<Eigen::Vector2d> crease(const std::vector<Eigen::Vector2d>& loop, int s, int frontBack, double minX, double midZ) {
+  const std::vector<size_t> hull = orderPreservingGrahamScan(loop);
+  std::optional<Eigen::Vector2d> best;
+  double bestDepth = 0.0;
+  for (size_t h = 0; h < hull.size(); ++h) {
+    const size_t i = hull[h], j = hull[(h + 1) % hull.size()];
+    const Eigen::Vector2d a = loop[i], e = (loop[j] - a).normalized();
+    const auto depthOf = [&](const Eigen::Vector2d& p) { return std::abs(e.x() * (p - a).y() - e.y() * (p - a).x()); };
+    double deepest = 0.0;
+    for (size_t k = (i + 1) % loop.size(); k != j; k = (k + 1) % loop.size()) {
+      const Eigen::Vector2d& p = loop[k];
+      if (s * p.x() >= minX && frontBack * (p.y() - midZ) >= 0.0) deepest = std::max(deepest, depthOf(p));
+    }
+    if (deepest <= bestDepth) continue;
+    bestDepth = deepest;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    double weight = 0.0;
+    for (size_t k = (i + 1) % loop.size(); k != j; k = (k + 1) % loop.size()) {
+      const Eigen::Vector2d& p = loop[k];
+      const double d = depthOf(p);
+      if (s * p.x() >= minX && frontBack * (p.y() - midZ) >= 0.0 && d >= 0.8 * deepest) sum += d * p, weight += d;
+    }
+    best = sum / weight;
+  }
+  return best;
+}
+
+// How far above the armpit the fold points are taken (fraction of the stature): high enough
+// that the arm and the trunk have merged into one loop with a crease on either side.
+constexpr double kFoldAbove = 0.018;
+
+// The armpit fold points: the creases between the arm and the trunk, front and back, in the
+// section just above the armpit where the arm has joined the trunk.
+void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
+  for (int s : {kLeft, kRight}) {
+    const auto armpit = record.at("armpit_" + side(s));
+    const auto fail = [&](const std::string& why) {
+      for (const char* fb : {"front", "back"}) record.missing(std::string("armpit_fold_") + fb + "_" + side(s), why);
+    };
+    if (!armpit) {
+      fail("needs the " + side(s) + " armpit (the arm never separates from the trunk)");
+      continue;
+    }
+    const double y = armpit->y() + kFoldAbove * body.stature;
+    const Level l = body.sweep.levelAt(y);
+    const auto t = body.sweep.trunk(l);
+    if (!t) {
+      fail("no trunk section just above the " + side(s) + " armpit");
+      continue;
+    }
+    for (int fb : {+1, -1}) {
+      const std::string name = std::string("armpit_fold_") + (fb > 0 ? "front" : "back") + "_" + side(s);
+      const auto p = crease(l.loops[*t].points, s, fb, 0.5 * std::abs(armpit->x()), armpit->z());
+      if (p) record.found(name, {p->x(), y, p->y()}, 0.5);
+      else record.missing(name, "no crease between the " + side(s) + " arm and the trunk just above the armpit");
+    }
+  }
+}
+
+// The closed curve that the girth method fits to a section loop (a least-squares curve
+// where the loop is noisy), sampled densely back into the section's plane, counter-clockwise.
+SectionContour fittedLoop(const SectionContour& loop, const Plane& plane, const GirthOptions& options) {
+  const Girth g = measureGirth(loop, plane, options);
+  std::vector<Eigen::Vector2d> q(static_cast<size_t>(options.envelopeSamples));
+  const double a = g.curve.firstParameter(), b = g.curve.lastParameter();
+  std::array<double, 2> xy{};
+  for (size_t i = 0; i < q.size(); ++i) {
+    g.curve.point(a + (b - a) * static_cast<double>(i) / static_cast<double>(q.size()), xy);
+    q[i] = {xy[0], xy[1]};
+  }
+  double area = 0.0;
+  for (size_t i = 0; i < q.size(); ++i) area += q[i].x() * q[(i + 1) % q.size()].y() - q[i].y() * q[(i + 1) % q.size()].x();
+  if (area < 0.0) std::reverse(q.begin(), q.end());
+  SectionContour out;
+  for (const auto& p : q) out.points.push_back(plane.fromPlane(p));
+  return out;
+}
+
+// Whether every landmark that `key` needs is found; if not, `key` is listed as not measured
+// with the first missing one's reason.
+bool have(BodyRecord& record, std::initializer_list<const char*> names, const std::string& key) {
+  for (const char* n : names) {
+    if (!record.at(n)) {
+      record.cannot(key, record.whyMissing(n));
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+void findShoulderAndNeckLandmarks(const BodyInputs& body, BodyRecord& record) {
+  const auto neck = findNeck(body);
+  if (!neck) {
+    for (const char* n : {"side_neck_point_left", "side_neck_point_right", "acromion_left", "acromion_right", "front_neck_point",
+                          "armpit_fold_front_right", "armpit_fold_back_right", "armpit_fold_front_left", "armpit_fold_back_left"}) {
+      record.missing(n, "no neck between 0.80 and 0.90 of the height");
+    }
+    return;
+  }
+  findShouldersAndSideNeck(body, record, *neck);
+  findFrontNeckPoint(body, record, *neck);
+  findArmpitFolds(body, record);
+}
+
+void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
+  const double H = body.stature;
+  const MeshSlicer& slicer = body.sweep.slicer();
+
+  if (have(record, {"acromion_left", "acromion_right"}, "shoulder_width")) {
+    record.put("shoulder_width", straightLength(*record.at("acromion_left"), *record.at("acromion_right"), StraightLength::Breadth),
+               {"acromion_left", "acromion_right"});
+  }
+
+  // Side neck point to acromion over the top of the right shoulder: the vertical plane
+  // through both.
+  if (have(record, {"side_neck_point_right", "acromion_right"}, "shoulder_length")) {
+    const Eigen::Vector3d a = *record.at("side_neck_point_right"), b = *record.at("acromion_right");
+    const Eigen::Vector3d n = (b - a).cross(Eigen::Vector3d::UnitY());
+    const Plane plane(a, n);
+    const auto tape = tapeOverSection(slicer.sectionNear(plane, 0.5 * (a + b), 0.5 * (b - a).norm() + 60.0), a, b, Eigen::Vector3d::UnitY());
+    if (tape) record.put("shoulder_length", tape->length, {"side_neck_point_right", "acromion_right"});
+    else record.cannot("shoulder_length", "the section over the right shoulder does not reach from the neck to the acromion");
+  }
+
+  // Across the back and the front: the hull arc of the level of the fold points between them.
+  for (const char* fb : {"front", "back"}) {
+    const std::string key = std::string("across_") + fb + "_width";
+    const std::string left = std::string("armpit_fold_") + fb + "_left", right = std::string("armpit_fold_") + fb + "_right";
+    if (!have(record, {left.c_str(), right.c_str()}, key)) continue;
+    const Eigen::Vector3d l = *record.at(left), r = *record.at(right);
+    const Level level = body.sweep.levelAt(0.5 * (l.y() + r.y()));
+    const auto t = body.sweep.trunk(level);
+    if (!t) {
+      record.cannot(key, "no trunk section at the level of the armpit folds");
+      continue;
+    }
+    // The arc on the loop's fitted girth curve (a scan's noise would lengthen the raw one),
+    // counter-clockwise in (x, z): from the left round the front to the right, from the right
+    // round the back to the left; the tape spans the hollows between.
+    const SectionContour loop = fittedLoop(level.section.contours[level.loops[*t].contour], level.section.plane, body.girth);
+    const bool front = std::string(fb) == "front";
+    const Eigen::Vector3d from(front ? l : r), to(front ? r : l);
+    record.put(key, sectionArcLength(loop, level.section.plane, {from.x(), level.y, from.z()}, {to.x(), level.y, to.z()}, true).length,
+               {left, right});
+  }
+
+  // Neck base: the plane fitted to the back, side and front neck points.
+  if (have(record, {"cervicale", "side_neck_point_left", "side_neck_point_right", "front_neck_point"}, "neck_base_girth")) {
+    const std::vector<Eigen::Vector3d> p{*record.at("cervicale"), *record.at("side_neck_point_left"), *record.at("side_neck_point_right"),
+                                         *record.at("front_neck_point")};
+    // The side neck points sit in the fillet into the shoulders, so the plane through them
+    // grazes the shoulders and its loop may run out over one (a scan's noise is enough): it
+    // is taken 3 mm higher, and raised 2 mm at a time (up to 21 mm) until the loop stays
+    // round the neck (no wider than the side neck points allow).
+    const double halfWidth = 0.5 * std::abs(p[1].x() - p[2].x());
+    std::optional<double> girth;
+    for (double lift = 3.0; lift <= 21.0 && !girth; lift += 2.0) {
+      std::vector<Eigen::Vector3d> q = p;
+      for (auto& x : q) x.y() += lift;
+      const auto g = obliqueGirthThrough(slicer, q, 0.10 * H, body.girth);
+      if (!g) continue;
+      double width = 0.0;
+      for (const auto& c : g->envelope) width = std::max(width, std::abs(c.x()));
+      if (width <= halfWidth) girth = g->convexLength;
+    }
+    if (girth) {
+      record.put("neck_base_girth", *girth, {"cervicale", "side_neck_point_left", "side_neck_point_right", "front_neck_point"});
+    } else {
+      record.cannot("neck_base_girth", "no loop round the neck in the plane of the neck points (it runs out over the shoulders)");
+    }
+  }
+
+  // Armscye: round the arm's root in the plane through the acromion and the armpit that
+  // holds the front-to-back direction; below the armpit that plane runs into the trunk, so
+  // the tape is the hull of the section above the armpit's level and the armpit itself.
+  if (have(record, {"acromion_right", "armpit_right"}, "armscye_girth")) {
+    const Eigen::Vector3d a = *record.at("acromion_right"), p = *record.at("armpit_right");
+    const Eigen::Vector3d normal = (a - p).cross(Eigen::Vector3d::UnitZ());
+    std::optional<double> girth;
+    if (normal.norm() > 1e-6) {
+      const Plane plane(0.5 * (a + p), normal);
+      const Eigen::Vector3d centre = 0.5 * (a + p);
+      const double reach = 0.5 * (a - p).norm() + 0.04 * H;
+      const Section section = slicer.sectionNear(plane, centre, reach + 0.01 * H);
+      // The section's points above the armpit and near the arm's root (over the shoulder
+      // from the front to the back), closed under the arm by the armpit, in order round
+      // their centroid: the tape's fitted curve and its envelope, as for any girth.
+      std::vector<Eigen::Vector2d> points{plane.toPlane(p)};
+      for (const SectionContour& c : section.contours) {
+        for (const auto& x : c.points) {
+          if (x.y() >= p.y() && (x - centre).norm() < reach) points.push_back(plane.toPlane(x));
+        }
+      }
+      if (points.size() >= 8) {
+        const Girth g = measureGirth2d(orderByAngle(points), body.girth);
+        girth = g.convexLength;
+      }
+    }
+    if (girth) record.put("armscye_girth", *girth, {"acromion_right", "armpit_right"});
+    else record.cannot("armscye_girth", "no section round the right arm's root between the acromion and the armpit");
+  }
+
+  // Arm length: acromion down the outside of the arm over the elbow to the wrist, in the
+  // plane through the acromion and the arm's axis (elbow and wrist lie on it).
+  if (have(record, {"acromion_right", "elbow_right", "wrist_right"}, "arm_length")) {
+    const Eigen::Vector3d a = *record.at("acromion_right"), e = *record.at("elbow_right"), w = *record.at("wrist_right");
+    const Eigen::Vector3d axis = (w - e).normalized();
+    Eigen::Vector3d out = (a - e) - (a - e).dot(axis) * axis;  // from the axis towards the acromion's side
+    const Eigen::Vector3d normal = axis.cross(out);
+    std::optional<SurfaceCurve> tape;
+    if (out.norm() > 1.0 && normal.norm() > 1e-6) {
+      out.normalize();
+      const Plane plane(e, normal);
+      const Section section = slicer.sectionNear(plane, 0.5 * (a + w), 0.5 * (w - a).norm() + 60.0);
+      // The wrist's point on the outside: the crossing of the section along `out` from the axis.
+      const Contours2d c = inPlane(section);
+      const Eigen::Vector2d o = plane.toPlane(w), d = (plane.toPlane(w + out) - o).normalized();
+      double best = 1e300;
+      for (double t : lineCrossings(c.points, c.closed, o, d)) {
+        if (t > 0.0) best = std::min(best, t);
+      }
+      if (best < 0.2 * H) tape = tapeOverSection(section, a, w + best * out, out);
+    }
+    if (tape) record.put("arm_length", tape->length, {"acromion_right", "elbow_right", "wrist_right"});
+    else record.cannot("arm_length", "the section down the outside of the right arm does not reach from the acromion to the wrist");
+  }
+
+  // Front neck to waist: down the front midline as a tape lies, over the bust (each level's
+  // hull at x = 0 bridges the cleavage, the profile's hull the fold under the bust).
+  if (have(record, {"front_neck_point", "waist_side_left"}, "front_neck_to_waist")) {
+    const Eigen::Vector3d f = *record.at("front_neck_point");
+    const double waist = record.at("waist_side_left")->y();
+    std::vector<Eigen::Vector2d> profile;  // (y, z)
+    for (const Level& level : body.sweep.levels()) {
+      if (level.y < waist || level.y >= f.y()) continue;
+      const auto t = body.sweep.trunk(level);
+      if (!t) continue;
+      const ConvexEnvelope hull = convexEnvelope(level.loops[*t].points);
+      double z = -1e300;
+      for (size_t i = 0; i < hull.points.size(); ++i) {
+        const Eigen::Vector2d& p = hull.points[i];
+        const Eigen::Vector2d& q = hull.points[(i + 1) % hull.points.size()];
+        if ((p.x() > 0.0) == (q.x() > 0.0) || p.x() == q.x()) continue;
+        z = std::max(z, p.y() + (0.0 - p.x()) / (q.x() - p.x()) * (q.y() - p.y()));
+      }
+      if (z > -1e299) profile.emplace_back(level.y, z);
+    }
+    if (profile.size() < 3) {
+      record.cannot("front_neck_to_waist", "no trunk sections between the waist and the front neck point");
+    } else {
+      // The profile's first point is at the waist; the tape ends at the front neck point.
+      profile.emplace_back(f.y(), f.z());
+      // In (s, t) = (y, z) the chord runs up the front; the hull is on the +z side.
+      const Eigen::Vector2d a = profile.front(), e = (profile.back() - a).normalized();
+      Eigen::Vector2d n(-e.y(), e.x());
+      if (n.y() < 0.0) n = -n;  // towards the front, +z
+      std::vector<Eigen::Vector2d> st;
+      for (const auto& p : profile) st.emplace_back(e.dot(p - a), n.dot(p - a));
+      record.put("front_neck_to_waist", tapeOverProfile(st), {"front_neck_point", "waist_side_left"});
+    }
+  }
+}
+
+std::optional<Girth> obliqueGirthThrough(const MeshSlicer& slicer, std::span<const Eigen::Vector3d> points, double radius,
+                                         const GirthOptions& options) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : points) centroid += p;
+  centroid /= static_cast<double>(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::Vector3d normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+  const Section section = slicer.sectionNear(Plane(centroid, normal), centroid, radius);
+  const auto loop = loopAround(section, centroid);
+  if (!loop) return std::nullopt;
+  return measureGirth(section.contours[*loop], section.plane, options);
+}
+
+std::optional<SurfaceCurve> tapeOverSection(const Section& section, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                            const Eigen::Vector3d& outward, double step) {
+  const Plane& plane = section.plane;
+  const Eigen::Vector2d A = plane.toPlane(a), B = plane.toPlane(b);
+  const double L = (B - A).norm();
+  if (!(L > step)) return std::nullopt;
+  const Eigen::Vector2d e = (B - A) / L;
+  Eigen::Vector2d n(-e.y(), e.x());
+  const Eigen::Vector2d out2 = plane.toPlane(a + outward) - A;
+  if (n.dot(out2) < 0.0) n = -n;
+  const Contours2d c = inPlane(section);
+  std::vector<Eigen::Vector2d> st{{0.0, 0.0}};
+  int samples = 0;
+  for (double s = step; s < L; s += step) {
+    ++samples;
+    double best = 1e300;
+    for (double t : lineCrossings(c.points, c.closed, A + s * e, n)) {
+      if (std::abs(t) < std::abs(best)) best = t;
+    }
+    if (std::abs(best) < 0.5 * L) st.emplace_back(s, best);
+  }
+  if (static_cast<int>(st.size()) - 1 < samples / 2) return std::nullopt;
+  st.emplace_back(L, 0.0);
+  // The samples' offsets averaged over ±3 neighbours (the ends kept): a hull over a scan's
+  // noisy crossings would ride on the noise's peaks and come out long.
+  std::vector<Eigen::Vector2d> smooth = st;
+  for (size_t i = 1; i + 1 < st.size(); ++i) {
+    const size_t lo = i >= 3 ? i - 3 : 0, hi = std::min(st.size() - 1, i + 3);
+    double sum = 0.0;
+    for (size_t j = lo; j <= hi; ++j) sum += st[j].y();
+    smooth[i].y() = sum / static_cast<double>(hi - lo + 1);
+  }
+  st = std::move(smooth);
+  SurfaceCurve curve;
+  curve.length = tapeOverProfile(st);
+  for (const auto& q : st) curve.points.push_back(plane.fromPlane(A + q.x() * e + q.y() * n));
+  return curve;
+}
+
+double tapeOverProfile(std::vector<Eigen::Vector2d> profile) {
+  if (profile.size() < 2) return 0.0;
+  const Eigen::Vector2d first = profile.front(), last = profile.back();
+  std::vector<Eigen::Vector2d> inner;
+  for (size_t i = 1; i + 1 < profile.size(); ++i) {
+    if (profile[i].x() > first.x() && profile[i].x() < last.x()) inner.push_back(profile[i]);
+  }
+  std::sort(inner.begin(), inner.end(), [](const auto& p, const auto& q) { return p.x() < q.x(); });
+  // The upper hull (Andrew's monotone chain) from the first point to the last.
+  std::vector<Eigen::Vector2d> hull{first};
+  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
+  };
+  inner.push_back(last);
+  for (const auto& p : inner) {
+    while (hull.size() >= 2 && cross(hull[hull.size() - 2], hull.back(), p) >= 0.0) hull.pop_back();
+    hull.push_back(p);
+  }
+  double length = 0.0;
+  for (size_t i = 1; i < hull.size(); ++i) length += (hull[i] - hull[i - 1]).norm();
+  return length;
+}
+
+}  // namespace sartor::geom
