@@ -25,6 +25,17 @@ constexpr int kRight = -1;  // x < 0
 
 std::string side(int s) { return s == kLeft ? "left" : "right"; }
 
+// The sweep's level nearest to height y (no new cut: a horizontal section of the whole mesh
+// costs a pass over it), or none when y is outside the sweep.
+const Level* nearestLevel(const BodySweep& sweep, double y) {
+  const auto& levels = sweep.levels();
+  if (levels.empty() || y < levels.front().y || y > levels.back().y) return nullptr;
+  const auto it = std::lower_bound(levels.begin(), levels.end(), y, [](const Level& l, double h) { return l.y < h; });
+  if (it == levels.end()) return &levels.back();
+  if (it != levels.begin() && y - std::prev(it)->y < it->y - y) return &*std::prev(it);
+  return &*it;
+}
+
 // The parameters t where the line o + t·d (plane frame) crosses the contours of `section`.
 std::vector<double> lineCrossings(const std::vector<std::vector<Eigen::Vector2d>>& contours, const std::vector<bool>& closed,
                                   const Eigen::Vector2d& o, const Eigen::Vector2d& d) {
@@ -201,9 +212,10 @@ void findShouldersAndSideNeck(const BodyInputs& body, BodyRecord& record, const 
   const double H = body.stature;
   const double reach = 0.20 * H;
   const Plane coronal(Eigen::Vector3d(0.0, neck.y, neck.centre.y()), Eigen::Vector3d::UnitZ());
-  const Eigen::Vector3d centre(0.0, neck.y - 0.05 * H, neck.centre.y());
-  const Contours2d contours = inPlane(body.sweep.slicer().sectionNear(coronal, centre, reach + 0.05 * H));
   for (int s : {kLeft, kRight}) {
+    // Only the faces round this shoulder: from the neck out to `reach`, down to the armpits.
+    const Eigen::Vector3d centre(neck.centre.x() + s * 0.5 * reach, neck.y - 0.04 * H, neck.centre.y());
+    const Contours2d contours = inPlane(body.sweep.slicer().sectionNear(coronal, centre, 0.5 * reach + 0.07 * H));
     const auto armpit = record.at("armpit_" + side(s));
     const std::vector<Eigen::Vector2d> profile = shoulderProfile(contours, coronal, neck, s, reach);
     // The profile runs down the side of the neck, along the shoulder, and down the arm: it
@@ -332,17 +344,16 @@ void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
       fail("needs the " + side(s) + " armpit (the arm never separates from the trunk)");
       continue;
     }
-    const double y = armpit->y() + kFoldAbove * body.stature;
-    const Level l = body.sweep.levelAt(y);
-    const auto t = body.sweep.trunk(l);
+    const Level* level = nearestLevel(body.sweep, armpit->y() + kFoldAbove * body.stature);
+    const auto t = level ? body.sweep.trunk(*level) : std::nullopt;
     if (!t) {
       fail("no trunk section just above the " + side(s) + " armpit");
       continue;
     }
     for (int fb : {+1, -1}) {
       const std::string name = std::string("armpit_fold_") + (fb > 0 ? "front" : "back") + "_" + side(s);
-      const auto p = crease(l.loops[*t].points, s, fb, 0.5 * std::abs(armpit->x()), armpit->z());
-      if (p) record.found(name, {p->x(), y, p->y()}, 0.5);
+      const auto p = crease(level->loops[*t].points, s, fb, 0.5 * std::abs(armpit->x()), armpit->z());
+      if (p) record.found(name, {p->x(), level->y, p->y()}, 0.5);
       else record.missing(name, "no crease between the " + side(s) + " arm and the trunk just above the armpit");
     }
   }
@@ -415,26 +426,34 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
     else record.cannot("shoulder_length", "the section over the right shoulder does not reach from the neck to the acromion");
   }
 
-  // Across the back and the front: the hull arc of the level of the fold points between them.
-  for (const char* fb : {"front", "back"}) {
-    const std::string key = std::string("across_") + fb + "_width";
-    const std::string left = std::string("armpit_fold_") + fb + "_left", right = std::string("armpit_fold_") + fb + "_right";
-    if (!have(record, {left.c_str(), right.c_str()}, key)) continue;
-    const Eigen::Vector3d l = *record.at(left), r = *record.at(right);
-    const Level level = body.sweep.levelAt(0.5 * (l.y() + r.y()));
-    const auto t = body.sweep.trunk(level);
-    if (!t) {
-      record.cannot(key, "no trunk section at the level of the armpit folds");
-      continue;
+  // Across the back and the front: the hull arc of the level of the fold points between them,
+  // on the loop's fitted girth curve (a scan's noise would lengthen the raw one),
+  // counter-clockwise in (x, z): from the left round the front to the right, from the right
+  // round the back to the left; the tape spans the hollows between.
+  {
+    const char* names[] = {"armpit_fold_front_left", "armpit_fold_front_right", "armpit_fold_back_left", "armpit_fold_back_right"};
+    std::optional<double> y;
+    for (const char* n : names) {
+      if (const auto p = record.at(n)) y = y ? 0.5 * (*y + p->y()) : p->y();
     }
-    // The arc on the loop's fitted girth curve (a scan's noise would lengthen the raw one),
-    // counter-clockwise in (x, z): from the left round the front to the right, from the right
-    // round the back to the left; the tape spans the hollows between.
-    const SectionContour loop = fittedLoop(level.section.contours[level.loops[*t].contour], level.section.plane, body.girth);
-    const bool front = std::string(fb) == "front";
-    const Eigen::Vector3d from(front ? l : r), to(front ? r : l);
-    record.put(key, sectionArcLength(loop, level.section.plane, {from.x(), level.y, from.z()}, {to.x(), level.y, to.z()}, true).length,
-               {left, right});
+    const Level* level = y ? nearestLevel(body.sweep, *y) : nullptr;
+    const auto t = level ? body.sweep.trunk(*level) : std::nullopt;
+    const std::optional<SectionContour> loop =
+        t ? std::optional(fittedLoop(level->section.contours[level->loops[*t].contour], level->section.plane, body.girth)) : std::nullopt;
+    for (const char* fb : {"front", "back"}) {
+      const std::string key = std::string("across_") + fb + "_width";
+      const std::string left = std::string("armpit_fold_") + fb + "_left", right = std::string("armpit_fold_") + fb + "_right";
+      if (!have(record, {left.c_str(), right.c_str()}, key)) continue;
+      if (!loop) {
+        record.cannot(key, "no trunk section at the level of the armpit folds");
+        continue;
+      }
+      const Eigen::Vector3d l = *record.at(left), r = *record.at(right);
+      const bool front = std::string(fb) == "front";
+      const Eigen::Vector3d from(front ? l : r), to(front ? r : l);
+      record.put(key, sectionArcLength(*loop, level->section.plane, {from.x(), level->y, from.z()}, {to.x(), level->y, to.z()}, true).length,
+                 {left, right});
+    }
   }
 
   // Neck base: the plane fitted to the back, side and front neck points.
