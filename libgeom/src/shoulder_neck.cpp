@@ -393,16 +393,14 @@ bool have(BodyRecord& record, std::initializer_list<const char*> names, const st
 }  // namespace
 
 void findShoulderAndNeckLandmarks(const BodyInputs& body, BodyRecord& record) {
-  const auto neck = findNeck(body);
-  if (!neck) {
-    for (const char* n : {"side_neck_point_left", "side_neck_point_right", "acromion_left", "acromion_right", "front_neck_point",
-                          "armpit_fold_front_right", "armpit_fold_back_right", "armpit_fold_front_left", "armpit_fold_back_left"}) {
+  if (const auto neck = findNeck(body)) {
+    findShouldersAndSideNeck(body, record, *neck);
+    findFrontNeckPoint(body, record, *neck);
+  } else {
+    for (const char* n : {"side_neck_point_left", "side_neck_point_right", "acromion_left", "acromion_right", "front_neck_point"}) {
       record.missing(n, "no neck between 0.80 and 0.90 of the height");
     }
-    return;
   }
-  findShouldersAndSideNeck(body, record, *neck);
-  findFrontNeckPoint(body, record, *neck);
   findArmpitFolds(body, record);
 }
 

@@ -317,3 +317,48 @@ TEST(BodyMeasurementUpperBody, LandmarksStayWithin10MmUnderNoiseHolesAndZUp) {
     EXPECT_LE(distance(c), 0.01) << "z-up: " << name;
   }
 }
+
+TEST(BodyMeasurementUpperBody, WithoutArmsOrShouldersEachLandmarkAndMeasurementSaysWhy) {
+  if (!fs::exists(kData / "garmentcode" / "bodies" / "mean_female.obj")) GTEST_SKIP() << "public test data not available";
+  const TriangleMesh whole = garmentCodeBody("mean_female");
+  const double floor = boundingBox(whole).min().y();
+  const auto keepFaces = [&](const auto& keep) {
+    TriangleMesh m = whole;
+    std::vector<int> kept;
+    for (Eigen::Index f = 0; f < m.nFaces(); ++f) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) c += m.vertices.row(m.faces(f, k)).transpose() / 3.0;
+      if (keep(c)) kept.push_back(static_cast<int>(f));
+    }
+    Triangles faces(static_cast<Eigen::Index>(kept.size()), 3);
+    for (size_t i = 0; i < kept.size(); ++i) faces.row(static_cast<Eigen::Index>(i)) = m.faces.row(kept[i]);
+    m.faces = faces;
+    return m;
+  };
+  // Arms cut off at the shoulders (a scan that missed them): no armpit, so no acromion, no
+  // fold points, and none of the measurements that need them.
+  const BodyMeasurement noArms = measureBody(
+      keepFaces([&](const Eigen::Vector3d& c) { return std::abs(c.x()) < 150.0 || (c.y() - floor < 800.0 && std::abs(c.x()) < 250.0); }));
+  // The legs alone (a scan cut off at the waist): no neck either (the reason a measurement
+  // gives is that of the first landmark it needs that is missing).
+  const BodyMeasurement legs = measureBody(keepFaces([&](const Eigen::Vector3d& c) { return c.y() - floor < 1000.0; }));
+  for (const auto& [what, m] : {std::pair{"no arms", &noArms}, std::pair{"legs", &legs}}) {
+    std::printf("%s:\n", what);
+    for (const char* n : {"acromion_right", "armpit_fold_front_right", "armpit_fold_back_right"}) {
+      ASSERT_TRUE(m->landmarks.missing.count(n)) << what << " " << n;
+      std::printf("  %-24s %s\n", n, m->landmarks.missing.at(n).c_str());
+      EXPECT_FALSE(m->landmarks.missing.at(n).empty());
+    }
+    for (const char* key : {"shoulder_width", "shoulder_length", "across_back_width", "across_front_width", "armscye_girth", "arm_length"}) {
+      ASSERT_TRUE(m->measurements.notMeasured.count(key)) << what << " " << key;
+      std::printf("  %-24s %s\n", key, m->measurements.notMeasured.at(key).c_str());
+      const std::string& why = m->measurements.notMeasured.at(key);
+      EXPECT_TRUE(why.find("armpit") != std::string::npos || why.find("neck") != std::string::npos) << what << " " << key << ": " << why;
+    }
+  }
+  // Without arms the neck is still there: its points and the neck base girth are found.
+  EXPECT_TRUE(noArms.landmarks.found.count("side_neck_point_right"));
+  EXPECT_TRUE(noArms.landmarks.found.count("front_neck_point"));
+  EXPECT_TRUE(legs.landmarks.missing.count("side_neck_point_right"));
+  EXPECT_TRUE(legs.measurements.notMeasured.count("neck_base_girth"));
+}
