@@ -183,7 +183,9 @@ TEST(Cli, MeasurePrintsLandmarksAndMeasurementsWithTheirMethods) {
   EXPECT_NEAR(json["measurements"]["stature"]["value_mm"].get<double>(), 1661.9, 0.5);
   EXPECT_EQ(json["measurements"]["waist_girth"]["method"], "girth");
   EXPECT_TRUE(json["landmarks"]["crotch"]["position"].is_array());
-  EXPECT_TRUE(json["not_measured"].contains("shoulder_width"));  // said so, with a reason
+  EXPECT_EQ(json["measurements"]["shoulder_width"]["method"], "breadth");
+  EXPECT_EQ(json["landmarks"]["acromion_right"]["position"].size(), 3u);
+  for (const auto& [key, why] : json["not_measured"].items()) EXPECT_FALSE(why.get<std::string>().empty()) << key;  // each with a reason
   const CliRun csv = cli("measure " + body.string() + " --units m --format csv -o " + (testFolder() / "m.csv").string());
   ASSERT_EQ(csv.exitCode, 0) << csv.err;
   std::ifstream in(testFolder() / "m.csv");
