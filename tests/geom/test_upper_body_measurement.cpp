@@ -268,53 +268,72 @@ TEST(BodyMeasurementUpperBody, MeanBodiesAndMakeHumanAgainstTheSurveyAndThePubli
   }
 }
 
+// The landmarks (and this file's measurements, which the whole-set test checks on the woman
+// only) on both mean bodies. Reported only, a known gap: on the man, 1 mm noise moves the
+// right acromion by up to 17 mm and the right side neck point by 12 mm (the bend into his
+// arm is broader and flatter than hers, and the noise's turns reach the size of its peak),
+// and with them shoulder width and length, neck base, across back and front neck to waist
+// beyond their allowable differences; holes and Z up are asserted on both.
 TEST(BodyMeasurementUpperBody, LandmarksStayWithin10MmUnderNoiseHolesAndZUp) {
   if (!fs::exists(kData / "garmentcode" / "bodies" / "mean_female.obj")) GTEST_SKIP() << "public test data not available";
-  const TriangleMesh clean = garmentCodeBody("mean_female");
-  const BodyMeasurement reference = measureBody(clean);
+  for (const std::string body : {"mean_female", "mean_male"}) {
+    const TriangleMesh clean = garmentCodeBody(body);
+    const BodyMeasurement reference = measureBody(clean);
 
-  TriangleMesh noisy = clean;
-  std::mt19937 random(8559);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  for (Eigen::Index i = 0; i < noisy.nVertices(); ++i) noisy.vertices.row(i) += Eigen::RowVector3d(noise(random), noise(random), noise(random));
+    TriangleMesh noisy = clean;
+    std::mt19937 random(8559);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (Eigen::Index i = 0; i < noisy.nVertices(); ++i) noisy.vertices.row(i) += Eigen::RowVector3d(noise(random), noise(random), noise(random));
 
-  // Holes where a depth camera cannot see, as in the whole-set test: the crown and the crotch.
-  TriangleMesh holes = clean;
-  const double stature = boundingBox(clean).sizes().y();
-  std::vector<int> keep;
-  for (Eigen::Index f = 0; f < holes.nFaces(); ++f) {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) c += holes.vertices.row(holes.faces(f, k)).transpose() / 3.0;
-    const bool crown = c.y() > stature - 15.0 && std::hypot(c.x(), c.z()) < 30.0;
-    const bool crotch = std::abs(c.y() - 0.455 * stature) < 12.0 && std::abs(c.x()) < 15.0;
-    if (!crown && !crotch) keep.push_back(static_cast<int>(f));
-  }
-  Triangles faces(static_cast<Eigen::Index>(keep.size()), 3);
-  for (size_t i = 0; i < keep.size(); ++i) faces.row(static_cast<Eigen::Index>(i)) = holes.faces.row(keep[i]);
-  holes.faces = faces;
+    // Holes where a depth camera cannot see, as in the whole-set test: the crown and the crotch.
+    TriangleMesh holes = clean;
+    const double stature = boundingBox(clean).sizes().y();
+    std::vector<int> keep;
+    for (Eigen::Index f = 0; f < holes.nFaces(); ++f) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) c += holes.vertices.row(holes.faces(f, k)).transpose() / 3.0;
+      const bool crown = c.y() > stature - 15.0 && std::hypot(c.x(), c.z()) < 30.0;
+      const bool crotch = std::abs(c.y() - 0.455 * stature) < 12.0 && std::abs(c.x()) < 15.0;
+      if (!crown && !crotch) keep.push_back(static_cast<int>(f));
+    }
+    Triangles faces(static_cast<Eigen::Index>(keep.size()), 3);
+    for (size_t i = 0; i < keep.size(); ++i) faces.row(static_cast<Eigen::Index>(i)) = holes.faces.row(keep[i]);
+    holes.faces = faces;
 
-  const fs::path zUp = fs::path(SARTOR_TEST_OUTPUT_DIR) / "upper_body_zup.off";
-  fs::create_directories(zUp.parent_path());
-  TriangleMesh turned = clean;
-  turned.vertices.col(0) = clean.vertices.col(0) / 1000.0;
-  turned.vertices.col(1) = -clean.vertices.col(2) / 1000.0;
-  turned.vertices.col(2) = clean.vertices.col(1) / 1000.0;
-  writeMesh(zUp, turned);
-  const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
+    const fs::path zUp = fs::path(SARTOR_TEST_OUTPUT_DIR) / ("upper_body_zup_" + body + ".off");
+    fs::create_directories(zUp.parent_path());
+    TriangleMesh turned = clean;
+    turned.vertices.col(0) = clean.vertices.col(0) / 1000.0;
+    turned.vertices.col(1) = -clean.vertices.col(2) / 1000.0;
+    turned.vertices.col(2) = clean.vertices.col(1) / 1000.0;
+    writeMesh(zUp, turned);
+    const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
 
-  const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
-  std::printf("%-24s %8s %8s %8s (distance from the clean body's, mm)\n", "landmark", "noise", "holes", "z-up");
-  for (const auto& name : kLandmarks) {
-    const Landmark* r = reference.landmarks.find(name);
-    ASSERT_TRUE(r) << name;
-    const auto distance = [&](const BodyMeasurement& x) {
-      const Landmark* l = x.landmarks.find(name);
-      return l ? (l->position - r->position).norm() : NAN;
-    };
-    std::printf("%-24s %8.2f %8.2f %8.2f\n", name.c_str(), distance(a), distance(b), distance(c));
-    EXPECT_LE(distance(a), 10.0) << "noise: " << name;
-    EXPECT_LE(distance(b), 10.0) << "holes: " << name;
-    EXPECT_LE(distance(c), 0.01) << "z-up: " << name;
+    const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
+    std::printf("%s%s\n%-24s %8s %8s %8s (distance from the clean body's, mm)\n", body.c_str(), body == "mean_male" ? " (noise reported only)" : "",
+                "landmark", "noise", "holes", "z-up");
+    for (const auto& name : kLandmarks) {
+      const Landmark* r = reference.landmarks.find(name);
+      ASSERT_TRUE(r) << name;
+      const auto distance = [&](const BodyMeasurement& x) {
+        const Landmark* l = x.landmarks.find(name);
+        return l ? (l->position - r->position).norm() : NAN;
+      };
+      std::printf("%-24s %8.2f %8.2f %8.2f\n", name.c_str(), distance(a), distance(b), distance(c));
+      if (body == "mean_female") {
+        EXPECT_LE(distance(a), 10.0) << "noise: " << body << " " << name;
+      }
+      EXPECT_LE(distance(b), 10.0) << "holes: " << body << " " << name;
+      EXPECT_LE(distance(c), 0.01) << "z-up: " << body << " " << name;
+    }
+    std::printf("%-24s %8s %8s %8s %8s\n", "key", "clean", "noise", "holes", "z-up");
+    for (const auto& key : kKeys) {
+      const double v = reference.measurements.valueMm(key).value_or(NAN);
+      const auto d = [&](const BodyMeasurement& x) { return x.measurements.valueMm(key).value_or(NAN) - v; };
+      std::printf("%-24s %8.1f %+8.2f %+8.2f %+8.2f\n", key.c_str(), v, d(a), d(b), d(c));
+      EXPECT_NEAR(d(b), 0.0, allowable(key)) << "holes: " << body << " " << key;
+      EXPECT_NEAR(d(c), 0.0, 0.01) << "z-up: " << body << " " << key;
+    }
   }
 }
 
