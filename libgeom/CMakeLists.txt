@@ -4,6 +4,7 @@ add_library(sartor_geom
   src/atomic_file.cpp
   src/body_measurement.cpp
   src/body_sweep.cpp
+  src/chest_peak.cpp
   src/convex_envelope.cpp
   src/convex_hull_2d.cpp
   src/girth.cpp
@@ -11,6 +12,7 @@ add_library(sartor_geom
   src/gltf_io.cpp
   src/input_frame.cpp
   src/loft.cpp
+  src/lower_body.cpp
   src/mannequin.cpp
   src/mannequin_defaults.cpp
   src/mannequin_sections.cpp

@@ -11,6 +11,8 @@
 
 #include "body_record.hpp"
 #include "body_sweep.hpp"
+#include "chest_peak.hpp"
+#include "lower_body.hpp"
 #include "upper_body.hpp"
 #include "sartor/geom/convex_envelope.hpp"
 #include "sartor/geom/error.hpp"
@@ -52,12 +54,14 @@ class BodyMeasurer {
     findCervicale();
     const BodyInputs inputs{mesh_, sweep_, stature_, options_.girth};
     findUpperBodyLandmarks(inputs, record_);
+    findLowerBodyLandmarks(inputs, record_);
     progress_.report(0.7, "measurements");
     measureHeights();
     measureTrunkGirths();
     measureLegGirths();
     measureBreadths();
     measureUpperBody(inputs, record_);
+    measureLowerBody(inputs, record_);
     listTheRest();
     progress_.report(1.0, "done");
     return std::move(record_.result);
@@ -198,9 +202,14 @@ class BodyMeasurer {
         found("bust_point_" + side(s), peak, 0.7);
         continue;
       }
-      // A flat chest: "most forward" finds the belly near the midline. Take the chest-height
-      // proportion instead (ANSUR II median, 0.735 of the stature) and the most forward
-      // point on this side there.
+      // A flat chest: "most forward" finds the belly near the midline. Take the pectoral
+      // muscle's peak; without one, the chest-height proportion (ANSUR II median, 0.735 of
+      // the stature) and the most forward point on this side there.
+      flatChest_ = true;
+      if (const auto p = pectoralPeak(sweep_, top, bottom, s)) {
+        found("bust_point_" + side(s), *p, 0.4);
+        continue;
+      }
       const Level l = sweep_.levelAt(0.735 * stature_);
       const auto t = sweep_.trunk(l);
       std::optional<Eigen::Vector3d> best;
@@ -425,6 +434,9 @@ class BodyMeasurer {
     if (!bl || !br) return std::nullopt;
     const double x = 0.5 * (std::abs(bl->x()) + std::abs(br->x()));
     const double start = 0.5 * (bl->y() + br->y());
+    // A flat chest has no fold under it: halfway down to the natural waist (where the fold
+    // is on the GarmentCode woman, 0.682 of her stature).
+    if (const auto w = at("waist_side_left"); flatChest_ && w) return 0.5 * (start + w->y());
     double previous = 1e300;
     for (auto it = sweep_.levels().rbegin(); it != sweep_.levels().rend(); ++it) {
       const Level& l = *it;
@@ -463,21 +475,15 @@ class BodyMeasurer {
       for (const char* k : {"thigh_girth", "knee_girth", "calf_girth", "ankle_girth"}) cannot(k, "needs the crotch to find the legs");
       return;
     }
-    // Thigh: the widest right-leg girth below the gluteal fold, taken as 0.01–0.06 of the
-    // stature below the crotch (above it the section still turns into the crotch).
-    if (const auto y = legLevel(crotch->y() - 0.06 * stature_, crotch->y() - 0.01 * stature_, true); y && legGirth(*y, kRight)) {
-      put("thigh_girth", *legGirth(*y, kRight), {"crotch"});
-    } else {
-      cannot("thigh_girth", "no right leg below the crotch");
-    }
+    measureThighGirth(BodyInputs{mesh_, sweep_, stature_, options_.girth}, record_);
     if (const auto k = at("knee_right"); k && legGirth(k->y(), kRight)) put("knee_girth", *legGirth(k->y(), kRight), {"knee_right"});
     else cannot("knee_girth", "no knee");
     std::optional<double> calf, ankle;
     if (const auto y = legLevel(0.16 * stature_, 0.24 * stature_, true)) calf = legGirth(*y, kRight);
-    if (const auto y = legLevel(0.045 * stature_, 0.10 * stature_, false)) ankle = legGirth(*y, kRight);
+    if (const auto a = at("ankle_right")) ankle = legGirth(a->y(), kRight);
     if (calf) put("calf_girth", *calf, {});
     else cannot("calf_girth", "no right leg at calf height");
-    if (ankle) put("ankle_girth", *ankle, {});
+    if (ankle) put("ankle_girth", *ankle, {"ankle_right"});
     else cannot("ankle_girth", "no right leg at ankle height");
   }
 
@@ -505,6 +511,7 @@ class BodyMeasurer {
   Progress progress_;
   BodyRecord record_;
   double stature_ = 0.0;
+  bool flatChest_ = false;  ///< the bust points are the pectoral peaks
   TriangleMesh mesh_;
   BodySweep sweep_;
 };

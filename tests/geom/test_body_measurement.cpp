@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,7 +27,7 @@ const fs::path kData = fs::path(SARTOR_SHARED_DATA_DIR);
 double allowable(const std::string& key) {
   static const std::map<std::string, double> e{
       {"bust_girth", 9}, {"chest_girth", 9}, {"underbust_girth", 9}, {"waist_girth", 9}, {"hip_girth", 9},
-      {"shoulder_width", 5}, {"back_neck_to_waist", 5}, {"arm_length", 5}};
+      {"shoulder_width", 5}, {"back_neck_to_waist", 5}, {"arm_length", 5}, {"outside_leg_length", 5}, {"total_crotch_length", 5}};
   const auto it = e.find(key);
   return it == e.end() ? 4.0 : it->second;
 }
@@ -52,6 +53,74 @@ std::map<std::string, double> published(const std::string& name) {
   return values;
 }
 
+// The survey's column `name` from an ANSUR II CSV, one value per subject (mm).
+std::map<std::string, std::vector<double>> surveyColumns(const fs::path& csv, const std::vector<std::string>& wanted) {
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {
+  }
+  std::map<std::string, std::vector<double>> columns;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream row(line);
+    std::string cell;
+    for (size_t i = 0; std::getline(row, cell, ','); ++i) {
+      if (i < names.size() && std::find(wanted.begin(), wanted.end(), names[i]) != wanted.end()) {
+        columns[names[i]].push_back(std::atof(cell.c_str()));
+      }
+    }
+  }
+  return columns;
+}
+
+// The 1st and 99th percentiles.
+std::pair<double, double> percentiles1And99(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return {values[values.size() / 100], values[values.size() * 99 / 100]};
+}
+
+// ANSUR II's crotch length (navel to navel through the crotch) less twice the navel's height
+// above the crotch: what the crotch adds beyond the front and back drops. It hardly depends on
+// the level where the tape starts (above the navel the trunk's midline is near vertical), so
+// it compares our waist-to-waist crotch length with the survey's navel-to-navel one.
+std::vector<double> surveyCrotchDepths(const fs::path& csv) {
+  const auto c = surveyColumns(csv, {"crotchlengthomphalion", "waistheightomphalion", "crotchheight"});
+  std::vector<double> d;
+  for (size_t i = 0; i < c.at("crotchheight").size(); ++i) {
+    d.push_back(c.at("crotchlengthomphalion")[i] - 2.0 * (c.at("waistheightomphalion")[i] - c.at("crotchheight")[i]));
+  }
+  return d;
+}
+
+// A body of straight sides, for lengths known exactly: the outline of a trunk on two legs in
+// the coronal plane (x × y, legs |x| in [gap, width/2], the crotch at `crotch`), extruded
+// `depth` along z. Its side from the waist to the floor is the waist's height; its midline
+// from the front waist through the crotch to the back waist is 2 (waist − crotch) + depth.
+TriangleMesh trunkOnTwoLegs(double width, double gap, double crotch, double height, double depth) {
+  const double w = width / 2;
+  const std::vector<Eigen::Vector2d> outline{{-w, 0},      {-gap, 0},    {-gap, crotch}, {gap, crotch}, {gap, 0},
+                                              {w, 0},       {w, crotch},  {w, height},    {-w, height},  {-w, crotch}};
+  TriangleMesh mesh;
+  mesh.vertices.resize(20, 3);
+  for (int i = 0; i < 10; ++i) {
+    mesh.vertices.row(i) << outline[i].x(), outline[i].y(), depth / 2;
+    mesh.vertices.row(i + 10) << outline[i].x(), outline[i].y(), -depth / 2;
+  }
+  // The outline is counter-clockwise; its face at +z in eight triangles, the one at −z
+  // reversed, and a quad on each edge.
+  const std::vector<std::array<int, 3>> cap{{0, 1, 2}, {0, 2, 9}, {4, 5, 6}, {4, 6, 3}, {8, 9, 2}, {8, 2, 3}, {8, 3, 6}, {8, 6, 7}};
+  std::vector<std::array<int, 3>> faces;
+  for (const auto& t : cap) faces.push_back(t), faces.push_back({t[0] + 10, t[2] + 10, t[1] + 10});
+  for (int i = 0; i < 10; ++i) {
+    const int j = (i + 1) % 10;
+    faces.push_back({i, i + 10, j}), faces.push_back({j, i + 10, j + 10});
+  }
+  mesh.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (size_t f = 0; f < faces.size(); ++f) mesh.faces.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
+  return mesh;
+}
+
 // Skips the test (a macro: GTEST_SKIP returns from the function it stands in).
 #define SKIP_WITHOUT_DATA(path) \
   if (!fs::exists(path)) GTEST_SKIP() << "public test data not available at " << (path)
@@ -65,11 +134,9 @@ TEST(BodyMeasurement, GarmentCodeMeanBodiesAgainstTheirPublishedMeasurements) {
                                                                {"underbust_girth", "underbust"}, {"waist_girth", "waist"},
                                                                {"hip_girth", "hips"},   {"thigh_girth", "leg_circ"},
                                                                {"wrist_girth", "wrist"}};
-  // Asserted where our definition is theirs; reported only where it is known to differ yet on
-  // the man: bust and underbust (a flat chest has no bust points), and the thigh.
-  const auto asserted = [](const std::string& body, const std::string& key) {
-    return !(body == "mean_male" && (key == "bust_girth" || key == "underbust_girth" || key == "thigh_girth"));
-  };
+  // All asserted, the man's too: on his flat chest the bust level is the pectoral peak and
+  // the underbust halfway down to the waist; the thigh is taken at the gluteal fold (where,
+  // going down, the leg's girth stops growing faster than a thigh's taper).
   std::printf("%-12s %-16s %10s %10s %8s %6s\n", "body", "key", "ours", "published", "diff", "E");
   for (const std::string body : {"mean_female", "mean_male"}) {
     const BodyMeasurement m = measureBody(garmentCodeBody(body));
@@ -77,11 +144,9 @@ TEST(BodyMeasurement, GarmentCodeMeanBodiesAgainstTheirPublishedMeasurements) {
     for (const auto& [ours, theirs] : pairs) {
       ASSERT_TRUE(m.measurements.values.count(ours)) << body << " " << ours << ": " << m.measurements.notMeasured.at(ours);
       const double value = m.measurements.values.at(ours).valueMm, expected = 10.0 * truth.at(theirs);
-      std::printf("%-12s %-16s %10.1f %10.1f %+8.1f %6.0f%s\n", body.c_str(), ours.c_str(), value, expected, value - expected,
-                  allowable(ours), asserted(body, ours) ? "" : "  (reported)");
-      if (asserted(body, ours)) {
-        EXPECT_NEAR(value, expected, allowable(ours)) << body << " " << ours;
-      }
+      std::printf("%-12s %-16s %10.1f %10.1f %+8.1f %6.0f\n", body.c_str(), ours.c_str(), value, expected, value - expected,
+                  allowable(ours));
+      EXPECT_NEAR(value, expected, allowable(ours)) << body << " " << ours;
     }
   }
 }
@@ -121,8 +186,8 @@ TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
   writeMesh(zUp, turned);
   const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
 
-  std::printf("%-18s %9s %9s %9s %9s %5s\n", "key", "clean", "noise", "holes", "z-up", "E");
   const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
+  std::printf("%-18s %9s %9s %9s %9s %5s\n", "key", "clean", "noise", "holes", "z-up", "E");
   for (const auto& [key, m] : reference.measurements.values) {
     const auto value = [&](const BodyMeasurement& x) { return x.measurements.valueMm(key).value_or(NAN); };
     // (NaN in the table: not taken on that mesh.)
@@ -185,6 +250,20 @@ TEST(BodyMeasurement, TheMakeHumanBaseMeshIsInsideTheSurveysRange) {
     EXPECT_GE(v, p1) << key;
     EXPECT_LE(v, p99) << key;
   }
+  // The crotch length against the survey's, less the front and back drops (surveyCrotchDepths).
+  for (const char* key : {"total_crotch_length", "waist_height", "outside_leg_length"}) {
+    ASSERT_TRUE(m.measurements.values.count(key)) << key << ": " << m.measurements.notMeasured.at(key);
+  }
+  const double waist = m.measurements.values.at("waist_height").valueMm;
+  const double depth = m.measurements.values.at("total_crotch_length").valueMm - 2.0 * (waist - m.measurements.values.at("crotch_height").valueMm);
+  const auto [d1, d99] = percentiles1And99(surveyCrotchDepths(survey));
+  std::printf("%-14s %9.1f %9.1f %9.1f\n", "crotch depth", depth, d1, d99);
+  EXPECT_GE(depth, d1);
+  EXPECT_LE(depth, d99);
+  const double outside = m.measurements.values.at("outside_leg_length").valueMm;
+  std::printf("%-14s %9.1f (waist height %.1f)\n", "outside_leg", outside, waist);
+  EXPECT_GE(outside, waist);
+  EXPECT_LE(outside, 1.03 * waist);
 }
 
 TEST(BodyMeasurement, MeshesThatAreNotStandingBodiesAreRefusedWithAReason) {
@@ -225,4 +304,49 @@ TEST(BodyMeasurement, MeshesThatAreNotStandingBodiesAreRefusedWithAReason) {
   EXPECT_TRUE(partial.landmarks.missing.count("armpit_left"));
   EXPECT_TRUE(partial.measurements.notMeasured.count("chest_girth"));
   EXPECT_TRUE(partial.measurements.values.count("crotch_height"));
+}
+
+TEST(BodyMeasurement, LowerBodyLengthsOfStraightSidesAreExact) {
+  const BodyMeasurement m = measureBody(trunkOnTwoLegs(320.0, 20.0, 800.0, 1700.0, 220.0));
+  for (const char* key : {"waist_height", "crotch_height", "outside_leg_length", "total_crotch_length"}) {
+    ASSERT_TRUE(m.measurements.values.count(key)) << key << ": " << m.measurements.notMeasured.at(key);
+  }
+  const double waist = m.measurements.values.at("waist_height").valueMm;
+  const double outside = m.measurements.values.at("outside_leg_length").valueMm;
+  const double crotch = m.measurements.values.at("total_crotch_length").valueMm;
+  std::printf("%-20s %9s %9s %8s\n", "key", "ours", "exact", "diff");
+  std::printf("%-20s %9.2f %9.2f %+8.2f\n", "outside_leg_length", outside, waist, outside - waist);
+  std::printf("%-20s %9.2f %9.2f %+8.2f\n", "total_crotch_length", crotch, 2 * (waist - 800.0) + 220.0, crotch - (2 * (waist - 800.0) + 220.0));
+  EXPECT_NEAR(outside, waist, 0.5);
+  EXPECT_NEAR(crotch, 2 * (waist - 800.0) + 220.0, 1.0);
+  ASSERT_TRUE(m.landmarks.found.count("ankle_right"));
+  EXPECT_NEAR(m.landmarks.found.at("ankle_right").position.x(), -160.0, 0.5);  // on the leg's outer side
+}
+
+TEST(BodyMeasurement, LowerBodyLengthsOfTheGarmentCodeBodiesAgainstTheSurvey) {
+  SKIP_WITHOUT_DATA(kData / "garmentcode" / "bodies" / "mean_female.obj");
+  const fs::path survey = kData / "ansur2" / "ANSUR_II_FEMALE_Public.csv";
+  SKIP_WITHOUT_DATA(survey);
+  const auto [p1, p99] = percentiles1And99(surveyCrotchDepths(survey));
+  std::printf("%-12s %9s %9s %9s %9s %9s %12s %12s\n", "body", "waist_h", "outside", "diff", "crotch_h", "crotch_len", "crotch depth",
+              "ANSUR F p1-p99");
+  for (const std::string body : {"mean_female", "mean_male"}) {
+    const BodyMeasurement m = measureBody(garmentCodeBody(body));
+    const auto value = [&](const char* key) {
+      EXPECT_TRUE(m.measurements.values.count(key)) << body << " " << key;
+      return m.measurements.valueMm(key).value_or(NAN);
+    };
+    const double waist = value("waist_height"), outside = value("outside_leg_length"), crotchHeight = value("crotch_height"),
+                 crotch = value("total_crotch_length");
+    const double depth = crotch - 2.0 * (waist - crotchHeight);
+    std::printf("%-12s %9.1f %9.1f %+9.1f %9.1f %9.1f %12.1f %6.0f-%-6.0f%s\n", body.c_str(), waist, outside, outside - waist,
+                crotchHeight, crotch, depth, p1, p99, body == "mean_male" ? "  (female survey: reported)" : "");
+    // Over the hip the tape is longer than the waist's height, by a few per cent at most.
+    EXPECT_GE(outside, waist) << body;
+    EXPECT_LE(outside, 1.03 * waist) << body;
+    if (body == "mean_female") {
+      EXPECT_GE(depth, p1);
+      EXPECT_LE(depth, p99);
+    }
+  }
 }

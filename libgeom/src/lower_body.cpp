@@ -1,0 +1,239 @@
+// The legs and the crotch of a standing body, after the rules of MEASUREMENTS.md: the right
+// ankle's level, and the two surface lengths of the lower body taken from the sweep's
+// horizontal levels (no further pass over the mesh): the side of the right leg and the
+// midline through the crotch, each spanned like a tape.
+#include "lower_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sartor/geom/convex_envelope.hpp"
+#include "sartor/geom/convex_hull_2d.hpp"
+
+namespace sartor::geom {
+namespace {
+
+constexpr int kRight = -1;
+// Half the width of a tape (mm): across the buttock cleft it lies on the cheeks this far from
+// the midline, not in the cleft.
+constexpr double kCheekBand = 30.0;
+// Going up a thigh, its girth grows about 0.7 mm per mm of height (GarmentCode bodies,
+// MakeHuman); above the gluteal fold, where the section turns into the buttock and the crotch,
+// faster than this.
+constexpr double kFoldGrowth = 1.0;
+
+// Where the loop (x, z) crosses the line through `origin` along `along` (unit): the
+// positions t along the line.
+std::vector<double> crossings(const std::vector<Eigen::Vector2d>& loop, const Eigen::Vector2d& origin, const Eigen::Vector2d& along) {
+  const Eigen::Vector2d normal(-along.y(), along.x());
+  std::vector<double> ts;
+  const size_t n = loop.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = loop[i];
+    const Eigen::Vector2d& b = loop[(i + 1) % n];
+    const double sa = normal.dot(a - origin), sb = normal.dot(b - origin);
+    if ((sa < 0.0) == (sb < 0.0) || sa == sb) continue;
+    const Eigen::Vector2d p = a + (sa / (sa - sb)) * (b - a);
+    ts.push_back(along.dot(p - origin));
+  }
+  return ts;
+}
+
+// outside_leg_length: from the right side waist point down the side of the body to the
+// floor. The body's right side as seen from the front: each level's outermost point of the
+// trunk (above the crotch) or the right leg (below it); the tape spans that outline on the
+// outside, over the hip, and ends on the floor under the lowest level.
+void outsideLegLength(const BodyInputs& body, BodyRecord& record) {
+  const std::string key = "outside_leg_length";
+  const auto waist = record.at("waist_side_right"), crotch = record.at("crotch");
+  if (!waist) return record.cannot(key, "needs the right side waist point");
+  if (!crotch) return record.cannot(key, "needs the crotch to tell the trunk from the legs: " + record.whyMissing("crotch"));
+  std::vector<Eigen::Vector2d> profile{{-waist->x(), waist->y()}};  // (outwards, up)
+  size_t levels = 0, missed = 0;
+  std::optional<Eigen::Vector2d> leg;  // the right leg's x range on the level above
+  for (auto it = body.sweep.levels().rbegin(); it != body.sweep.levels().rend(); ++it) {
+    const Level& level = *it;
+    if (level.y >= waist->y()) continue;
+    ++levels;
+    // Below the crotch the right leg, followed down from level to level (a leg set wide
+    // apart lies further out than BodySweep::leg looks).
+    std::optional<size_t> loop;
+    if (level.y > crotch->y()) {
+      loop = body.sweep.trunk(level);
+    } else if (!leg) {
+      loop = body.sweep.leg(level, kRight);
+    } else {
+      for (size_t i = 0; i < level.loops.size(); ++i) {
+        const LoopInfo& l = level.loops[i];
+        const bool overlaps = l.min.x() < leg->y() && l.max.x() > leg->x();
+        if (!l.spansMidline() && l.centroid.x() < 0.0 && overlaps && (!loop || l.area > level.loops[*loop].area)) loop = i;
+      }
+    }
+    if (!loop) {
+      ++missed;
+      continue;
+    }
+    if (level.y <= crotch->y()) leg = Eigen::Vector2d(level.loops[*loop].min.x(), level.loops[*loop].max.x());
+    profile.emplace_back(-level.loops[*loop].min.x(), level.y);
+  }
+  if (profile.size() < 3 || missed * 10 > levels || profile.back().y() > 0.05 * body.stature) {
+    return record.cannot(key, "the right side is missing at " + std::to_string(missed) + " of " + std::to_string(levels) +
+                                  " levels between the waist and the floor (holes in the mesh, or no right leg down to the floor)");
+  }
+  profile.emplace_back(profile.back().x(), 0.0);  // down to the floor
+  record.put(key, tautLength(profile), {"waist_side_right"});
+}
+
+// total_crotch_length: from the front waist on the midline down through the crotch and up to
+// the back waist. The midline (x = 0) profile of each level's trunk between the waist and the
+// crotch, the crotch's underside from a cut of the midline plane near the crotch point; at the
+// back, above the hip level, the tape lies on the buttock cheeks (the rearmost trunk point
+// within kCheekBand of the midline), not in the cleft. The tape spans hollows (the belly's,
+// the small of the back).
+void totalCrotchLength(const BodyInputs& body, BodyRecord& record) {
+  const std::string key = "total_crotch_length";
+  const auto waist = record.at("waist_side_right"), crotch = record.at("crotch"), hip = record.at("hip_back");
+  if (!waist) return record.cannot(key, "needs the waist level");
+  if (!crotch) return record.cannot(key, "needs the crotch: " + record.whyMissing("crotch"));
+  std::vector<Eigen::Vector2d> front, back;  // (z, y), from the waist down
+  size_t levels = 0, missed = 0;
+  for (auto it = body.sweep.levels().rbegin(); it != body.sweep.levels().rend(); ++it) {
+    const Level& level = *it;
+    if (level.y > waist->y() + 1e-6 || level.y <= crotch->y()) continue;
+    ++levels;
+    const auto t = body.sweep.trunk(level);
+    if (!t) {
+      ++missed;
+      continue;
+    }
+    const LoopInfo& loop = level.loops[*t];
+    // The line x = 0 in (x, z): t along it is z.
+    const auto zs = crossings(loop.points, Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitY());
+    if (zs.size() < 2) {
+      ++missed;
+      continue;
+    }
+    double f = *std::max_element(zs.begin(), zs.end()), b = *std::min_element(zs.begin(), zs.end());
+    if (hip && level.y >= hip->y()) {
+      for (const auto& p : loop.points) {
+        if (std::abs(p.x()) < kCheekBand) b = std::min(b, p.y());
+      }
+    }
+    front.emplace_back(f, level.y);
+    back.emplace_back(b, level.y);
+  }
+  if (front.empty() || std::abs(front.front().y() - waist->y()) > 1.0 || missed * 10 > levels) {
+    return record.cannot(key, "the midline of the trunk is missing at " + std::to_string(missed) + " of " + std::to_string(levels) +
+                                  " levels between the waist and the crotch (holes in the mesh)");
+  }
+  // The underside between the lowest level and the crotch point: the midline plane cut near
+  // the crotch (a few grid cells); where a hole takes it away, straight through the point.
+  const double lowest = front.back().y();
+  std::vector<Eigen::Vector2d> under;
+  const Eigen::Vector3d centre(0.0, crotch->y(), 0.5 * (front.back().x() + back.back().x()));
+  const double radius = 0.5 * (front.back().x() - back.back().x()) + 20.0;
+  const Section cut = body.sweep.slicer().sectionNear(Plane(centre, Eigen::Vector3d::UnitX()), centre, radius);
+  for (const SectionContour& c : cut.contours) {
+    for (const auto& p : c.points) {
+      if (p.y() < lowest && p.y() > crotch->y() - 2.0 && p.z() < front.back().x() + 1.0 && p.z() > back.back().x() - 1.0) {
+        under.emplace_back(p.z(), p.y());
+      }
+    }
+  }
+  if (under.empty()) under.emplace_back(crotch->z(), crotch->y());
+  std::sort(under.begin(), under.end(), [](const auto& a, const auto& b) { return a.x() > b.x(); });  // front to back
+
+  std::vector<Eigen::Vector2d> profile = front;
+  profile.insert(profile.end(), under.begin(), under.end());
+  profile.insert(profile.end(), back.rbegin(), back.rend());
+  // In (z, y) the profile runs down the front (+z), back along the underside and up the
+  // back: clockwise, its outside to the left of the way it goes.
+  record.put(key, tautLength(profile), {"waist_side_right", "crotch"});
+}
+
+}  // namespace
+
+double tautLength(const std::vector<Eigen::Vector2d>& profile) {
+  // The outside is to the left of travel: the tape turns only one way (clockwise, right
+  // turns); a left turn means a hollow, which the tape spans.
+  std::vector<Eigen::Vector2d> tape;
+  for (const auto& p : profile) {
+    while (tape.size() >= 2) {
+      const Eigen::Vector2d a = tape[tape.size() - 1] - tape[tape.size() - 2], b = p - tape[tape.size() - 1];
+      if (a.x() * b.y() - a.y() * b.x() < 0.0) break;  // a right turn: keep
+      tape.pop_back();
+    }
+    if (tape.empty() || (p - tape.back()).norm() > 0.0) tape.push_back(p);
+  }
+  double length = 0.0;
+  for (size_t i = 1; i < tape.size(); ++i) length += (tape[i] - tape[i - 1]).norm();
+  return length;
+}
+
+void findLowerBodyLandmarks(const BodyInputs& body, BodyRecord& record) {
+  // The right ankle: the smallest whole (not bridged) right-leg loop, by its raw convex hull.
+  const Level* best = nullptr;
+  double bestLength = 1e300;
+  for (const Level& level : body.sweep.levels()) {
+    if (level.y < 0.045 * body.stature || level.y > 0.10 * body.stature) continue;
+    const auto leg = body.sweep.leg(level, kRight);
+    if (!leg || level.loops[*leg].bridged) continue;
+    const double length = convexEnvelope(level.loops[*leg].points).length;
+    if (length < bestLength) bestLength = length, best = &level;
+  }
+  if (!best) return record.missing("ankle_right", "no whole right-leg section between 0.045 and 0.10 of the height");
+  const LoopInfo& leg = best->loops[*body.sweep.leg(*best, kRight)];
+  record.found("ankle_right", {leg.min.x(), best->y, leg.centroid.y()}, 0.5);
+}
+
+void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
+  const auto crotch = record.at("crotch");
+  if (!crotch) return record.cannot("thigh_girth", "needs the crotch to find the legs: " + record.whyMissing("crotch"));
+  // The right thigh's tape girth at each level from well below the crotch to a little above
+  // it: round the right leg's loop, or, where the thighs touch and their loops have merged,
+  // round the right half of the merged loop (the tape passes between the thighs).
+  std::vector<double> ys, gs;
+  for (const Level& level : body.sweep.levels()) {
+    if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.01 * body.stature) continue;
+    // (A loop closed only by bridging a hole is not a tape's girth: left out.)
+    std::vector<Eigen::Vector2d> points;
+    if (const auto leg = body.sweep.leg(level, kRight)) {
+      if (!level.loops[*leg].bridged) points = level.loops[*leg].points;
+    } else if (const auto t = body.sweep.trunk(level); t && !level.loops[*t].bridged) {
+      for (const auto& p : level.loops[*t].points) {
+        if (p.x() < 0.0) points.push_back(p);
+      }
+      for (const double z : crossings(level.loops[*t].points, Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitY())) points.emplace_back(0.0, z);
+    }
+    if (points.size() < 3) continue;
+    ys.push_back(level.y);
+    gs.push_back(closedPolygonLength(convexHull2d(points)));
+  }
+  const double spacing = body.sweep.levels().size() > 1 ? body.sweep.levels()[1].y - body.sweep.levels()[0].y : 5.0;
+  // The growth over two level spacings (noise in one level's girth moves it little). Going
+  // down from above the crotch it falls from the crotch's to a thigh's taper; the fold is
+  // where it first drops to kFoldGrowth, between levels linearly; the girth there.
+  std::optional<double> previous;
+  for (size_t i = ys.size() - 1; i-- > 1;) {
+    const double growth = (gs[i + 1] - gs[i - 1]) / (ys[i + 1] - ys[i - 1]);
+    if (growth <= kFoldGrowth) {
+      if (!previous) break;
+      const double s = (*previous - kFoldGrowth) / (*previous - growth);  // from level i + 1 down to level i
+      // Where a hole hides the levels above i + 1 (a depth camera does not see between the
+      // thighs), the growth there is not known: the last whole level's girth.
+      const bool hidden = i + 2 < ys.size() && ys[i + 2] - ys[i + 1] > 1.5 * spacing;
+      record.put("thigh_girth", hidden ? gs[i + 1] : gs[i + 1] + s * (gs[i] - gs[i + 1]), {"crotch"});
+      return;
+    }
+    previous = growth;
+  }
+  record.cannot("thigh_girth", "no gluteal fold on the right leg below the crotch (the leg's girth never turns from a thigh's taper)");
+}
+
+void measureLowerBody(const BodyInputs& body, BodyRecord& record) {
+  outsideLegLength(body, record);
+  totalCrotchLength(body, record);
+}
+
+}  // namespace sartor::geom
