@@ -1,6 +1,7 @@
 # sartor::geom — geometry library: meshes and their files, subdivision, hulls, the body frame.
 # No Qt, no VTK, no OpenCV. CGAL stays inside its own .cpp files.
 add_library(sartor_geom
+  src/armpit_hole.cpp
   src/atomic_file.cpp
   src/body_measurement.cpp
   src/body_sweep.cpp

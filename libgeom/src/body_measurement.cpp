@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "armpit_hole.hpp"
 #include "body_record.hpp"
 #include "body_sweep.hpp"
 #include "chest_peak.hpp"
@@ -46,6 +47,7 @@ class BodyMeasurer {
     findVertex();
     progress_.report(0.3, "landmarks");
     findCrotch();
+    requireLegs(BodyInputs{mesh_, sweep_, stature_, options_.girth}, record_);
     findArmpits();
     findBustPoints();
     findWaist();
@@ -160,6 +162,11 @@ class BodyMeasurer {
         if (y < 0.60 * stature_) break;
         if (!sweep_.trunk(levels[k]) || !sweep_.arm(levels[k], s) || sweep_.arm(levels[k + 1 < levels.size() ? k + 1 : k], s)) continue;
         const double ya = bisect(levels[k + 1].y, y, [&](double h) { return sweep_.arm(sweep_.levelAt(h), s).has_value(); });
+        if (const auto above = armpitAboveHole(sweep_, k, s, ya)) {  // a hole in the armpit
+          found("armpit_" + side(s), *above, 0.6);
+          done = true;
+          continue;
+        }
         const Level l = sweep_.levelAt(ya);
         const LoopInfo& t = l.loops[*sweep_.trunk(l)];
         found("armpit_" + side(s), {s > 0 ? t.max.x() : t.min.x(), ya, t.centroid.y()}, 0.8);

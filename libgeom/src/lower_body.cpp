@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "sartor/geom/convex_envelope.hpp"
 #include "sartor/geom/convex_hull_2d.hpp"
+#include "sartor/geom/error.hpp"
 
 namespace sartor::geom {
 namespace {
@@ -229,6 +231,25 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     previous = growth;
   }
   record.cannot("thigh_girth", "no gluteal fold on the right leg below the crotch (the leg's girth never turns from a thigh's taper)");
+}
+
+void requireLegs(const BodyInputs& body, const BodyRecord& record) {
+  if (record.at("crotch")) return;
+  for (const Level& level : body.sweep.levels()) {
+    if (level.loops.empty()) continue;
+    // The lowest level with any part of the body: a standing body's feet, two loops apart
+    // from the midline (or, feet together, one narrow loop).
+    const auto t = body.sweep.trunk(level);
+    if (t && level.loops[*t].max.x() - level.loops[*t].min.x() > 0.15 * body.stature) {
+      std::ostringstream s;
+      s.precision(0);
+      s << std::fixed << "body measurement: no legs: the lowest section of the mesh, " << level.y << " mm above its bottom, is one piece "
+        << level.loops[*t].max.x() - level.loops[*t].min.x()
+        << " mm wide across the midline, and no crotch was found (a partial scan that stops above the legs, a seated body, or not a body)";
+      throw InvalidInput(s.str());
+    }
+    return;
+  }
 }
 
 void measureLowerBody(const BodyInputs& body, BodyRecord& record) {

@@ -11,6 +11,11 @@ namespace sartor::geom {
 /// of the stature), at the leg's lateral (outer) side, where ankle_girth is taken.
 void findLowerBodyLandmarks(const BodyInputs& body, BodyRecord& record);
 
+/// Throws sartor::InvalidInput, saying so, where no crotch was found and the mesh does not
+/// stand on legs: its lowest section is one piece wider than feet across the midline (a scan
+/// of the upper body only, a seated body).
+void requireLegs(const BodyInputs& body, const BodyRecord& record);
+
 /// thigh_girth: the right thigh just below the gluteal fold, where the leg's girth, going up,
 /// starts to grow faster than a thigh's taper (it turns into the buttock and the crotch).
 void measureThighGirth(const BodyInputs& body, BodyRecord& record);

@@ -203,3 +203,26 @@ TEST(Cli, MeasurePrintsLandmarksAndMeasurementsWithTheirMethods) {
   EXPECT_EQ(cube.exitCode, 1);  // 1650 m tall: not a human stature
   EXPECT_NE(cube.err.find("stature"), std::string::npos) << cube.err;
 }
+
+TEST(Cli, MeasureRefusesMeshesThatAreNotStandingBodiesNamingWhy) {
+  // A box of a body's size: no legs, no crotch, no armpits.
+  const fs::path box = testFolder() / "box.obj";
+  {
+    std::ofstream out(box);
+    for (int i = 0; i < 8; ++i) out << "v " << ((i & 1) ? 200 : -200) << ' ' << ((i & 2) ? 1700 : 0) << ' ' << ((i & 4) ? 150 : -150) << '\n';
+    out << "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
+  }
+  const CliRun r = cli("measure " + box.string() + " --units mm");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("no legs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no crotch"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+
+  // A standing body read with the wrong up axis lies down.
+  const fs::path body = fs::path(SARTOR_SHARED_DATA_DIR) / "garmentcode" / "bodies" / "mean_female.obj";
+  if (!fs::exists(body)) GTEST_SKIP() << "public test data not available at " << body;
+  const CliRun lying = cli("measure " + body.string() + " --units m --up +z --front +y");
+  EXPECT_EQ(lying.exitCode, 1) << lying.err;
+  EXPECT_NE(lying.err.find("lying down"), std::string::npos) << lying.err;
+  EXPECT_NE(lying.err.find("--up"), std::string::npos) << lying.err;
+}

@@ -161,17 +161,23 @@ TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
   std::normal_distribution<double> noise(0.0, 1.0);
   for (Eigen::Index i = 0; i < noisy.nVertices(); ++i) noisy.vertices.row(i) += Eigen::RowVector3d(noise(random), noise(random), noise(random));
 
-  // Holes where a depth camera cannot see: the top of the head and round the crotch.
+  // Holes where a depth camera cannot see: the top of the head, round the crotch and under
+  // each arm (faces within 20 mm of the armpit points found on the clean body).
   TriangleMesh holes = clean;
   const double stature = boundingBox(clean).sizes().y();
+  const Eigen::Vector3d armpitLeft = reference.landmarks.found.at("armpit_left").position;
+  const Eigen::Vector3d armpitRight = reference.landmarks.found.at("armpit_right").position;
   std::vector<int> keep;
   for (Eigen::Index f = 0; f < holes.nFaces(); ++f) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) c += holes.vertices.row(holes.faces(f, k)).transpose() / 3.0;
     const bool crown = c.y() > stature - 15.0 && std::hypot(c.x(), c.z()) < 30.0;
     const bool crotch = std::abs(c.y() - 0.455 * stature) < 12.0 && std::abs(c.x()) < 15.0;
-    if (!crown && !crotch) keep.push_back(static_cast<int>(f));
+    const bool armpit = (c - armpitLeft).norm() < 20.0 || (c - armpitRight).norm() < 20.0;
+    if (!crown && !crotch && !armpit) keep.push_back(static_cast<int>(f));
   }
+  std::printf("holes: %lld of %lld faces removed\n", static_cast<long long>(holes.nFaces() - static_cast<Eigen::Index>(keep.size())),
+              static_cast<long long>(holes.nFaces()));
   Triangles faces(static_cast<Eigen::Index>(keep.size()), 3);
   for (size_t i = 0; i < keep.size(); ++i) faces.row(static_cast<Eigen::Index>(i)) = holes.faces.row(keep[i]);
   holes.faces = faces;
@@ -187,6 +193,22 @@ TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
   const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
 
   const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
+  std::printf("%-24s %9s %9s %9s (landmark moved, mm)\n", "landmark", "noise", "holes", "z-up");
+  for (const auto& [name, l] : reference.landmarks.found) {
+    const auto moved = [&](const BodyMeasurement& x) {
+      const Landmark* m = x.landmarks.find(name);
+      return m ? (m->position - l.position).norm() : NAN;
+    };
+    const Landmark* h = b.landmarks.find(name);
+    const Eigen::Vector3d d = h ? Eigen::Vector3d(h->position - l.position) : Eigen::Vector3d::Constant(NAN);
+    std::printf("%-24s %9.2f %9.2f %9.2f   holes: (%+.1f, %+.1f, %+.1f)\n", name.c_str(), moved(a), moved(b), moved(c), d.x(), d.y(), d.z());
+    // Reported only: the vertex (on a flat crown noise moves it sideways; its height, the
+    // stature, is asserted below) and the bust points (a flat-fronted band, as below).
+    if (name == "vertex" || name.rfind("bust_point", 0) == 0) continue;
+    EXPECT_LE(moved(a), 10.0) << "noise: " << name;
+    EXPECT_LE(moved(b), 10.0) << "holes: " << name;
+    EXPECT_LE(moved(c), 0.01) << "z-up: " << name;
+  }
   std::printf("%-18s %9s %9s %9s %9s %5s\n", "key", "clean", "noise", "holes", "z-up", "E");
   for (const auto& [key, m] : reference.measurements.values) {
     const auto value = [&](const BodyMeasurement& x) { return x.measurements.valueMm(key).value_or(NAN); };
@@ -304,6 +326,78 @@ TEST(BodyMeasurement, MeshesThatAreNotStandingBodiesAreRefusedWithAReason) {
   EXPECT_TRUE(partial.landmarks.missing.count("armpit_left"));
   EXPECT_TRUE(partial.measurements.notMeasured.count("chest_girth"));
   EXPECT_TRUE(partial.measurements.values.count("crotch_height"));
+}
+
+namespace {
+
+// The faces of `mesh` whose centroids `keep` accepts.
+template <class Keep>
+TriangleMesh keepFaces(const TriangleMesh& mesh, Keep keep) {
+  std::vector<int> kept;
+  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) c += mesh.vertices.row(mesh.faces(f, k)).transpose() / 3.0;
+    if (keep(c)) kept.push_back(static_cast<int>(f));
+  }
+  // Only the vertices that the kept faces use, as a scanner would write them.
+  std::vector<int> index(static_cast<size_t>(mesh.nVertices()), -1);
+  TriangleMesh out;
+  out.faces.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  int n = 0;
+  for (size_t i = 0; i < kept.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      int& v = index[static_cast<size_t>(mesh.faces(kept[i], k))];
+      if (v < 0) v = n++;
+      out.faces(static_cast<Eigen::Index>(i), k) = v;
+    }
+  }
+  out.vertices.resize(n, 3);
+  for (size_t v = 0; v < index.size(); ++v) {
+    if (index[v] >= 0) out.vertices.row(index[v]) = mesh.vertices.row(static_cast<Eigen::Index>(v));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(BodyMeasurement, PartialScansAreRefusedOrReportedNamingWhatIsMissing) {
+  SKIP_WITHOUT_DATA(kData / "garmentcode" / "bodies" / "mean_female.obj");
+  const TriangleMesh body = garmentCodeBody("mean_female");
+  const double stature = boundingBox(body).sizes().y();
+
+  // The upper half only (a scan that stopped at the hips): with the arms, wider than tall.
+  try {
+    (void)measureBody(keepFaces(body, [&](const Eigen::Vector3d& c) { return c.y() > 0.55 * stature; }));
+    FAIL() << "the upper half of a body was measured as a body";
+  } catch (const sartor::InvalidInput& e) {
+    std::printf("upper half: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("not a body standing up"), std::string::npos) << e.what();
+  }
+  // The trunk above the hips without arms: taller than wide, but on no legs.
+  try {
+    (void)measureBody(keepFaces(body, [&](const Eigen::Vector3d& c) { return c.y() > 0.55 * stature && std::abs(c.x()) < 0.11 * stature; }));
+    FAIL() << "a trunk without legs was measured as a body";
+  } catch (const sartor::InvalidInput& e) {
+    std::printf("trunk only: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("no legs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no crotch"), std::string::npos) << e.what();
+  }
+
+  // No arms (cut off at the shoulders): measured, but what needs an armpit is said so.
+  const BodyMeasurement armless =
+      measureBody(keepFaces(body, [&](const Eigen::Vector3d& c) { return c.y() < 0.55 * stature || std::abs(c.x()) < 0.11 * stature; }));
+  for (const char* name : {"armpit_left", "armpit_right", "bust_point_left", "wrist_right"}) {
+    ASSERT_TRUE(armless.landmarks.missing.count(name)) << name;
+    std::printf("armless: %-16s %s\n", name, armless.landmarks.missing.at(name).c_str());
+  }
+  EXPECT_NE(armless.landmarks.missing.at("armpit_right").find("arm"), std::string::npos);
+  for (const char* key : {"chest_girth", "bust_girth", "wrist_girth"}) {
+    ASSERT_TRUE(armless.measurements.notMeasured.count(key)) << key;
+    std::printf("armless: %-16s %s\n", key, armless.measurements.notMeasured.at(key).c_str());
+  }
+  for (const char* key : {"waist_girth", "hip_girth", "thigh_girth", "outside_leg_length", "total_crotch_length"}) {
+    EXPECT_TRUE(armless.measurements.values.count(key)) << key;
+  }
 }
 
 TEST(BodyMeasurement, LowerBodyLengthsOfStraightSidesAreExact) {
