@@ -7,11 +7,12 @@
 
 namespace sartor::geom {
 
-std::optional<Eigen::Vector3d> armpitAboveHole(const BodySweep& sweep, size_t levelIndex, int side, double found) {
-  const Level at = sweep.levelAt(found - 1.0);
+std::optional<Eigen::Vector3d> armpitAboveHole(const BodySweep& sweep, size_t levelIndex, int side) {
+  // The sweep's level just below the armpit found (no further cut of the mesh).
+  const auto& levels = sweep.levels();
+  const Level& at = levels[levelIndex];
   const auto t = sweep.trunk(at), a = sweep.arm(at, side);
   if (!(t && at.loops[*t].bridged) && !(a && at.loops[*a].bridged)) return std::nullopt;
-  const auto& levels = sweep.levels();
   std::vector<std::pair<double, double>> samples;  // (y, gap), highest first
   std::vector<Eigen::Vector2d> trunks;           // the trunk's side x and centre z there
   for (size_t k = levelIndex + 1; k-- > 0 && samples.size() < 4;) {

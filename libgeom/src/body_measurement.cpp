@@ -162,7 +162,7 @@ class BodyMeasurer {
         if (y < 0.60 * stature_) break;
         if (!sweep_.trunk(levels[k]) || !sweep_.arm(levels[k], s) || sweep_.arm(levels[k + 1 < levels.size() ? k + 1 : k], s)) continue;
         const double ya = bisect(levels[k + 1].y, y, [&](double h) { return sweep_.arm(sweep_.levelAt(h), s).has_value(); });
-        if (const auto above = armpitAboveHole(sweep_, k, s, ya)) {  // a hole in the armpit
+        if (const auto above = armpitAboveHole(sweep_, k, s)) {  // a hole in the armpit
           found("armpit_" + side(s), *above, 0.6);
           done = true;
           continue;
