@@ -220,7 +220,26 @@ MeshSlicer::MeshSlicer(const TriangleMesh& mesh, double cellSize) : mesh_(mesh),
   }
 }
 
-Section MeshSlicer::section(const Plane& plane, const SectionOptions& options) const { return sectionOfFaces(mesh_, plane, options, nullptr); }
+Section MeshSlicer::section(const Plane& plane, const SectionOptions& options) const {
+  // Only the faces of the cells the plane passes through: a face that the plane crosses has
+  // its centre (which chose its cell) within maxFaceRadius_ of the plane. In their index
+  // order, as a cut of the whole mesh takes them, so that the contours come out the same.
+  const Eigen::Vector3d& n = plane.normal();
+  const double reach = 0.5 * cell_ * n.cwiseAbs().sum() + maxFaceRadius_;
+  std::vector<int> faces;
+  for (int z = 0; z < cells_.z(); ++z) {
+    for (int y = 0; y < cells_.y(); ++y) {
+      for (int x = 0; x < cells_.x(); ++x) {
+        const Eigen::Vector3d centre = origin_ + cell_ * (Eigen::Vector3d(x, y, z).array() + 0.5).matrix();
+        if (std::abs(plane.signedDistance(centre)) > reach) continue;
+        const auto& cell = facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)];
+        faces.insert(faces.end(), cell.begin(), cell.end());
+      }
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  return sectionOfFaces(mesh_, plane, options, &faces);
+}
 
 Section MeshSlicer::sectionNear(const Plane& plane, const Eigen::Vector3d& centre, double radius, const SectionOptions& options) const {
   const double reach = radius + maxFaceRadius_;

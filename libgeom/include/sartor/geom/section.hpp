@@ -57,7 +57,9 @@ class MeshSlicer {
   /// Throws sartor::InvalidInput for an empty mesh or a non-finite vertex. O(#F).
   explicit MeshSlicer(const TriangleMesh& mesh, double cellSize = 50.0);
 
-  /// The whole section by the plane, as sectionMesh gives it.
+  /// The whole section by the plane, as sectionMesh gives it, from the faces of the grid's
+  /// cells that the plane passes through (for a horizontal cut of a standing body, a few
+  /// per cent of them).
   [[nodiscard]] Section section(const Plane& plane, const SectionOptions& options = {}) const;
   /// The part of the section within `radius` of `centre` (faces whose grid cell reaches the
   /// ball): the loop round a limb without the rest of the body the plane also cuts.
