@@ -111,7 +111,10 @@ class BodyMeasurer {
       if (y < 0.30 * stature_) continue;
       if (y > 0.62 * stature_) break;
       const bool legsBelow = sweep_.leg(levels[k - 1], kLeft) && sweep_.leg(levels[k - 1], kRight) && !sweep_.trunk(levels[k - 1]);
-      if (!legsBelow || !sweep_.trunk(levels[k])) continue;
+      // The trunk must hold for three levels: thighs that nearly touch (under 2 mm apart on
+      // the GarmentCode man) merge into one loop here and there under a scan's noise.
+      const bool holds = k + 2 < levels.size() && sweep_.trunk(levels[k + 1]) && sweep_.trunk(levels[k + 2]);
+      if (!legsBelow || !sweep_.trunk(levels[k]) || !holds) continue;
       double yc = bisect(levels[k - 1].y, y, [&](double h) { return sweep_.trunk(sweep_.levelAt(h)).has_value(); });
       double confidence = 0.9;
       const Level merged = sweep_.levelAt(yc + 1.0);
@@ -256,6 +259,7 @@ class BodyMeasurer {
   void findWaist() {
     double best = 0.0, bestLength = 1e300;
     const Level* bestLevel = nullptr;
+    std::vector<std::pair<const Level*, double>> girths;  // up the trunk
     const auto crotch = at("crotch");
     for (const Level& level : sweep_.levels()) {
       if (level.y < 0.58 * stature_ || level.y > 0.70 * stature_) continue;
@@ -263,7 +267,18 @@ class BodyMeasurer {
       const auto t = sweep_.trunk(level);
       if (!t) continue;
       const double length = convexEnvelope(level.loops[*t].points).length;
+      girths.emplace_back(&level, length);
       if (length < bestLength) bestLength = length, best = level.y, bestLevel = &level;
+    }
+    if (bestLevel) {
+      // A flat minimum (a man's waist): the middle of the run of levels within 1 mm of the
+      // least girth, which noise does not move as it moves the least one.
+      size_t k = 0;
+      while (girths[k].first != bestLevel) ++k;
+      size_t lo = k, hi = k;
+      while (lo > 0 && girths[lo - 1].second <= bestLength + 1.0) --lo;
+      while (hi + 1 < girths.size() && girths[hi + 1].second <= bestLength + 1.0) ++hi;
+      bestLevel = girths[(lo + hi) / 2].first, best = bestLevel->y;
     }
     if (!bestLevel) {
       missing("waist_side_left", "no trunk between 0.58 and 0.70 of the height"), missing("waist_side_right", "no trunk between 0.58 and 0.70 of the height");

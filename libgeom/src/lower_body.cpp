@@ -197,7 +197,7 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
   // round the right half of the merged loop (the tape passes between the thighs).
   std::vector<double> ys, gs;
   for (const Level& level : body.sweep.levels()) {
-    if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.01 * body.stature) continue;
+    if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.02 * body.stature) continue;
     // (A loop closed only by bridging a hole is not a tape's girth: left out.)
     std::vector<Eigen::Vector2d> points;
     if (const auto leg = body.sweep.leg(level, kRight)) {

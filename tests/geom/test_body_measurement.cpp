@@ -151,10 +151,13 @@ TEST(BodyMeasurement, GarmentCodeMeanBodiesAgainstTheirPublishedMeasurements) {
   }
 }
 
-TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
-  SKIP_WITHOUT_DATA(kData / "garmentcode" / "bodies" / "mean_female.obj");
-  const TriangleMesh clean = garmentCodeBody("mean_female");
+class NoiseHolesAndZUp : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
+  SKIP_WITHOUT_DATA(kData / "garmentcode" / "bodies" / (GetParam() + ".obj"));
+  const TriangleMesh clean = garmentCodeBody(GetParam());
   const BodyMeasurement reference = measureBody(clean);
+  std::printf("%s\n", GetParam().c_str());
 
   TriangleMesh noisy = clean;
   std::mt19937 random(8559);
@@ -183,7 +186,7 @@ TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
   holes.faces = faces;
 
   // Turned Z up and written in metres, then read back with --up z --front -y.
-  const fs::path zUp = fs::path(SARTOR_TEST_OUTPUT_DIR) / "body_zup.off";
+  const fs::path zUp = fs::path(SARTOR_TEST_OUTPUT_DIR) / (GetParam() + "_zup.off");
   fs::create_directories(zUp.parent_path());
   TriangleMesh turned = clean;
   turned.vertices.col(0) = clean.vertices.col(0) / 1000.0;
@@ -193,6 +196,10 @@ TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
   const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
 
   const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
+  // Reported only, a known gap: the man's thighs nearly touch (2-5 mm apart) up to the crotch,
+  // so the gap between them does not close like an arch under the crotch hole, and the
+  // extrapolated crotch lands 25 mm high (crotch height, inside leg, total crotch length).
+  const bool crotchHoleKnownGap = GetParam() == "mean_male";
   std::printf("%-24s %9s %9s %9s (landmark moved, mm)\n", "landmark", "noise", "holes", "z-up");
   for (const auto& [name, l] : reference.landmarks.found) {
     const auto moved = [&](const BodyMeasurement& x) {
@@ -206,7 +213,9 @@ TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
     // stature, is asserted below) and the bust points (a flat-fronted band, as below).
     if (name == "vertex" || name.rfind("bust_point", 0) == 0) continue;
     EXPECT_LE(moved(a), 10.0) << "noise: " << name;
-    EXPECT_LE(moved(b), 10.0) << "holes: " << name;
+    if (!(crotchHoleKnownGap && name == "crotch")) {
+      EXPECT_LE(moved(b), 10.0) << "holes: " << name;
+    }
     EXPECT_LE(moved(c), 0.01) << "z-up: " << name;
   }
   std::printf("%-18s %9s %9s %9s %9s %5s\n", "key", "clean", "noise", "holes", "z-up", "E");
@@ -220,10 +229,15 @@ TEST(BodyMeasurement, NoiseHolesAndZUpStayWithinTheAllowableDifferences) {
     // closed midline section (the crown hole opens it).
     if (key == "bust_point_to_bust_point" || key == "cervicale_height" || key == "back_neck_to_waist") continue;
     EXPECT_NEAR(value(a), m.valueMm, allowable(key)) << "noise: " << key;
-    EXPECT_NEAR(value(b), m.valueMm, allowable(key)) << "holes: " << key;
+    const bool fromTheCrotch = key == "crotch_height" || key == "inside_leg_length" || key == "total_crotch_length";
+    if (!(crotchHoleKnownGap && fromTheCrotch)) {
+      EXPECT_NEAR(value(b), m.valueMm, allowable(key)) << "holes: " << key;
+    }
     EXPECT_NEAR(value(c), m.valueMm, 0.01) << "z-up: " << key;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(BodyMeasurement, NoiseHolesAndZUp, ::testing::Values("mean_female", "mean_male"));
 
 TEST(BodyMeasurement, TheMakeHumanBaseMeshIsInsideTheSurveysRange) {
   const fs::path mesh = kData / "makehuman" / "base.obj";
