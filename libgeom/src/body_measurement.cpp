@@ -148,6 +148,12 @@ class BodyMeasurer {
     const double slope = (n * syg - sy * sg) / (n * syy - sy * sy);
     if (!(slope < 0.0)) return std::nullopt;
     const double intercept = (sg - slope * sy) / n;
+    // Only a gap that closes steadily (the line explains most of gap²'s variation) is
+    // extrapolated; thighs that nearly touch all the way up (the GarmentCode man's, 2-5 mm)
+    // merge where the hole begins, which is then the better estimate.
+    double residual = 0.0, total = 0.0;
+    for (const auto& [y, g] : samples) residual += std::pow(g - intercept - slope * y, 2), total += std::pow(g - sg / n, 2);
+    if (!(residual < 0.3 * total)) return std::nullopt;
     const double root = -intercept / slope;
     // Between the last two whole legs and the first whole trunk above the hole.
     return std::clamp(root, samples.front().first, samples.front().first + 0.05 * stature_);

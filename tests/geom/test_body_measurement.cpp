@@ -196,10 +196,6 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
   const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
 
   const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
-  // Reported only, a known gap: the man's thighs nearly touch (2-5 mm apart) up to the crotch,
-  // so the gap between them does not close like an arch under the crotch hole, and the
-  // extrapolated crotch lands 25 mm high (crotch height, inside leg, total crotch length).
-  const bool crotchHoleKnownGap = GetParam() == "mean_male";
   std::printf("%-24s %9s %9s %9s (landmark moved, mm)\n", "landmark", "noise", "holes", "z-up");
   for (const auto& [name, l] : reference.landmarks.found) {
     const auto moved = [&](const BodyMeasurement& x) {
@@ -213,9 +209,7 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
     // stature, is asserted below) and the bust points (a flat-fronted band, as below).
     if (name == "vertex" || name.rfind("bust_point", 0) == 0) continue;
     EXPECT_LE(moved(a), 10.0) << "noise: " << name;
-    if (!(crotchHoleKnownGap && name == "crotch")) {
-      EXPECT_LE(moved(b), 10.0) << "holes: " << name;
-    }
+    EXPECT_LE(moved(b), 10.0) << "holes: " << name;
     EXPECT_LE(moved(c), 0.01) << "z-up: " << name;
   }
   std::printf("%-18s %9s %9s %9s %9s %5s\n", "key", "clean", "noise", "holes", "z-up", "E");
@@ -229,10 +223,7 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
     // closed midline section (the crown hole opens it).
     if (key == "bust_point_to_bust_point" || key == "cervicale_height" || key == "back_neck_to_waist") continue;
     EXPECT_NEAR(value(a), m.valueMm, allowable(key)) << "noise: " << key;
-    const bool fromTheCrotch = key == "crotch_height" || key == "inside_leg_length" || key == "total_crotch_length";
-    if (!(crotchHoleKnownGap && fromTheCrotch)) {
-      EXPECT_NEAR(value(b), m.valueMm, allowable(key)) << "holes: " << key;
-    }
+    EXPECT_NEAR(value(b), m.valueMm, allowable(key)) << "holes: " << key;
     EXPECT_NEAR(value(c), m.valueMm, 0.01) << "z-up: " << key;
   }
 }
