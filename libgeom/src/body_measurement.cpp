@@ -10,8 +10,11 @@
 #include <sstream>
 #include <string>
 
+#include "armpit_hole.hpp"
 #include "body_record.hpp"
 #include "body_sweep.hpp"
+#include "chest_peak.hpp"
+#include "lower_body.hpp"
 #include "shoulder_neck.hpp"
 #include "upper_body.hpp"
 #include "sartor/geom/convex_envelope.hpp"
@@ -46,6 +49,7 @@ class BodyMeasurer {
     findVertex();
     progress_.report(0.3, "landmarks");
     findCrotch();
+    requireLegs(BodyInputs{mesh_, sweep_, stature_, options_.girth}, record_);
     findArmpits();
     findBustPoints();
     findWaist();
@@ -55,6 +59,7 @@ class BodyMeasurer {
     const BodyInputs inputs{mesh_, sweep_, stature_, options_.girth};
     findUpperBodyLandmarks(inputs, record_);
     findShoulderAndNeckLandmarks(inputs, record_);
+    findLowerBodyLandmarks(inputs, record_);
     progress_.report(0.7, "measurements");
     measureHeights();
     measureTrunkGirths();
@@ -62,6 +67,7 @@ class BodyMeasurer {
     measureBreadths();
     measureUpperBody(inputs, record_);
     measureShoulderAndNeck(inputs, record_);
+    measureLowerBody(inputs, record_);
     listTheRest();
     progress_.report(1.0, "done");
     return std::move(record_.result);
@@ -109,7 +115,10 @@ class BodyMeasurer {
       if (y < 0.30 * stature_) continue;
       if (y > 0.62 * stature_) break;
       const bool legsBelow = sweep_.leg(levels[k - 1], kLeft) && sweep_.leg(levels[k - 1], kRight) && !sweep_.trunk(levels[k - 1]);
-      if (!legsBelow || !sweep_.trunk(levels[k])) continue;
+      // The trunk must hold for three levels: thighs that nearly touch (under 2 mm apart on
+      // the GarmentCode man) merge into one loop here and there under a scan's noise.
+      const bool holds = k + 2 < levels.size() && sweep_.trunk(levels[k + 1]) && sweep_.trunk(levels[k + 2]);
+      if (!legsBelow || !sweep_.trunk(levels[k]) || !holds) continue;
       double yc = bisect(levels[k - 1].y, y, [&](double h) { return sweep_.trunk(sweep_.levelAt(h)).has_value(); });
       double confidence = 0.9;
       const Level merged = sweep_.levelAt(yc + 1.0);
@@ -143,6 +152,12 @@ class BodyMeasurer {
     const double slope = (n * syg - sy * sg) / (n * syy - sy * sy);
     if (!(slope < 0.0)) return std::nullopt;
     const double intercept = (sg - slope * sy) / n;
+    // Only a gap that closes steadily (the line explains most of gap²'s variation) is
+    // extrapolated; thighs that nearly touch all the way up (the GarmentCode man's, 2-5 mm)
+    // merge where the hole begins, which is then the better estimate.
+    double residual = 0.0, total = 0.0;
+    for (const auto& [y, g] : samples) residual += std::pow(g - intercept - slope * y, 2), total += std::pow(g - sg / n, 2);
+    if (!(residual < 0.3 * total)) return std::nullopt;
     const double root = -intercept / slope;
     // Between the last two whole legs and the first whole trunk above the hole.
     return std::clamp(root, samples.front().first, samples.front().first + 0.05 * stature_);
@@ -160,6 +175,11 @@ class BodyMeasurer {
         if (y < 0.60 * stature_) break;
         if (!sweep_.trunk(levels[k]) || !sweep_.arm(levels[k], s) || sweep_.arm(levels[k + 1 < levels.size() ? k + 1 : k], s)) continue;
         const double ya = bisect(levels[k + 1].y, y, [&](double h) { return sweep_.arm(sweep_.levelAt(h), s).has_value(); });
+        if (const auto above = armpitAboveHole(sweep_, k, s)) {  // a hole in the armpit
+          found("armpit_" + side(s), *above, 0.6);
+          done = true;
+          continue;
+        }
         const Level l = sweep_.levelAt(ya);
         const LoopInfo& t = l.loops[*sweep_.trunk(l)];
         found("armpit_" + side(s), {s > 0 ? t.max.x() : t.min.x(), ya, t.centroid.y()}, 0.8);
@@ -202,9 +222,14 @@ class BodyMeasurer {
         found("bust_point_" + side(s), peak, 0.7);
         continue;
       }
-      // A flat chest: "most forward" finds the belly near the midline. Take the chest-height
-      // proportion instead (ANSUR II median, 0.735 of the stature) and the most forward
-      // point on this side there.
+      // A flat chest: "most forward" finds the belly near the midline. Take the pectoral
+      // muscle's peak; without one, the chest-height proportion (ANSUR II median, 0.735 of
+      // the stature) and the most forward point on this side there.
+      flatChest_ = true;
+      if (const auto p = pectoralPeak(sweep_, top, bottom, s)) {
+        found("bust_point_" + side(s), *p, 0.4);
+        continue;
+      }
       const Level l = sweep_.levelAt(0.735 * stature_);
       const auto t = sweep_.trunk(l);
       std::optional<Eigen::Vector3d> best;
@@ -242,7 +267,7 @@ class BodyMeasurer {
 
   // The natural waist: the level of the least trunk girth between 0.58 and 0.70 of the height.
   void findWaist() {
-    std::vector<std::pair<double, double>> girths;  // (y, convex length) of each level
+    std::vector<std::pair<double, double>> girths;  // (y, convex length) of each level, up the trunk
     size_t least = 0;
     const auto crotch = at("crotch");
     for (const Level& level : sweep_.levels()) {
@@ -252,6 +277,15 @@ class BodyMeasurer {
       if (!t) continue;
       girths.emplace_back(level.y, convexEnvelope(level.loops[*t].points).length);
       if (girths.back().second < girths[least].second) least = girths.size() - 1;
+    }
+    if (!girths.empty()) {
+      // A flat minimum (a man's waist): the middle of the run of levels within 1 mm of the
+      // least girth, which noise does not move as it moves the least one.
+      size_t lo = least, hi = least;
+      const double bound = girths[least].second + 1.0;
+      while (lo > 0 && girths[lo - 1].second <= bound) --lo;
+      while (hi + 1 < girths.size() && girths[hi + 1].second <= bound) ++hi;
+      least = (lo + hi) / 2;
     }
     if (girths.empty()) {
       missing("waist_side_left", "no trunk between 0.58 and 0.70 of the height"), missing("waist_side_right", "no trunk between 0.58 and 0.70 of the height");
@@ -457,6 +491,9 @@ class BodyMeasurer {
     if (!bl || !br) return std::nullopt;
     const double x = 0.5 * (std::abs(bl->x()) + std::abs(br->x()));
     const double start = 0.5 * (bl->y() + br->y());
+    // A flat chest has no fold under it: halfway down to the natural waist (where the fold
+    // is on the GarmentCode woman, 0.682 of her stature).
+    if (const auto w = at("waist_side_left"); flatChest_ && w) return 0.5 * (start + w->y());
     double previous = 1e300;
     for (auto it = sweep_.levels().rbegin(); it != sweep_.levels().rend(); ++it) {
       const Level& l = *it;
@@ -495,21 +532,15 @@ class BodyMeasurer {
       for (const char* k : {"thigh_girth", "knee_girth", "calf_girth", "ankle_girth"}) cannot(k, "needs the crotch to find the legs");
       return;
     }
-    // Thigh: the widest right-leg girth below the gluteal fold, taken as 0.01–0.06 of the
-    // stature below the crotch (above it the section still turns into the crotch).
-    if (const auto y = legLevel(crotch->y() - 0.06 * stature_, crotch->y() - 0.01 * stature_, true); y && legGirth(*y, kRight)) {
-      put("thigh_girth", *legGirth(*y, kRight), {"crotch"});
-    } else {
-      cannot("thigh_girth", "no right leg below the crotch");
-    }
+    measureThighGirth(BodyInputs{mesh_, sweep_, stature_, options_.girth}, record_);
     if (const auto k = at("knee_right"); k && legGirth(k->y(), kRight)) put("knee_girth", *legGirth(k->y(), kRight), {"knee_right"});
     else cannot("knee_girth", "no knee");
     std::optional<double> calf, ankle;
     if (const auto y = legLevel(0.16 * stature_, 0.24 * stature_, true)) calf = legGirth(*y, kRight);
-    if (const auto y = legLevel(0.045 * stature_, 0.10 * stature_, false)) ankle = legGirth(*y, kRight);
+    if (const auto a = at("ankle_right")) ankle = legGirth(a->y(), kRight);
     if (calf) put("calf_girth", *calf, {});
     else cannot("calf_girth", "no right leg at calf height");
-    if (ankle) put("ankle_girth", *ankle, {});
+    if (ankle) put("ankle_girth", *ankle, {"ankle_right"});
     else cannot("ankle_girth", "no right leg at ankle height");
   }
 
@@ -533,6 +564,7 @@ class BodyMeasurer {
   Progress progress_;
   BodyRecord record_;
   double stature_ = 0.0;
+  bool flatChest_ = false;  ///< the bust points are the pectoral peaks
   TriangleMesh mesh_;
   BodySweep sweep_;
 };
