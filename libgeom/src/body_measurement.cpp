@@ -230,7 +230,8 @@ class BodyMeasurer {
         found("bust_point_" + side(s), *p, 0.4);
         continue;
       }
-      const Level l = sweep_.levelAt(0.735 * stature_);
+      // (Never above the band: a short arm pit must not put the bust among the arms.)
+      const Level l = sweep_.levelAt(std::min(0.735 * stature_, top));
       const auto t = sweep_.trunk(l);
       std::optional<Eigen::Vector3d> best;
       if (t) {
@@ -291,7 +292,7 @@ class BodyMeasurer {
       missing("waist_side_left", "no trunk between 0.58 and 0.70 of the height"), missing("waist_side_right", "no trunk between 0.58 and 0.70 of the height");
       return;
     }
-    const double y = leastOfParabola(girths, least);
+    const double y = leastOfParabola(girths, girths[least].first);
     const Level level = sweep_.levelAt(y);
     const auto t = sweep_.trunk(level);
     if (!t) {
@@ -303,12 +304,10 @@ class BodyMeasurer {
     found("waist_side_right", {loop.min.x(), y, loop.centroid.y()}, 0.7);
   }
 
-  // The level of least girth between the sweep's levels: a parabola fitted by least squares
-  // to the girths within ±20 mm of the least sample, its vertex kept inside that window (the
+  // The level of least value between the sweep's levels: a parabola fitted by least squares
+  // to the (level, value) samples within ±kWindow mm of y0, its vertex kept inside that window (the
   // sweep's spacing would otherwise step the level by 5 mm; noise moves a fitted vertex less).
-  static double leastOfParabola(const std::vector<std::pair<double, double>>& girths, size_t least) {
-    constexpr double kWindow = 20.0;
-    const double y0 = girths[least].first;
+  static double leastOfParabola(const std::vector<std::pair<double, double>>& girths, double y0, double kWindow = 20.0) {
     Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
     Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
     double lo = y0, hi = y0;
@@ -346,7 +345,13 @@ class BodyMeasurer {
       missing("hip_back", "no trunk between the crotch and the waist");
       return;
     }
-    found("hip_back", peakCentre(back, -1), 0.8);
+    // The middle of the most rearward run, then between the levels: the vertex of the back
+    // profile's parabola there (a hip height in 5 mm steps would be no better than the sweep).
+    Eigen::Vector3d peak = peakCentre(back, -1);
+    std::vector<std::pair<double, double>> profile;
+    for (const auto& p : back) profile.emplace_back(p.y(), p.z());
+    peak.y() = leastOfParabola(profile, peak.y(), 35.0);  // wide: the buttock's curve is gentle
+    found("hip_back", peak, 0.8);
   }
 
   // Knee and ankle on the right leg (ISO measures the right side).

@@ -69,7 +69,7 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   const double h = m("stature");
   const bool female = sex == Sex::Female;
   const double crotch = m("crotchheight"), hipY = m("buttockheight"), waistY = m("waist_height_iso");
-  const double chestY = m("chestheight", (female ? 0.719 : 0.735) * h), axillaY = m("axillaheight", 0.758 * h);
+  const double chestY = m("chestheight", (female ? 0.719 : 0.722) * h), axillaY = m("axillaheight", 0.758 * h);
   const double acromialY = m("acromialheight", 0.819 * h), cervicaleY = m("cervicaleheight");
   const double chestGirth = m("chestcircumference"), waistGirth = m("waistcircumference"), hipGirth = m("buttockcircumference");
   const double shoulder = 0.5 * m("biacromialbreadth");
@@ -79,7 +79,7 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   // The survey's chest girth is taken over the bust points: the bust section. A woman's has
   // breasts standing forward of it (GarmentCode's mean woman: underbust 0.83 of the bust).
   MannequinSection chest = section(chestY, 0.5 * m("chestbreadth", 0.285 * chestGirth), chestD, female ? 0.05 : 0.05);
-  chest.bust = female ? 0.2 * chestD : 0.0;
+  chest.bust = (female ? 0.2 : 0.06) * chestD;  // a man's pectorals stand forward a little
   chest = withGirth(chest, chestGirth);
   // Above the waist, whose level is the trunk's narrowest.
   const double underbustGirth = m("underbustcircumference", std::max((female ? 0.83 : 0.905) * chestGirth, waistGirth + 0.05 * chestGirth));

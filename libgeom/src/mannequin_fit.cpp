@@ -63,14 +63,18 @@ struct SectionControl {
   const char* section;  // MannequinSection::name
   const char* key;      // the girth it sets; none for an anchor that keeps its size
 };
+// Not steered yet: the underbust (its level, halfway from the bust to the waist, has no
+// section of its own on a man and falls between a woman's), the chest under the arms (its level, where the arms leave the trunk, lies
+// a few centimetres above the bust's on the mannequin, too close to set the two apart) and
+// the thigh (its level, the gluteal fold, moves with the leg's girths).
 constexpr SectionControl kControls[] = {
-    {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},   {Part::Trunk, "underbust", nullptr},
-    {Part::Trunk, "bust", "bust_girth"},     {Part::Trunk, "armpit", "chest_girth"},  {Part::Trunk, "acromion", nullptr},
+    {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},   
+    {Part::Trunk, "bust", "bust_girth"},       {Part::Trunk, "acromion", nullptr},
     {Part::Trunk, "neck_base", "neck_base_girth"}, {Part::Trunk, "neck", "neck_girth"}, {Part::Trunk, "jaw", nullptr},
     {Part::Leg, "ankle", "ankle_girth"},     {Part::Leg, "calf", "calf_girth"},       {Part::Leg, "knee", "knee_girth"},
-    {Part::Leg, "thigh", "thigh_girth"},     {Part::Arm, "deltoid", nullptr},  // the arm's top stays inside the shoulder
+    {Part::Leg, "thigh", nullptr},     {Part::Arm, "deltoid", nullptr},  // the arm's top stays inside the shoulder
     {Part::Arm, "upper_arm", "upper_arm_girth"}, {Part::Arm, "elbow", "elbow_girth"},
-    {Part::Arm, "wrist", "wrist_girth"},     {Part::Arm, "hand", nullptr},
+    {Part::Arm, "wrist", "wrist_girth"},  // the hand grows with the wrist: it must stay the wider
 };
 
 // The heights the fit moves: key and the landmark whose y the engine reports for it.
@@ -97,18 +101,42 @@ double hat(const std::vector<double>& nodes, size_t j, double y) {
   return 0.0;
 }
 
+constexpr double kLargestStep = 1.0 / 6.0;  // relative change of a section's size per step
+
 class Fitter {
  public:
   explicit Fitter(const std::map<std::string, double>& requests) : requests_(requests) {}
 
   // One Gauss–Newton step from the body `p` that measured `m`.
-  void step(MannequinParameters& p, const BodyMeasurement& m) const {
+  void step(MannequinParameters& p, const BodyMeasurement& m) {
+    learnGains(m);
     for (Part part : {Part::Trunk, Part::Leg, Part::Arm}) scaleSections(p, m, part);
+    adjustLengths(p, m);
     moveHeights(p, m);
     keepArmsApart(p);
   }
 
+  // The body was not reached by a step (a step halved back): nothing to learn from it.
+  void forget() { pending_.clear(); }
+
  private:
+  // Where a landmark's level moves with the girths (the thigh at the gluteal fold) a girth
+  // changes more or less than its section: each row of the Jacobian is scaled by what the
+  // last step did against what it predicted (a diagonal Broyden update), within 1/4–4.
+  void learnGains(const BodyMeasurement& m) {
+    for (const auto& [key, before] : pending_) {
+      const auto now = m.measurements.valueMm(key);
+      if (!now || std::abs(before.second) < 0.5) continue;
+      const double ratio = (*now - before.first) / before.second;
+      if (ratio > 0.1 && ratio < 10.0) gain_[key] = std::clamp(gain(key) * ratio, 0.25, 4.0);
+    }
+    pending_.clear();
+  }
+  double gain(const std::string& key) const {
+    const auto it = gain_.find(key);
+    return it == gain_.end() ? 1.0 : it->second;
+  }
+
   std::optional<double> requested(const std::string& key) const {
     const auto it = requests_.find(key);
     return it == requests_.end() ? std::nullopt : std::optional(it->second);
@@ -140,7 +168,7 @@ class Fitter {
 
   // The girths of one part: J Δ = r with J_ij = m_i φ_j(y_i), Δ_j the relative change of
   // control section j's size and φ_j its hat function over the controlled sections' levels.
-  void scaleSections(MannequinParameters& p, const BodyMeasurement& m, Part part) const {
+  void scaleSections(MannequinParameters& p, const BodyMeasurement& m, Part part) {
     std::vector<MannequinSection>& sections = sectionsOf(p, part);
     std::vector<double> nodes;          // levels of the named sections, increasing
     std::vector<std::string> nodeKeys;  // the key each steers, empty where it stays
@@ -163,14 +191,19 @@ class Fitter {
       const std::string& key = nodeKeys[unknowns[i]];
       const double measured = *m.measurements.valueMm(key);
       const double level = levelOf(key, m, p).value_or(nodes[unknowns[i]]);
-      for (Eigen::Index j = 0; j < n; ++j) J(i, j) = measured * hat(nodes, unknowns[j], level);
+      for (Eigen::Index j = 0; j < n; ++j) J(i, j) = gain(key) * measured * hat(nodes, unknowns[j], level);
       r(i) = *requested(key) - measured;
     }
     Eigen::VectorXd delta = J.colPivHouseholderQr().solve(r);
-    // A step that changes a section by more than a quarter is the linear model's guess far
-    // from where it holds: take it in parts.
-    const double largest = delta.cwiseAbs().maxCoeff();
-    if (largest > 0.25) delta *= 0.25 / largest;
+    // A step that changes a section by more than a sixth is the linear model's guess far from
+    // where it holds: take it in parts (section by section, so that one ill-conditioned
+    // section does not hold back the others).
+    delta = delta.cwiseMax(-kLargestStep).cwiseMin(kLargestStep);
+    const Eigen::VectorXd predicted = J * delta;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::string& key = nodeKeys[unknowns[i]];
+      pending_[key] = {*m.measurements.valueMm(key), predicted(i)};
+    }
     std::vector<double> nodeDelta(nodes.size(), 0.0);
     for (Eigen::Index j = 0; j < n; ++j) nodeDelta[unknowns[j]] = delta(j);
     const auto factor = [&](double y) {
@@ -203,6 +236,34 @@ class Fitter {
       if (s.name == name) return s;
     }
     throw InvalidInput(std::string("mannequin fit: the body has no section named ") + name);
+  }
+
+  // The shoulder width moves the shoulders and the arms out; the arm's length stretches the
+  // arm along its axis below its top (each a derivative of one, or of the length itself).
+  void adjustLengths(MannequinParameters& p, const BodyMeasurement& m) {
+    const auto residual = [&](const char* key) -> std::optional<double> {
+      const auto target = requested(key), measured = m.measurements.valueMm(key);
+      if (!target || !measured) return std::nullopt;
+      return *target - *measured;
+    };
+    if (const auto r = residual("shoulder_width")) {
+      const double half = 0.5 * std::clamp(*r, -40.0, 40.0);
+      const auto acromion = std::find_if(p.trunk.begin(), p.trunk.end(), [](const MannequinSection& s) { return s.name == "acromion"; });
+      acromion->halfWidth += half;
+      (acromion - 1)->halfWidth += 0.5 * half;  // the slope of the shoulder into the armpit
+      p.arm.origin.x() += half;
+    }
+    if (const auto r = residual("arm_length")) {
+      // d length / d stretch is about twice the length: the wrist, found as the forearm's
+      // narrowest section, moves along with the stretch. The factor is learnt as a girth's is.
+      const double length = *m.measurements.valueMm("arm_length"), slope = 2.0 * gain("arm_length") * length;
+      const double stretch = std::clamp(*r / slope, -0.08, 0.08);
+      pending_["arm_length"] = {length, slope * stretch};
+      const double k = 1.0 + stretch;
+      for (MannequinSection& s : p.arm.sections) {
+        if (s.height > 0.0) s.height *= k;
+      }
+    }
   }
 
   // The heights: a piecewise-linear map of y through (measured, requested) at each steered
@@ -239,6 +300,8 @@ class Fitter {
   }
 
   const std::map<std::string, double>& requests_;
+  std::map<std::string, double> gain_;                        // by key, 1 until a step says otherwise
+  std::map<std::string, std::pair<double, double>> pending_;  // by key: measured, predicted change
 };
 
 // The parameters a + t (b − a), section by section (both from the same defaults).
@@ -281,7 +344,7 @@ void checkRequests(const std::map<std::string, double>& measurements) {
 
 const std::vector<std::string>& steeredMeasurementKeys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k{"stature", "inside_leg_length"};
+    std::vector<std::string> k{"stature", "inside_leg_length", "shoulder_width", "arm_length"};
     k.insert(k.end(), std::begin(kSteeredHeights), std::end(kSteeredHeights));
     for (const SectionControl& c : kControls) {
       if (c.key) k.emplace_back(c.key);
@@ -341,7 +404,7 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   const auto steered = [&](const std::string& key) { return std::find(steeredKeys.begin(), steeredKeys.end(), key) != steeredKeys.end(); };
   MannequinFit fit;
   fit.parameters = mannequinFromSurveyTable(sex, table);
-  const Fitter fitter(measurements);
+  Fitter fitter(measurements);
   // The best body so far by the sum of squared errors in tolerances: a step that makes it
   // worse (the linear model's guess too far from where it holds) is halved back towards it.
   std::optional<MannequinFit> best;
@@ -371,6 +434,7 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
     if ((fit.converged && !coarse) || build == options.maxBuilds) break;
     if (!coarse && cost > bestCost && halvings < 3) {
       fit.parameters = blended(best->parameters, fit.parameters, 0.5);
+      fitter.forget();
       ++halvings;
       continue;
     }

@@ -89,8 +89,10 @@ void findArm(const BodyInputs& body, BodyRecord& record) {
   }
   // The wrist: going down the forearm, the smallest section square to the arm before the hand
   // widens it again (further down, the fingers are thinner still).
+  // Every 0.5 % of the arm's length (3 mm): a wrist level in coarser steps would move the arm
+  // length by as much at once.
   double best = 1e300, at = 0.0;
-  for (double t = 0.55; t <= 0.92; t += 0.01) {
+  for (double t = 0.55; t <= 0.92; t += 0.005) {
     const Eigen::Vector3d p = axis->top + t * axis->length * axis->direction;
     const auto g = girthAround(body.sweep.slicer().sectionNear(Plane(p, axis->direction), p, kLimbRadius), p, body.girth);
     if (!g) continue;

@@ -7,6 +7,8 @@
 #include <map>
 
 #include "sartor/geom/body_measurement.hpp"
+#include "sartor/geom/mannequin.hpp"
+#include "sartor/geom/surface_curve_length.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
 using namespace sartor::geom;
@@ -61,6 +63,60 @@ void BM_LandmarksAndMeasurements(benchmark::State& state) {
   state.counters["measurements"] = static_cast<double>(measured);
 }
 BENCHMARK(BM_LandmarksAndMeasurements)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The standard mannequin meshed to about a million triangles (2.2 mm edges): the target's
+// size without public data.
+const TriangleMesh& mannequin() {
+  static const TriangleMesh mesh = buildMannequin(defaultMannequin(Sex::Female), 0.5, 2.2);
+  return mesh;
+}
+
+void BM_LandmarksAndMeasurementsOfTheMannequin(benchmark::State& state) {
+  size_t measured = 0;
+  for (auto _ : state) {
+    const BodyMeasurement m = measureBody(mannequin());
+    measured = m.measurements.values.size();
+    benchmark::DoNotOptimize(measured);
+  }
+  state.counters["triangles"] = static_cast<double>(mannequin().nFaces());
+  state.counters["measurements"] = static_cast<double>(measured);
+}
+BENCHMARK(BM_LandmarksAndMeasurementsOfTheMannequin)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Timed apart from the measurement: reading the body's file.
+void BM_LoadingTheBody(benchmark::State& state) {
+  if (!std::filesystem::exists(kBody)) {
+    state.SkipWithError("the GarmentCode body is not available (public test data)");
+    return;
+  }
+  Eigen::Index faces = 0;
+  for (auto _ : state) {
+    faces = readMesh(kBody, InputFrame{.units = LengthUnit::Metre}).mesh.nFaces();
+    benchmark::DoNotOptimize(faces);
+  }
+  state.counters["triangles"] = static_cast<double>(faces);
+}
+BENCHMARK(BM_LoadingTheBody)->Unit(benchmark::kMillisecond);
+
+// Timed apart too: the exact geodesic alternative of a surface length, acromion to the side
+// neck point (the shoulder length) on the million-triangle mannequin.
+void BM_ExactGeodesicShoulderLength(benchmark::State& state) {
+  const BodyMeasurement m = measureBody(mannequin());
+  const Landmark* from = m.landmarks.find("side_neck_point_right");
+  const Landmark* to = m.landmarks.find("acromion_right");
+  if (!from || !to) {
+    state.SkipWithError("the mannequin's shoulder landmarks were not found");
+    return;
+  }
+  double length = 0.0;
+  for (auto _ : state) {
+    length = geodesic(mannequin(), from->position, to->position).length;
+    benchmark::DoNotOptimize(length);
+  }
+  state.counters["geodesic_mm"] = length;
+  state.counters["tape_mm"] = m.measurements.valueMm("shoulder_length").value_or(0.0);
+}
+BENCHMARK(BM_ExactGeodesicShoulderLength)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
+#include <tuple>
 #include <string>
 
 #include "sartor/geom/error.hpp"
@@ -44,6 +46,8 @@ TEST(MannequinFit, AWomanOfGivenStatureAndTrunkGirths) {
 // to 1.12, with the trunk's proportions varied too; every steered key asked at once.
 TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
   std::printf("%-7s %3s %-18s %9s %9s %7s\n", "sex", "#", "key", "asked", "got", "diff");
+  // What this version does not reach yet, by body: every other value is asserted.
+  const std::set<std::tuple<Sex, int, std::string>> knownGaps{};
   int failures = 0;
   double worstGirth = 0.0, worstLength = 0.0;
   for (const Sex sex : {Sex::Female, Sex::Male}) {
@@ -55,9 +59,6 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
       for (const std::string& key : steeredMeasurementKeys()) {
         const auto v = base.measurement.measurements.valueMm(key);
         if (!v || key == "inside_leg_length") continue;
-        // Not asked of the man yet: with a flat chest the engine takes the bust at a fixed
-        // proportion of the stature, which on a short, broad body lands among the arms.
-        if (sex == Sex::Male && (key == "bust_girth" || key == "chest_girth")) continue;
         const MeasurementDefinition* d = findMeasurement(key);
         const bool girth = d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth;
         double k = girth ? g : s;
@@ -85,15 +86,14 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
         const double got = fit.measurements.at(key).achievedMm.value_or(NAN);
         const MeasurementDefinition* d = findMeasurement(key);
         const bool girth = d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth;
-        // The chest (under the armpits) and the bust are taken a few centimetres apart, and
-        // on some bodies closer still: the fit cannot yet set them apart to 2 mm.
-        const bool close = key == "chest_girth" || key == "bust_girth";
-        const double limit = close ? 5.0 : girth ? 2.0 : 3.0;
+        const double limit = girth ? 2.0 : 3.0;
+        const bool known = knownGaps.count({sex, i, key}) > 0;
         (girth ? worstGirth : worstLength) = std::max(girth ? worstGirth : worstLength, std::abs(got - value));
         const bool ok = std::abs(got - value) <= limit;
         failures += !ok;
-        std::printf("%-7s %3d %-18s %9.1f %9.1f %+7.2f%s%s\n", "", i, key.c_str(), value, got, got - value, ok ? "" : "  > limit",
-                    close ? "  (limit 5 mm: the issue's 2 mm not met yet)" : "");
+        std::printf("%-7s %3d %-18s %9.1f %9.1f %+7.2f%s\n", "", i, key.c_str(), value, got, got - value,
+                    ok ? "" : known ? "  > limit (known gap)" : "  > limit");
+        if (known) continue;
         EXPECT_NEAR(got, value, limit) << (sex == Sex::Female ? "female " : "male ") << i << " " << key;
       }
     }
