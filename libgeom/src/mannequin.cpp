@@ -2,6 +2,7 @@
 // caps, and the parts joined by a boolean union into one watertight body.
 #include "sartor/geom/mannequin.hpp"
 
+#include <future>
 #include <string>
 
 #include "sartor/geom/error.hpp"
@@ -98,13 +99,14 @@ TriangleMesh mirrored(TriangleMesh m) {
 TriangleMesh buildMannequin(const MannequinParameters& p, double chordalTolerance, double maxEdgeLength) {
   if (!(p.stature > 0.0)) throw InvalidInput("mannequin: the stature must be positive");
   if (!(chordalTolerance > 0.0)) throw InvalidInput("mannequin: the chordal tolerance must be positive");
+  // The trunk, the biggest part, lofted on a second thread while the limbs are lofted here.
+  auto trunk = std::async(std::launch::async, [&] { return partMesh(trunkFrame(), p.trunk, chordalTolerance, maxEdgeLength, "trunk"); });
   const TriangleMesh leg = partMesh(p.leg, p.leg.sections, chordalTolerance, maxEdgeLength, "leg");
   const TriangleMesh foot = partMesh(p.foot, p.foot.sections, chordalTolerance, maxEdgeLength, "foot");
   const TriangleMesh arm = partMesh(p.arm, p.arm.sections, chordalTolerance, maxEdgeLength, "arm");
   // Parts that do not touch each other go into the union as one mesh of several shells: two
   // corefinements instead of six (the legs and arms are apart, and so are the feet).
-  std::vector<TriangleMesh> parts{partMesh(trunkFrame(), p.trunk, chordalTolerance, maxEdgeLength, "trunk"),
-                                  concatenated({leg, mirrored(leg), arm, mirrored(arm)}), concatenated({foot, mirrored(foot)})};
+  std::vector<TriangleMesh> parts{trunk.get(), concatenated({leg, mirrored(leg), arm, mirrored(arm)}), concatenated({foot, mirrored(foot)})};
   TriangleMesh body = meshUnion(parts);
   // Soles exactly on the floor and the crown exactly at the stature (the loft between the
   // sections may stray a little from their nominal heights).

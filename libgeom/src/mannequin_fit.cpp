@@ -413,9 +413,7 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   for (int build = 1;; ++build) {
     const Progress stage = progress.subRange(static_cast<double>(build - 1) / options.maxBuilds, static_cast<double>(build) / options.maxBuilds);
     stage.report(0.0, "building the body");
-    // The first, coarser body only where a step will follow it.
-    const bool coarse = build == 1 && !measurements.empty() && options.maxBuilds > 1 && options.firstBuildTolerance > options.chordalTolerance;
-    fit.mesh = buildMannequin(fit.parameters, coarse ? options.firstBuildTolerance : options.chordalTolerance, coarse ? 0.0 : options.maxEdgeLength);
+    fit.mesh = buildMannequin(fit.parameters, options.chordalTolerance, options.maxEdgeLength);
     stage.report(0.7, "measuring it");
     fit.measurement = measureBody(fit.mesh);
     fit.builds = build;
@@ -431,14 +429,14 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
       if (std::abs(error) > std::abs(largest.second) || largest.first.empty()) largest = {key, error};
     }
     fit.largestErrors.push_back(largest);
-    if ((fit.converged && !coarse) || build == options.maxBuilds) break;
-    if (!coarse && cost > bestCost && halvings < 3) {
+    if (fit.converged || build == options.maxBuilds) break;
+    if (cost > bestCost && halvings < 3) {
       fit.parameters = blended(best->parameters, fit.parameters, 0.5);
       fitter.forget();
       ++halvings;
       continue;
     }
-    if (!coarse && cost <= bestCost) best = fit, bestCost = cost;
+    if (cost <= bestCost) best = fit, bestCost = cost;
     halvings = 0;
     fitter.step(fit.parameters, fit.measurement);
   }

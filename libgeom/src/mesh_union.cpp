@@ -7,7 +7,9 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <future>
 #include <string>
+#include <vector>
 
 #include "sartor/geom/error.hpp"
 
@@ -61,9 +63,15 @@ TriangleMesh toTriangleMesh(const SurfaceMesh& mesh) {
 
 TriangleMesh meshUnion(const std::vector<TriangleMesh>& meshes) {
   if (meshes.empty()) return {};
-  SurfaceMesh result = toSurfaceMesh(meshes.front(), 0);
+  // Each input converted and checked (closed, no self-intersection, outward) on a thread of
+  // its own; the corefinements then run one after the other.
+  std::vector<std::future<SurfaceMesh>> checked;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    checked.push_back(std::async(std::launch::async, [&meshes, i] { return toSurfaceMesh(meshes[i], i); }));
+  }
+  SurfaceMesh result = checked.front().get();
   for (size_t i = 1; i < meshes.size(); ++i) {
-    SurfaceMesh part = toSurfaceMesh(meshes[i], i);
+    SurfaceMesh part = checked[i].get();
     SurfaceMesh out;
     if (!PMP::corefine_and_compute_union(result, part, out)) {
       throw InvalidInput("mesh union: the union with input " + std::to_string(i) + " is not a closed manifold surface");

@@ -211,25 +211,30 @@ MeshSlicer::MeshSlicer(const TriangleMesh& mesh, double cellSize) : mesh_(mesh),
   origin_ = box.min();
   cells_ = ((box.sizes() / cell_).array().floor().cast<int>() + 1).matrix();
   facesOfCell_.resize(static_cast<size_t>(cells_.prod()));
+  // Each face in every cell its bounding box overlaps: a face that a plane crosses then lies
+  // in a cell that the plane passes through, however large the face (a cap's fan).
+  const auto cellOf = [&](const Eigen::Vector3d& p) {
+    return ((p - origin_) / cell_).array().floor().cast<int>().min(cells_.array() - 1).max(0).matrix().eval();
+  };
   for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
     const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)), b = mesh.vertices.row(mesh.faces(f, 1)), c = mesh.vertices.row(mesh.faces(f, 2));
-    const Eigen::Vector3d centre = (a + b + c) / 3.0;
-    maxFaceRadius_ = std::max({maxFaceRadius_, (a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
-    const Eigen::Vector3i k = ((centre - origin_) / cell_).array().floor().cast<int>().min(cells_.array() - 1).max(0).matrix();
-    facesOfCell_[static_cast<size_t>((k.z() * cells_.y() + k.y()) * cells_.x() + k.x())].push_back(static_cast<int>(f));
+    const Eigen::Vector3i lo = cellOf(a.cwiseMin(b).cwiseMin(c)), hi = cellOf(a.cwiseMax(b).cwiseMax(c));
+    for (int z = lo.z(); z <= hi.z(); ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int x = lo.x(); x <= hi.x(); ++x) facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)].push_back(static_cast<int>(f));
+      }
+    }
   }
 }
 
-Section MeshSlicer::section(const Plane& plane, const SectionOptions& options) const {
-  // Only the faces of the cells the plane passes through: a face that the plane crosses has
-  // its centre (which chose its cell) within maxFaceRadius_ of the plane. In their index
+std::vector<int> MeshSlicer::facesNear(const Plane& plane, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const {
+  // The cells of [lo, hi] that the plane passes through; their faces once each, in index
   // order, as a cut of the whole mesh takes them, so that the contours come out the same.
-  const Eigen::Vector3d& n = plane.normal();
-  const double reach = 0.5 * cell_ * n.cwiseAbs().sum() + maxFaceRadius_;
+  const double reach = 0.5 * cell_ * plane.normal().cwiseAbs().sum();
   std::vector<int> faces;
-  for (int z = 0; z < cells_.z(); ++z) {
-    for (int y = 0; y < cells_.y(); ++y) {
-      for (int x = 0; x < cells_.x(); ++x) {
+  for (int z = lo.z(); z <= hi.z(); ++z) {
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3d centre = origin_ + cell_ * (Eigen::Vector3d(x, y, z).array() + 0.5).matrix();
         if (std::abs(plane.signedDistance(centre)) > reach) continue;
         const auto& cell = facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)];
@@ -238,22 +243,19 @@ Section MeshSlicer::section(const Plane& plane, const SectionOptions& options) c
     }
   }
   std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
+
+Section MeshSlicer::section(const Plane& plane, const SectionOptions& options) const {
+  const std::vector<int> faces = facesNear(plane, Eigen::Vector3i::Zero(), cells_ - Eigen::Vector3i::Ones());
   return sectionOfFaces(mesh_, plane, options, &faces);
 }
 
 Section MeshSlicer::sectionNear(const Plane& plane, const Eigen::Vector3d& centre, double radius, const SectionOptions& options) const {
-  const double reach = radius + maxFaceRadius_;
-  const Eigen::Vector3i lo = ((centre.array() - reach - origin_.array()) / cell_).floor().cast<int>().max(0).matrix();
-  const Eigen::Vector3i hi = ((centre.array() + reach - origin_.array()) / cell_).floor().cast<int>().min(cells_.array() - 1).matrix();
-  std::vector<int> faces;
-  for (int z = lo.z(); z <= hi.z(); ++z) {
-    for (int y = lo.y(); y <= hi.y(); ++y) {
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const auto& cell = facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)];
-        faces.insert(faces.end(), cell.begin(), cell.end());
-      }
-    }
-  }
+  const Eigen::Vector3i lo = ((centre.array() - radius - origin_.array()) / cell_).floor().cast<int>().max(0).matrix();
+  const Eigen::Vector3i hi = ((centre.array() + radius - origin_.array()) / cell_).floor().cast<int>().min(cells_.array() - 1).matrix();
+  const std::vector<int> faces = facesNear(plane, lo, hi);
   return sectionOfFaces(mesh_, plane, options, &faces);
 }
 

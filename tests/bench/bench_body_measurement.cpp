@@ -64,17 +64,18 @@ void BM_LandmarksAndMeasurements(benchmark::State& state) {
 }
 BENCHMARK(BM_LandmarksAndMeasurements)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// The standard mannequin meshed to about a million triangles (2.2 mm edges): the target's
+// The standard mannequin meshed to about a million triangles (grid edges up to 3.5 mm): the target's
 // size without public data.
 const TriangleMesh& mannequin() {
-  static const TriangleMesh mesh = buildMannequin(defaultMannequin(Sex::Female), 0.5, 2.2);
+  static const TriangleMesh mesh = buildMannequin(defaultMannequin(Sex::Female), 0.5, 3.5);
   return mesh;
 }
 
 void BM_LandmarksAndMeasurementsOfTheMannequin(benchmark::State& state) {
+  const TriangleMesh& body = mannequin();  // built before the clock starts
   size_t measured = 0;
   for (auto _ : state) {
-    const BodyMeasurement m = measureBody(mannequin());
+    const BodyMeasurement m = measureBody(body);
     measured = m.measurements.values.size();
     benchmark::DoNotOptimize(measured);
   }

@@ -17,9 +17,6 @@ struct MannequinFitOptions {
   double lengthTolerance = 3.0;  ///< mm: the same for heights, breadths and lengths
   int maxBuilds = 8;             ///< bodies built and measured at most
   double chordalTolerance = 1.0; ///< of the built body's tessellation (mm)
-  /// The first body is built coarser: its measurements only steer the first step, and a
-  /// body of 2 mm tolerance builds in a quarter of the time.
-  double firstBuildTolerance = 2.0;
   double maxEdgeLength = 0.0;    ///< of the built body's lofts (mm; 0: as the tolerance needs)
   std::filesystem::path resourcesDir = defaultResourcesDir();
 };

@@ -55,7 +55,7 @@ struct Section {
 class MeshSlicer {
  public:
   /// Throws sartor::InvalidInput for an empty mesh or a non-finite vertex. O(#F).
-  explicit MeshSlicer(const TriangleMesh& mesh, double cellSize = 50.0);
+  explicit MeshSlicer(const TriangleMesh& mesh, double cellSize = 25.0);
 
   /// The whole section by the plane, as sectionMesh gives it, from the faces of the grid's
   /// cells that the plane passes through (for a horizontal cut of a standing body, a few
@@ -73,8 +73,9 @@ class MeshSlicer {
   Eigen::Vector3d origin_;
   double cell_;
   Eigen::Vector3i cells_;
-  std::vector<std::vector<int>> facesOfCell_;
-  double maxFaceRadius_ = 0.0;
+  std::vector<std::vector<int>> facesOfCell_;  ///< every face in each cell its bounding box overlaps
+
+  [[nodiscard]] std::vector<int> facesNear(const Plane& plane, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const;
 };
 
 /// Length (mm) of a contour, its closing segment included for a loop.
