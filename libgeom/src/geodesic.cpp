@@ -7,6 +7,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
 
+#include <algorithm>
 #include <iterator>
 
 #include "sartor/geom/error.hpp"
@@ -36,12 +37,18 @@ Mesh toSurfaceMesh(const TriangleMesh& mesh) {
   return out;
 }
 
-// The faces near the straight segment from a to b: a geodesic between body landmarks stays
-// within half their distance of it, and the exact algorithm's cost grows faster than the
-// number of faces, so it runs on this patch only.
+// The faces near the straight segment from a to b (a capsule round it): a geodesic between
+// body landmarks stays within half their distance of it, and the exact algorithm's cost grows
+// faster than the number of faces, so it runs on this patch only.
 TriangleMesh patchAround(const TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const double margin = 0.5 * (b - a).norm() + 20.0;
   const Eigen::Vector3d lo = a.cwiseMin(b).array() - margin, hi = a.cwiseMax(b).array() + margin;
+  const Eigen::Vector3d ab = b - a;
+  const double abLength2 = std::max(ab.squaredNorm(), 1e-12);
+  const auto distanceToSegment = [&](const Eigen::Vector3d& p) {
+    const double t = std::clamp((p - a).dot(ab) / abLength2, 0.0, 1.0);
+    return (p - (a + t * ab)).norm();
+  };
   std::vector<int> newIndex(static_cast<size_t>(mesh.nVertices()), -1);
   std::vector<Eigen::Vector3i> faces;
   TriangleMesh patch;
@@ -49,7 +56,7 @@ TriangleMesh patchAround(const TriangleMesh& mesh, const Eigen::Vector3d& a, con
   for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) c += mesh.vertices.row(mesh.faces(f, k)).transpose() / 3.0;
-    if ((c.array() < lo.array()).any() || (c.array() > hi.array()).any()) continue;
+    if ((c.array() < lo.array()).any() || (c.array() > hi.array()).any() || distanceToSegment(c) > margin) continue;
     Eigen::Vector3i face;
     for (int k = 0; k < 3; ++k) {
       int& v = newIndex[static_cast<size_t>(mesh.faces(f, k))];
