@@ -394,6 +394,20 @@ std::map<std::string, double> completedSurveyTable(Sex sex, const std::map<std::
   for (const auto& [key, value] : measurements) {
     if (const KeyColumn* c = columnOf(key); c && !(key == "inside_leg_length" && given("crotch_height"))) out[c->column] = value;
   }
+  // The body's levels in their order, given or completed: no body has its waist below its hip.
+  const std::pair<const char*, const char*> levels[] = {{"crotch_height", "crotchheight"}, {"hip_height", "buttockheight"},
+                                                        {"waist_height", "waist_height_iso"}, {"cervicale_height", "cervicaleheight"},
+                                                        {"stature", "stature"}};
+  for (size_t k = 1; k < std::size(levels); ++k) {
+    const double below = out.at(levels[k - 1].second), above = out.at(levels[k].second);
+    if (!(above > below + 20.0)) {
+      std::ostringstream s;
+      s.precision(0);
+      s << std::fixed << "mannequin: the heights are out of order: " << levels[k - 1].first << " " << below << " mm must be below "
+        << levels[k].first << " " << above << " mm" << (given(levels[k - 1].first) && given(levels[k].first) ? "" : " (one of them completed from the survey table)");
+      throw InvalidInput(s.str());
+    }
+  }
   return out;
 }
 
@@ -413,7 +427,12 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   for (int build = 1;; ++build) {
     const Progress stage = progress.subRange(static_cast<double>(build - 1) / options.maxBuilds, static_cast<double>(build) / options.maxBuilds);
     stage.report(0.0, "building the body");
-    fit.mesh = buildMannequin(fit.parameters, options.chordalTolerance, options.maxEdgeLength);
+    try {
+      fit.mesh = buildMannequin(fit.parameters, options.chordalTolerance, options.maxEdgeLength);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(std::string("mannequin: no body of these proportions can be built (") + e.what() +
+                         "): check the requested measurements against each other");
+    }
     stage.report(0.7, "measuring it");
     fit.measurement = measureBody(fit.mesh);
     fit.builds = build;

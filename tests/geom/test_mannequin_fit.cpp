@@ -100,3 +100,19 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
   }
   std::printf("worst girth error %.2f mm (limit 2), worst length error %.2f mm (limit 3), %d over\n", worstGirth, worstLength, failures);
 }
+
+// The rest of a partial measurement set from the survey table: lengths with the stature,
+// a trunk breadth with its own girth, the other girths with the main girths' mean ratio.
+TEST(MannequinFit, APartialSetIsCompletedByRegressionOnTheStatureAndTheMainGirths) {
+  const auto median = surveyTable(Sex::Female);
+  const auto table = completedSurveyTable(Sex::Female, {{"stature", 1.1 * median.at("stature")}, {"waist_girth", 1.2 * median.at("waistcircumference")}});
+  EXPECT_DOUBLE_EQ(table.at("stature"), 1.1 * median.at("stature"));
+  EXPECT_DOUBLE_EQ(table.at("crotchheight"), 1.1 * median.at("crotchheight"));
+  EXPECT_DOUBLE_EQ(table.at("acromionradialelength"), 1.1 * median.at("acromionradialelength"));
+  EXPECT_DOUBLE_EQ(table.at("waistbreadth"), 1.2 * median.at("waistbreadth"));  // with its girth
+  EXPECT_DOUBLE_EQ(table.at("buttockcircumference"), 1.2 * median.at("buttockcircumference"));  // the main girths' ratio
+  EXPECT_DOUBLE_EQ(table.at("wristcircumference"), 1.2 * median.at("wristcircumference"));
+  EXPECT_THROW((void)completedSurveyTable(Sex::Female, {{"waist_size", 800.0}}), sartor::InvalidInput);
+  EXPECT_THROW((void)completedSurveyTable(Sex::Female, {{"waist_girth", -5.0}}), sartor::InvalidInput);
+  EXPECT_THROW((void)completedSurveyTable(Sex::Female, {{"hip_height", 1100.0}}), sartor::InvalidInput);  // above the table's waist
+}
