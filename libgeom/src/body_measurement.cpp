@@ -85,7 +85,7 @@ class BodyMeasurer {
       std::ostringstream s;
       s.precision(0);
       s << std::fixed << "body measurement: the mesh is " << box.sizes().x() << " × " << stature_ << " × " << box.sizes().z()
-        << " mm (x × y × z): not a body standing up along +Y (lying down, or read with the wrong --up)";
+        << " mm (x × y × z): not a body standing up along +Y (lying down, seated, or read with the wrong --up)";
       throw InvalidInput(s.str());
     }
     if (stature_ < 500.0 || stature_ > 2500.0) {

@@ -324,6 +324,23 @@ TEST(BodyMeasurement, MeshesThatAreNotStandingBodiesAreRefusedWithAReason) {
   } catch (const sartor::InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("lying"), std::string::npos) << e.what();
   }
+  // Seated on the floor, legs straight forward: the legs turned up about the hip's x axis.
+  TriangleMesh seated = garmentCodeBody("mean_female");
+  const double hipY = 0.47 * boundingBox(seated).sizes().y() + boundingBox(seated).min().y();
+  for (Eigen::Index i = 0; i < seated.nVertices(); ++i) {
+    const double y = seated.vertices(i, 1), z = seated.vertices(i, 2);
+    if (y < hipY) seated.vertices(i, 1) = hipY - z, seated.vertices(i, 2) = hipY - y;
+  }
+  try {
+    const BodyMeasurement m = measureBody(seated);
+    ASSERT_TRUE(m.landmarks.missing.count("crotch")) << "a seated body's crotch was found";
+    std::printf("seated: crotch: %s\n", m.landmarks.missing.at("crotch").c_str());
+    EXPECT_NE(m.landmarks.missing.at("crotch").find("seated"), std::string::npos);
+    EXPECT_TRUE(m.measurements.notMeasured.count("crotch_height"));
+  } catch (const sartor::InvalidInput& e) {
+    std::printf("seated: %s\n", e.what());
+    EXPECT_TRUE(std::string(e.what()).find("seated") != std::string::npos || std::string(e.what()).find("legs") != std::string::npos) << e.what();
+  }
   // A partial scan, cut off at the waist: no armpits, so no chest, each said so.
   TriangleMesh legs = garmentCodeBody("mean_female");
   std::vector<int> keep;
