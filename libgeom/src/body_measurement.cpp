@@ -479,10 +479,16 @@ class BodyMeasurer {
     const auto bl = at("bust_point_left"), br = at("bust_point_right");
     if (bl && br) {
       girthAt("bust_girth", 0.5 * (bl->y() + br->y()), {"bust_point_left", "bust_point_right"});
-      if (const auto under = underbustLevel()) girthAt("underbust_girth", *under, {"bust_point_left", "bust_point_right"});
-      else cannot("underbust_girth", "no trunk below the bust");
+      if (const auto under = underbustLevel()) {
+        markUnderbust(*under);
+        girthAt("underbust_girth", *under, {"underbust_front"});
+      } else {
+        missing("underbust_front", "no trunk below the bust");
+        cannot("underbust_girth", "no trunk below the bust");
+      }
     } else {
       cannot("bust_girth", "needs both bust points"), cannot("underbust_girth", "needs both bust points");
+      missing("underbust_front", "needs both bust points");
     }
     if (const auto w = at("waist_side_left")) girthAt("waist_girth", w->y(), {"waist_side_left", "waist_side_right"});
     else cannot("waist_girth", "no waist level");
@@ -491,6 +497,19 @@ class BodyMeasurer {
   }
 
   // Below the bust: down the front at the bust point's x to where the front stops receding.
+  // The underbust level as a landmark: the front of the trunk's section on the midline.
+  void markUnderbust(double y) {
+    const Level& l = sweep_.levelAt(y);
+    const auto t = sweep_.trunk(l);
+    if (!t) return missing("underbust_front", "no trunk at the underbust level");
+    std::optional<Eigen::Vector2d> front;
+    for (const auto& p : l.loops[*t].points) {
+      if (std::abs(p.x()) < 30.0 && (!front || p.y() > front->y())) front = p;
+    }
+    if (!front) return missing("underbust_front", "the trunk's section has no front near the midline at the underbust level");
+    found("underbust_front", {0.0, y, front->y()}, 0.5);
+  }
+
   std::optional<double> underbustLevel() const {
     const auto bl = at("bust_point_left"), br = at("bust_point_right");
     if (!bl || !br) return std::nullopt;
