@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -224,7 +225,11 @@ nlohmann::json readJson(const std::filesystem::path& path) {
 
 }  // namespace
 
-std::filesystem::path defaultResourcesDir() { return SARTOR_RESOURCES_DIR; }
+std::filesystem::path defaultResourcesDir() {
+  // SARTOR_RESOURCES moves them (an installed or copied program); else the source tree's.
+  if (const char* dir = std::getenv("SARTOR_RESOURCES"); dir && *dir) return dir;
+  return SARTOR_RESOURCES_DIR;
+}
 
 std::map<std::string, double> surveyTable(Sex sex, const std::filesystem::path& resourcesDir) {
   const std::filesystem::path path = resourcesDir / "mannequin" / (sex == Sex::Female ? "female.json" : "male.json");

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -159,6 +160,13 @@ TEST(MannequinSections, GirthOfAnEllipseAndItsSquareness) {
   s.squareness = 0.5;
   EXPECT_GT(sectionGirth(s), 2.0 * 3.14159265 * 100.0);
   EXPECT_LT(sectionGirth(s), 800.0);
+}
+
+TEST(MannequinDefaults, TheEnvironmentMovesTheResources) {
+  ::setenv("SARTOR_RESOURCES", "/opt/sartor/resources", 1);
+  EXPECT_EQ(defaultResourcesDir(), std::filesystem::path("/opt/sartor/resources"));
+  ::unsetenv("SARTOR_RESOURCES");
+  EXPECT_TRUE(std::filesystem::exists(defaultResourcesDir() / "mannequin" / "female.json"));
 }
 
 TEST(MannequinDefaults, AMissingResourceDirectoryIsAClearError) {

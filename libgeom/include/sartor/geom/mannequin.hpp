@@ -58,8 +58,9 @@ struct MannequinParameters {
   std::map<std::string, double> sourceMeasurements;
 };
 
-/// The directory of the resource files compiled into the library (SARTOR_RESOURCES_DIR,
-/// the source tree's resources/). Callers that install elsewhere pass their own.
+/// The directory of the resource files: the environment's SARTOR_RESOURCES where it is set,
+/// else the one compiled into the library (SARTOR_RESOURCES_DIR, the source tree's
+/// resources/). Callers that install elsewhere may also pass their own.
 [[nodiscard]] std::filesystem::path defaultResourcesDir();
 
 /// The default mannequin of a sex, from the survey medians in
