@@ -404,9 +404,19 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
 // front (+1) or the back (−1) of `midZ`: the pocket of the loop under its hull that is
 // deepest there, and in it the depth-weighted middle of the points within 80 % of its depth
 // (a flat-bottomed crease has no single deepest point).
-std::optional<Eigen::Vector2d> crease(const std::vector<Eigen::Vector2d>& loop, int s, int frontBack, double minX, double midZ) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+struct Crease {
+  Eigen::Vector2d at;  // (x, z)
+  double depth;        // below the hull (mm)
+};
+std::optional<Crease> crease(const std::vector<Eigen::Vector2d>& loop, int s, int frontBack, double minX, double midZ) {
   const std::vector<size_t> hull = orderPreservingGrahamScan(loop);
-  std::optional<Eigen::Vector2d> best;
+  std::optional<Crease> best;
   double bestDepth = 0.0;
   for (size_t h = 0; h < hull.size(); ++h) {
     const size_t i = hull[h], j = hull[(h + 1) % hull.size()];
@@ -426,38 +436,84 @@ std::optional<Eigen::Vector2d> crease(const std::vector<Eigen::Vector2d>& loop, 
       const double d = depthOf(p);
       if (s * p.x() >= minX && frontBack * (p.y() - midZ) >= 0.0 && d >= 0.8 * deepest) sum += d * p, weight += d;
     }
-    best = sum / weight;
+    best = Crease{sum / weight, deepest};
   }
   return best;
 }
 
-// How far above the armpit the fold points are taken (fraction of the stature): high enough
-// that the arm and the trunk have merged into one loop with a crease on either side.
-constexpr double kFoldAbove = 0.018;
+// The armpit fold points: the tops of the creases between the arm and the trunk, front and
+// back. Going up from the armpit, the crease (the pocket of the merged loop under its hull
+// between arm and trunk) gets shallower, by about a third every 5 mm on the GarmentCode
+// bodies; the fold point is where its depth falls to 0.004 of the height (about 7 mm): between
+// the highest whole level (no hole of the mesh bridged) within 0.035 of the height above the
+// armpit that is still that deep and the whole level above it, interpolated on the logarithm
+// of the depth; in x and z, the median of the creases within ±0.006 of the height of there
+// (just above the armpit the crease moves by up to 10 mm from one level to the next). Unlike
+// a fixed height above the armpit this does not follow the armpit's height, which a hole in
+// the armpit moves by up to 8 mm. Where the crease is shallower than that on the lowest whole
+// level (its top inside a hole), the crease there, the nearest seen.
+constexpr double kFoldDepth = 0.004;
+constexpr double kFoldReach = 0.035;
+constexpr double kFoldBand = 0.006;
 
-// The armpit fold points: the creases between the arm and the trunk, front and back, in the
-// section just above the armpit where the arm has joined the trunk.
 void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
+  const double H = body.stature;
   for (int s : {kLeft, kRight}) {
     const auto armpit = record.at("armpit_" + side(s));
-    const auto fail = [&](const std::string& why) {
-      for (const char* fb : {"front", "back"}) record.missing(std::string("armpit_fold_") + fb + "_" + side(s), why);
-    };
     if (!armpit) {
-      fail("needs the " + side(s) + " armpit (the arm never separates from the trunk)");
-      continue;
-    }
-    const Level* level = nearestLevel(body.sweep, armpit->y() + kFoldAbove * body.stature);
-    const auto t = level ? body.sweep.trunk(*level) : std::nullopt;
-    if (!t) {
-      fail("no trunk section just above the " + side(s) + " armpit");
+      for (const char* fb : {"front", "back"}) {
+        record.missing(std::string("armpit_fold_") + fb + "_" + side(s), "needs the " + side(s) + " armpit (the arm never separates from the trunk)");
+      }
       continue;
     }
     for (int fb : {+1, -1}) {
       const std::string name = std::string("armpit_fold_") + (fb > 0 ? "front" : "back") + "_" + side(s);
-      const auto p = crease(level->loops[*t].points, s, fb, 0.5 * std::abs(armpit->x()), armpit->z());
-      if (p) record.found(name, {p->x(), level->y, p->y()}, 0.5);
-      else record.missing(name, "no crease between the " + side(s) + " arm and the trunk just above the armpit");
+      // (level y, crease) on the whole levels from the armpit up.
+      std::vector<std::pair<double, std::optional<Crease>>> up;
+      for (const Level& level : body.sweep.levels()) {
+        if (level.y < armpit->y() || level.y > armpit->y() + kFoldReach * H) continue;
+        const auto t = body.sweep.trunk(level);
+        if (!t || level.loops[*t].bridged) continue;
+        // The loop averaged over ±2 of its points: a scan's noise would deepen every pocket.
+        const auto& raw = level.loops[*t].points;
+        const size_t m = raw.size();
+        std::vector<Eigen::Vector2d> loop(m);
+        for (size_t i = 0; i < m; ++i) loop[i] = (raw[(i + m - 2) % m] + raw[(i + m - 1) % m] + raw[i] + raw[(i + 1) % m] + raw[(i + 2) % m]) / 5.0;
+        up.emplace_back(level.y, crease(loop, s, fb, 0.5 * std::abs(armpit->x()), armpit->z()));
+      }
+      const double deep = kFoldDepth * H;
+      std::optional<size_t> top;
+      for (size_t i = 0; i + 1 < up.size(); ++i) {
+        if (up[i].second && up[i].second->depth >= deep) top = i;
+      }
+      if (!top && !up.empty() && up.front().second && up.front().second->depth > 0.0) {
+        // The crease's top is inside a hole: the lowest whole level's crease, the nearest seen.
+        std::vector<double> xs, zs;
+        for (const auto& [yy, c] : up) {
+          if (c && std::abs(yy - up.front().first) <= kFoldBand * H) xs.push_back(c->at.x()), zs.push_back(c->at.y());
+        }
+        record.found(name, {median(xs), up.front().first, median(zs)}, 0.4);
+        continue;
+      }
+      if (!top) {
+        record.missing(name, "no crease between the " + side(s) + " arm and the trunk just above the armpit");
+        continue;
+      }
+      const auto& [y0, c0] = up[*top];
+      const auto& [y1, c1] = up[*top + 1];
+      Eigen::Vector2d at = c0->at;
+      double y = y0;
+      if (c1 && c1->depth > 0.0) {
+        const double f = std::clamp(std::log(c0->depth / deep) / std::log(c0->depth / c1->depth), 0.0, 1.0);
+        at = (1.0 - f) * c0->at + f * c1->at, y = y0 + f * (y1 - y0);
+      }
+      // Its place across the levels near that height, robustly.
+      std::vector<double> xs, zs;
+      for (const auto& [yy, c] : up) {
+        if (c && std::abs(yy - y) <= kFoldBand * H) xs.push_back(c->at.x()), zs.push_back(c->at.y());
+      }
+      if (!xs.empty()) at = Eigen::Vector2d(median(xs), median(zs));
+      record.found(name, {at.x(), y, at.y()}, 0.5);
     }
   }
 }
