@@ -380,14 +380,34 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
   const double H = body.stature;
   const auto cervicale = record.at("cervicale");
   const double top = std::min(cervicale ? cervicale->y() - 0.01 * H : 0.845 * H, 0.845 * H), bottom = 0.785 * H;
-  const Plane sagittal(Eigen::Vector3d(0.0, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
-  const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {0.0, 0.5 * (top + bottom), neck.centre.y()}, 0.10 * H));
+  // The front profile z(y), every 1 mm, the mean of five sagittal planes 0.004 of the height
+  // apart (as for the shoulders: a scan's noise is correlated over a mesh edge or two).
+  constexpr double kWindow = 15.0;
+  constexpr int kPlanes = 5;
+  const double from = bottom - kWindow;
+  const int n = static_cast<int>(std::floor(top + kWindow - from)) + 1;
+  std::vector<double> sum(static_cast<size_t>(n), 0.0), centre(static_cast<size_t>(n), -1e300);
+  std::vector<int> count(static_cast<size_t>(n), 0);
+  for (int k = 0; k < kPlanes; ++k) {
+    const double x = (k - kPlanes / 2) * 0.004 * H;
+    const Plane sagittal(Eigen::Vector3d(x, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
+    const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {x, 0.5 * (top + bottom), neck.centre.y()}, 0.10 * H));
+    for (int i = 0; i < n; ++i) {
+      const double z = frontAt(c, sagittal, from + i);
+      if (z < -1e299) continue;
+      sum[static_cast<size_t>(i)] += z, ++count[static_cast<size_t>(i)];
+      if (k == kPlanes / 2) centre[static_cast<size_t>(i)] = z;
+    }
+  }
+  const auto front = [&](double y) {
+    const auto i = static_cast<size_t>(std::lround(y - from));
+    return i < sum.size() && count[i] == kPlanes ? sum[i] / kPlanes : -1e300;
+  };
   // Going up, the front recedes from the chest and then rises up the neck: the notch is the
   // sharpest concave bend of z(y) between them.
-  constexpr double kWindow = 15.0;
   std::vector<Bend> b;
   for (double y = bottom; y <= top; y += 1.0) {
-    const double below = frontAt(c, sagittal, y - kWindow), here = frontAt(c, sagittal, y), above = frontAt(c, sagittal, y + kWindow);
+    const double below = front(y - kWindow), here = front(y), above = front(y + kWindow);
     if (below < -1e299 || here < -1e299 || above < -1e299) continue;
     b.push_back({{y, here}, (above - here) / kWindow - (here - below) / kWindow});
   }
@@ -397,7 +417,9 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
     return;
   }
   const double y = notch->first.x();
-  record.found("front_neck_point", {0.0, y, frontAt(c, sagittal, y)}, 0.6);
+  // On the midline plane itself (the others lie a little behind it).
+  const auto i = static_cast<size_t>(std::lround(y - from));
+  record.found("front_neck_point", {0.0, y, centre[i] > -1e299 ? centre[i] : front(y)}, 0.6);
 }
 
 // The crease between the arm and the trunk on one side (s) of a merged section loop, on the
