@@ -661,11 +661,21 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
     }
   }
 
-  // Armscye: round the arm's root in the plane through the acromion and the armpit that
-  // holds the front-to-back direction; below the armpit that plane runs into the trunk, so
-  // the tape is the hull of the section above the armpit's level and the armpit itself.
+  // Armscye: round the arm's root in the plane through the acromion and the point under the
+  // arm that holds the front-to-back direction; below the armpit that plane runs into the
+  // trunk, so the tape is the hull of the section above the armpit's level and that point.
   if (have(record, {"acromion_right", "armpit_right"}, "armscye_girth")) {
-    const Eigen::Vector3d a = *record.at("acromion_right"), p = *record.at("armpit_right");
+    const Eigen::Vector3d a = *record.at("acromion_right");
+    // Under the arm at the armpit's height, but midway between the fold points in x and z:
+    // over a hole in the armpit its estimate moves by up to 6 mm sideways, which turned the
+    // plane and changed the girth by up to 15 mm; the fold points move by less than 2 mm there.
+    Eigen::Vector3d p = *record.at("armpit_right");
+    std::vector<std::string> used{"acromion_right", "armpit_right"};
+    const auto ff = record.at("armpit_fold_front_right"), fb = record.at("armpit_fold_back_right");
+    if (ff && fb) {
+      p = Eigen::Vector3d(0.5 * (ff->x() + fb->x()), p.y(), 0.5 * (ff->z() + fb->z()));
+      used.insert(used.end(), {"armpit_fold_front_right", "armpit_fold_back_right"});
+    }
     const Eigen::Vector3d normal = (a - p).cross(Eigen::Vector3d::UnitZ());
     std::optional<double> girth;
     if (normal.norm() > 1e-6) {
@@ -687,7 +697,7 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
         girth = g.convexLength;
       }
     }
-    if (girth) record.put("armscye_girth", *girth, {"acromion_right", "armpit_right"});
+    if (girth) record.put("armscye_girth", *girth, used);
     else record.cannot("armscye_girth", "no section round the right arm's root between the acromion and the armpit");
   }
 
