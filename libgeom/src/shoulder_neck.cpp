@@ -382,10 +382,9 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
   const double top = std::min(cervicale ? cervicale->y() - 0.01 * H : 0.845 * H, 0.845 * H), bottom = 0.785 * H;
   // The front profile z(y), every 1 mm, the mean of five sagittal planes 0.004 of the height
   // apart (as for the shoulders: a scan's noise is correlated over a mesh edge or two).
-  constexpr double kWindow = 15.0;
   constexpr int kPlanes = 5;
-  const double from = bottom - kWindow;
-  const int n = static_cast<int>(std::floor(top + kWindow - from)) + 1;
+  const double from = bottom;
+  const int n = static_cast<int>(std::floor(top - from)) + 1;
   std::vector<double> sum(static_cast<size_t>(n), 0.0), centre(static_cast<size_t>(n), -1e300);
   std::vector<int> count(static_cast<size_t>(n), 0);
   for (int k = 0; k < kPlanes; ++k) {
@@ -404,19 +403,39 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
     return i < sum.size() && count[i] == kPlanes ? sum[i] / kPlanes : -1e300;
   };
   // Going up, the front recedes from the chest and then rises up the neck: the notch is the
-  // sharpest concave bend of z(y) between them.
-  std::vector<Bend> b;
+  // point of the profile deepest behind the chord between its ends (0.785 of the height and
+  // the top), its height the vertex of a parabola fitted to the depths within ±0.012 of the
+  // height of the deepest sample. The sharpest bend (the earlier rule) moved by up to 7 mm
+  // under 1 mm of noise on the GarmentCode bodies, this by at most 1.3 mm (three seeds).
+  std::vector<Eigen::Vector2d> pr;  // (y, z)
   for (double y = bottom; y <= top; y += 1.0) {
-    const double below = front(y - kWindow), here = front(y), above = front(y + kWindow);
-    if (below < -1e299 || here < -1e299 || above < -1e299) continue;
-    b.push_back({{y, here}, (above - here) / kWindow - (here - below) / kWindow});
+    if (front(y) > -1e299) pr.emplace_back(y, front(y));
   }
-  const auto notch = peakOf(b, +1);
-  if (!notch) {
+  if (pr.size() < 20) {
+    record.missing("front_neck_point", "no front midline profile between 0.785 and 0.845 of the height");
+    return;
+  }
+  const Eigen::Vector2d a = pr.front(), e = (pr.back() - a).normalized();
+  const auto behind = [&](const Eigen::Vector2d& q) { return e.y() * (q.x() - a.x()) - e.x() * (q.y() - a.y()); };
+  size_t deepest = 0;
+  for (size_t k = 0; k < pr.size(); ++k) {
+    if (behind(pr[k]) > behind(pr[deepest])) deepest = k;
+  }
+  if (!(behind(pr[deepest]) > 0.002 * H)) {
     record.missing("front_neck_point", "the front midline does not bend into the neck between 0.785 and 0.845 of the height");
     return;
   }
-  const double y = notch->first.x();
+  const double w = 0.012 * H;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  for (const auto& q : pr) {
+    const double d = q.x() - pr[deepest].x();
+    if (std::abs(d) > w) continue;
+    const Eigen::Vector3d row(1.0, d, d * d);
+    A += row * row.transpose(), r += behind(q) * row;
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(r);
+  const double y = pr[deepest].x() + (c(2) < 0.0 ? std::clamp(-c(1) / (2.0 * c(2)), -w, w) : 0.0);
   // On the midline plane itself (the others lie a little behind it).
   const auto i = static_cast<size_t>(std::lround(y - from));
   record.found("front_neck_point", {0.0, y, centre[i] > -1e299 ? centre[i] : front(y)}, 0.6);
