@@ -661,9 +661,13 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
     // The side neck points sit in the fillet into the shoulders, so the plane through them
     // grazes the shoulders and its loop may run out over one (a scan's noise is enough): it
     // is taken 3 mm higher, and raised 2 mm at a time (up to 21 mm) until the loop stays
-    // round the neck (no wider than the side neck points allow).
+    // round the neck (no wider than the side neck points allow). The girth falls by 3-5 mm
+    // per mm of lift there, so it is interpolated between the last lift too wide and the
+    // first one round the neck, to where the loop is exactly that wide: a step of 2 mm
+    // changed it by up to 8 mm under noise.
     const double halfWidth = 0.5 * std::abs(p[1].x() - p[2].x());
     std::optional<double> girth;
+    std::optional<std::pair<double, double>> over;  // (width, girth) at the last lift too wide
     for (double lift = 3.0; lift <= 21.0 && !girth; lift += 2.0) {
       std::vector<Eigen::Vector3d> q = p;
       for (auto& x : q) x.y() += lift;
@@ -671,7 +675,16 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
       if (!g) continue;
       double width = 0.0;
       for (const auto& c : g->envelope) width = std::max(width, std::abs(c.x()));
-      if (width <= halfWidth) girth = g->convexLength;
+      if (width > halfWidth) {
+        over = std::make_pair(width, g->convexLength);
+        continue;
+      }
+      girth = g->convexLength;
+      if (over) {
+        // Between the two lifts, where the loop's width is the side neck points' exactly.
+        const double f = (over->first - halfWidth) / (over->first - width);
+        girth = over->second + f * (g->convexLength - over->second);
+      }
     }
     if (girth) {
       record.put("neck_base_girth", *girth, {"cervicale", "side_neck_point_left", "side_neck_point_right", "front_neck_point"});
