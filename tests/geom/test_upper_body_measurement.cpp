@@ -268,12 +268,8 @@ TEST(BodyMeasurementUpperBody, MeanBodiesAndMakeHumanAgainstTheSurveyAndThePubli
   }
 }
 
-// The landmarks (and this file's measurements, which the whole-set test checks on the woman
-// only) on both mean bodies. Reported only, a known gap: on the man, 1 mm noise moves the
-// right acromion by up to 17 mm and the right side neck point by 12 mm (the bend into his
-// arm is broader and flatter than hers, and the noise's turns reach the size of its peak),
-// and with them shoulder width and length, neck base, across back and front neck to waist
-// beyond their allowable differences; holes and Z up are asserted on both.
+// The landmarks (and this file's measurements, which the whole-set test checks under noise)
+// on both mean bodies, under noise, holes and Z up.
 TEST(BodyMeasurementUpperBody, LandmarksStayWithin10MmUnderNoiseHolesAndZUp) {
   if (!fs::exists(kData / "garmentcode" / "bodies" / "mean_female.obj")) GTEST_SKIP() << "public test data not available";
   for (const std::string body : {"mean_female", "mean_male"}) {
@@ -310,8 +306,7 @@ TEST(BodyMeasurementUpperBody, LandmarksStayWithin10MmUnderNoiseHolesAndZUp) {
     const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
 
     const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
-    std::printf("%s%s\n%-24s %8s %8s %8s (distance from the clean body's, mm)\n", body.c_str(), body == "mean_male" ? " (noise reported only)" : "",
-                "landmark", "noise", "holes", "z-up");
+    std::printf("%s\n%-24s %8s %8s %8s (distance from the clean body's, mm)\n", body.c_str(), "landmark", "noise", "holes", "z-up");
     for (const auto& name : kLandmarks) {
       const Landmark* r = reference.landmarks.find(name);
       ASSERT_TRUE(r) << name;
@@ -320,9 +315,7 @@ TEST(BodyMeasurementUpperBody, LandmarksStayWithin10MmUnderNoiseHolesAndZUp) {
         return l ? (l->position - r->position).norm() : NAN;
       };
       std::printf("%-24s %8.2f %8.2f %8.2f\n", name.c_str(), distance(a), distance(b), distance(c));
-      if (body == "mean_female") {
-        EXPECT_LE(distance(a), 10.0) << "noise: " << body << " " << name;
-      }
+      EXPECT_LE(distance(a), 10.0) << "noise: " << body << " " << name;
       EXPECT_LE(distance(b), 10.0) << "holes: " << body << " " << name;
       EXPECT_LE(distance(c), 0.01) << "z-up: " << body << " " << name;
     }
