@@ -331,7 +331,7 @@ std::optional<Eigen::Vector2d> filletMiddle(const std::vector<Eigen::Vector2d>& 
 
 void findShouldersAndSideNeck(const BodyInputs& body, BodyRecord& record, const Neck& neck) {
   const double H = body.stature;
-  const double reach = 0.20 * H;
+  const double reach = 0.16 * H;
   for (int s : {kLeft, kRight}) {
     const auto armpit = record.at("armpit_" + side(s));
     const std::vector<Eigen::Vector2d> raw = shoulderProfile(body, neck, s, reach), profile = smoothed(raw);
@@ -390,7 +390,7 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
   for (int k = 0; k < kPlanes; ++k) {
     const double x = (k - kPlanes / 2) * 0.004 * H;
     const Plane sagittal(Eigen::Vector3d(x, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
-    const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {x, 0.5 * (top + bottom), neck.centre.y()}, 0.10 * H));
+    const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {x, 0.5 * (top + bottom), neck.centre.y()}, 0.06 * H));
     for (int i = 0; i < n; ++i) {
       const double z = frontAt(c, sagittal, from + i);
       if (z < -1e299) continue;
