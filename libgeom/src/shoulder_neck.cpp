@@ -136,7 +136,13 @@ std::optional<std::pair<Eigen::Vector2d, double>> peakOf(const std::vector<Bend>
   return std::make_pair(Eigen::Vector2d(sum / weight), best);
 }
 
-// The neck: the narrowest trunk loop between 0.80 and 0.90 of the height.
+// The neck: the narrowest trunk loop between 0.80 and 0.90 of the height, its level refined
+// between the sweep's levels and its centre read at that level. The neck's girth
+// is flat round its minimum and the neck leans forward, so noise that moved the narrowest
+// level by one step (5 mm) would move the centre's z by as much and with it the coronal
+// plane of the shoulder profiles: the level is the vertex of a parabola fitted to the girths
+// within ±15 mm of the narrowest, the centre a line fitted to theirs. (The half width, where
+// the shoulder profiles start, stays the narrowest level's.)
 struct Neck {
   double y;
   Eigen::Vector2d centre;  // (x, z)
@@ -144,37 +150,95 @@ struct Neck {
 };
 std::optional<Neck> findNeck(const BodyInputs& body) {
   const double H = body.stature;
-  std::optional<Neck> neck;
-  double narrowest = 1e300;
+  struct Sample {
+    double y, length, halfWidth;
+    Eigen::Vector2d centroid;
+  };
+  std::vector<Sample> samples;
   for (const Level& level : body.sweep.levels()) {
     if (level.y < 0.80 * H || level.y > 0.90 * H) continue;
     const auto t = body.sweep.trunk(level);
     if (!t) continue;
     const LoopInfo& l = level.loops[*t];
-    const double length = convexEnvelope(l.points).length;
-    if (length < narrowest) narrowest = length, neck = Neck{level.y, l.centroid, 0.5 * (l.max.x() - l.min.x())};
+    samples.push_back({level.y, convexEnvelope(l.points).length, 0.5 * (l.max.x() - l.min.x()), l.centroid});
   }
+  if (samples.empty()) return std::nullopt;
+  const auto narrowest = std::min_element(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.length < b.length; });
+  std::vector<Sample> near;
+  for (const Sample& x : samples) {
+    if (std::abs(x.y - narrowest->y) <= 15.0 + 1e-9) near.push_back(x);
+  }
+  Neck neck{narrowest->y, narrowest->centroid, narrowest->halfWidth};
+  if (near.size() < 5) return neck;
+  // Least squares in t = y − y_narrowest: length ≈ a + b t + c t², centre ≈ p + q t.
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(near.size()), 3);
+  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(near.size()), 3);
+  for (size_t i = 0; i < near.size(); ++i) {
+    const double t = near[i].y - narrowest->y;
+    const auto r = static_cast<Eigen::Index>(i);
+    A.row(r) << 1.0, t, t * t;
+    rhs.row(r) << near[i].length, near[i].centroid.x(), near[i].centroid.y();
+  }
+  const Eigen::Vector3d quadratic = A.colPivHouseholderQr().solve(rhs.col(0));
+  const Eigen::MatrixXd linear = A.leftCols(2).colPivHouseholderQr().solve(rhs.middleCols(1, 2));
+  if (!(quadratic(2) > 0.0)) return neck;
+  const double t = std::clamp(-quadratic(1) / (2.0 * quadratic(2)), near.front().y - narrowest->y, near.back().y - narrowest->y);
+  neck.y = narrowest->y + t;
+  neck.centre = Eigen::Vector2d(linear(0, 0) + t * linear(1, 0), linear(0, 1) + t * linear(1, 1));
   return neck;
 }
 
 // The top profile of one shoulder in the coronal plane z = neck centre: for each distance u
 // out from the neck's centre, the highest crossing below the neck's narrowest level, (u, y).
-std::vector<Eigen::Vector2d> shoulderProfile(const Contours2d& coronal, const Plane& plane, const Neck& neck, int s, double reach) {
-  std::vector<Eigen::Vector2d> profile;
-  // From just outside the neck at its narrowest level, where a vertical line first meets the
-  // neck's flaring side below.
-  for (double u = neck.halfWidth + 2.0; u <= reach; u += 1.0) {
-    // The vertical line at x = s·u, in the plane's frame (u along x, v along y).
-    const Eigen::Vector3d top(neck.centre.x() + s * u, neck.y, neck.centre.y()), bottom(top - Eigen::Vector3d::UnitY());
-    const Eigen::Vector2d o = plane.toPlane(top), d = (plane.toPlane(bottom) - o).normalized();
-    double best = 1e300;
-    for (double t : lineCrossings(coronal.points, coronal.closed, o, d)) {
-      if (t > 0.0) best = std::min(best, t);
+// A scan's noise is correlated over a mesh edge or two (on the GarmentCode bodies 1 mm of
+// vertex noise raises or lowers one plane's profile by 2-3 mm over 30-40 mm of the
+// shoulder, enough to shift its bend), so the profile is the mean, at each u, of the
+// profiles in five coronal planes 0.004 of the height apart (±14 mm on a 1.75 m body; the
+// shoulder slopes down to the front there, about evenly, so the mean is the middle plane's
+// height less its noise).
+std::vector<Eigen::Vector2d> shoulderProfile(const BodyInputs& body, const Neck& neck, int s, double reach) {
+  const double H = body.stature;
+  constexpr int kPlanes = 5;
+  const double spacing = 0.004 * H;
+  const double u0 = neck.halfWidth + 2.0;
+  const int n = static_cast<int>(std::floor(reach - u0)) + 1;
+  std::vector<std::vector<std::pair<double, double>>> heights(static_cast<size_t>(std::max(n, 0)));  // (plane, y)
+  for (int k = 0; k < kPlanes; ++k) {
+    const double z = neck.centre.y() + (k - kPlanes / 2) * spacing;
+    const Plane plane(Eigen::Vector3d(0.0, neck.y, z), Eigen::Vector3d::UnitZ());
+    // Only the faces round this shoulder: from the neck out to `reach`, down to the armpits.
+    const Eigen::Vector3d centre(neck.centre.x() + s * 0.5 * reach, neck.y - 0.04 * H, z);
+    const Contours2d coronal = inPlane(body.sweep.slicer().sectionNear(plane, centre, 0.5 * reach + 0.07 * H));
+    // From just outside the neck at its narrowest level, where a vertical line first meets
+    // the neck's flaring side below.
+    for (int i = 0; i < n; ++i) {
+      const double u = u0 + i;
+      // The vertical line at x = s·u, in the plane's frame.
+      const Eigen::Vector3d top(neck.centre.x() + s * u, neck.y, z), bottom(top - Eigen::Vector3d::UnitY());
+      const Eigen::Vector2d o = plane.toPlane(top), d = (plane.toPlane(bottom) - o).normalized();
+      double best = 1e300;
+      for (double t : lineCrossings(coronal.points, coronal.closed, o, d)) {
+        if (t > 0.0) best = std::min(best, t);
+      }
+      if (best < 1e299) heights[static_cast<size_t>(i)].emplace_back(k - kPlanes / 2, neck.y - best);
     }
-    if (best < 1e299) profile.emplace_back(u, neck.y - best);
   }
-  // Smoothed over ±5 mm: a scan's noise roughens each crossing by a millimetre or so, which
-  // the bends over 20 mm would otherwise read as turns.
+  std::vector<Eigen::Vector2d> profile;
+  for (int i = 0; i < n; ++i) {
+    const auto& h = heights[static_cast<size_t>(i)];
+    if (static_cast<int>(h.size()) <= kPlanes / 2) continue;  // most planes must meet the line
+    // The line y(plane) fitted to them at the middle plane (their mean when all meet it).
+    double sk = 0, sy = 0, skk = 0, sky = 0;
+    for (const auto& [k, y] : h) sk += k, sy += y, skk += k * k, sky += k * y;
+    const double m = static_cast<double>(h.size()), slope = (m * sky - sk * sy) / (m * skk - sk * sk);
+    profile.emplace_back(u0 + i, (sy - slope * sk) / m);
+  }
+  return profile;
+}
+
+// The profile averaged over ±5 mm: a scan's noise roughens each crossing by a millimetre or
+// so, which the bends over 20 mm would otherwise read as turns.
+std::vector<Eigen::Vector2d> smoothed(const std::vector<Eigen::Vector2d>& profile) {
   std::vector<Eigen::Vector2d> smooth = profile;
   constexpr int k = 5;
   for (size_t i = 0; i < profile.size(); ++i) {
@@ -184,6 +248,63 @@ std::vector<Eigen::Vector2d> shoulderProfile(const Contours2d& coronal, const Pl
     smooth[i] = sum / static_cast<double>(hi - lo + 1);
   }
   return smooth;
+}
+
+// The height of a profile (u, y) at u: the line fitted to its points within ±5 mm. None
+// where fewer than 5 points are there.
+std::optional<double> heightAt(const std::vector<Eigen::Vector2d>& profile, double u) {
+  double n = 0, su = 0, sy = 0, suu = 0, suy = 0;
+  for (const auto& p : profile) {
+    if (std::abs(p.x() - u) > 5.0) continue;
+    const double t = p.x() - u;
+    n += 1, su += t, sy += p.y(), suu += t * t, suy += t * p.y();
+  }
+  if (n < 5) return std::nullopt;
+  const double slope = (n * suy - su * sy) / (n * suu - su * su);
+  return (sy - slope * su) / n;
+}
+
+// The acromion on a shoulder's top profile (u, y): the corner where the shoulder's top turns
+// down into the arm, found as the point of the profile farthest above the chord between its
+// points 0.035 and 0.095 of the height out from the side neck point (`base`), i.e. where the
+// tangent is parallel to that chord; the farthest point's u is the vertex of a parabola
+// fitted to the heights above the chord within ±0.012 of the height of the discrete one.
+// Every step averages over tens of millimetres of the profile: on the GarmentCode bodies the
+// shoulder rounds into the arm over 40-60 mm with nearly even curvature, so the sharpest
+// turn (the earlier rule) wandered by up to 56 mm under 1 mm of vertex noise, and this point
+// moves by at most 4.1 mm (six noise seeds, both shoulders of both bodies). The chord's ends
+// put it where GarmentCode's published shoulder widths put the shoulder points (within
+// 3-4 mm on both bodies). None where the profile does
+// not bend down between the two points by at least 0.005 of the height.
+std::optional<Eigen::Vector2d> shoulderCorner(const std::vector<Eigen::Vector2d>& profile, double base, double H) {
+  if (profile.empty()) return std::nullopt;
+  const double ua = base + 0.035 * H, ub = std::min(base + 0.095 * H, profile.back().x() - 5.0);
+  if (!(ub - ua > 0.03 * H)) return std::nullopt;
+  const auto ya = heightAt(profile, ua), yb = heightAt(profile, ub);
+  if (!ya || !yb) return std::nullopt;
+  const Eigen::Vector2d a(ua, *ya), e = (Eigen::Vector2d(ub, *yb) - a).normalized();
+  const auto above = [&](const Eigen::Vector2d& p) { return e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()); };
+  const Eigen::Vector2d* top = nullptr;
+  for (const auto& p : profile) {
+    if (p.x() >= ua && p.x() <= ub && (!top || above(p) > above(*top))) top = &p;
+  }
+  if (!top || !(above(*top) >= 0.005 * H)) return std::nullopt;
+  // Least squares: above ≈ c0 + c1 t + c2 t², t = u − u_top.
+  const double w = 0.012 * H;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  for (const auto& p : profile) {
+    const double t = p.x() - top->x();
+    if (std::abs(t) > w || p.x() < ua || p.x() > ub) continue;
+    const Eigen::Vector3d row(1.0, t, t * t);
+    A += row * row.transpose(), r += above(p) * row;
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(r);
+  const double t = c(2) < 0.0 ? std::clamp(-c(1) / (2.0 * c(2)), -w, w) : 0.0;
+  const double u = std::clamp(top->x() + t, ua, ub);
+  const auto y = heightAt(profile, u);
+  if (!y) return std::nullopt;
+  return Eigen::Vector2d(u, *y);
 }
 
 // The side neck point on a shoulder's top profile (u, y): the middle of the fillet from the
@@ -210,19 +331,14 @@ std::optional<Eigen::Vector2d> filletMiddle(const std::vector<Eigen::Vector2d>& 
 
 void findShouldersAndSideNeck(const BodyInputs& body, BodyRecord& record, const Neck& neck) {
   const double H = body.stature;
-  const double reach = 0.20 * H;
-  const Plane coronal(Eigen::Vector3d(0.0, neck.y, neck.centre.y()), Eigen::Vector3d::UnitZ());
+  const double reach = 0.16 * H;
   for (int s : {kLeft, kRight}) {
-    // Only the faces round this shoulder: from the neck out to `reach`, down to the armpits.
-    const Eigen::Vector3d centre(neck.centre.x() + s * 0.5 * reach, neck.y - 0.04 * H, neck.centre.y());
-    const Contours2d contours = inPlane(body.sweep.slicer().sectionNear(coronal, centre, 0.5 * reach + 0.07 * H));
     const auto armpit = record.at("armpit_" + side(s));
-    const std::vector<Eigen::Vector2d> profile = shoulderProfile(contours, coronal, neck, s, reach);
+    const std::vector<Eigen::Vector2d> raw = shoulderProfile(body, neck, s, reach), profile = smoothed(raw);
     // The profile runs down the side of the neck, along the shoulder, and down the arm: it
     // turns counter-clockwise (in (|x|, y)) into the shoulder at the side neck point and
     // clockwise into the arm at the acromion.
     const std::vector<Bend> b = bends(profile, 1.0, 20.0);
-    std::vector<Bend> armPart;
     // Where the neck's side is too short to be steep (a coarse mesh), the sharpest turn
     // into the shoulder instead.
     std::optional<Eigen::Vector2d> snp = filletMiddle(profile);
@@ -243,24 +359,11 @@ void findShouldersAndSideNeck(const BodyInputs& body, BodyRecord& record, const 
       continue;
     }
     // The acromion lies above the armpit, out from the side neck point.
-    const double from = snp ? snp->x() + 0.03 * H : neck.halfWidth + 0.05 * H;
-    for (const Bend& x : b) {
-      if (x.at.x() >= from && x.at.x() <= std::abs(armpit->x() - neck.centre.x()) + 0.05 * H && x.at.y() > armpit->y()) armPart.push_back(x);
-    }
-    // The profile may bend convexly more than once (a bump on top of the shoulder, then the
-    // turn into the arm): the acromion is at the outermost of the bends that reach half the
-    // sharpest one.
-    double sharpest = 0.0;
-    for (const Bend& x : armPart) sharpest = std::max(sharpest, -x.turn);
-    size_t start = 0;
-    for (size_t i = 0; i < armPart.size(); ++i) {
-      if (-armPart[i].turn >= 0.5 * sharpest && (i == 0 || -armPart[i - 1].turn < 0.5 * sharpest)) start = i;
-    }
-    const auto acromion = peakOf(std::vector<Bend>(armPart.begin() + static_cast<long>(start), armPart.end()), -1);
-    if (!acromion) {
+    const auto acromion = shoulderCorner(raw, snp ? snp->x() : neck.halfWidth + 0.02 * H, H);
+    if (!acromion || !(acromion->y() > armpit->y())) {
       record.missing("acromion_" + side(s), "the " + side(s) + " shoulder's top profile does not turn down into the arm above the armpit");
     } else {
-      record.found("acromion_" + side(s), {neck.centre.x() + s * acromion->first.x(), acromion->first.y(), neck.centre.y()}, 0.5);
+      record.found("acromion_" + side(s), {neck.centre.x() + s * acromion->x(), acromion->y(), neck.centre.y()}, 0.5);
     }
   }
 }
@@ -277,33 +380,84 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
   const double H = body.stature;
   const auto cervicale = record.at("cervicale");
   const double top = std::min(cervicale ? cervicale->y() - 0.01 * H : 0.845 * H, 0.845 * H), bottom = 0.785 * H;
-  const Plane sagittal(Eigen::Vector3d(0.0, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
-  const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {0.0, 0.5 * (top + bottom), neck.centre.y()}, 0.10 * H));
-  // Going up, the front recedes from the chest and then rises up the neck: the notch is the
-  // sharpest concave bend of z(y) between them.
-  constexpr double kWindow = 15.0;
-  std::vector<Bend> b;
-  for (double y = bottom; y <= top; y += 1.0) {
-    const double below = frontAt(c, sagittal, y - kWindow), here = frontAt(c, sagittal, y), above = frontAt(c, sagittal, y + kWindow);
-    if (below < -1e299 || here < -1e299 || above < -1e299) continue;
-    b.push_back({{y, here}, (above - here) / kWindow - (here - below) / kWindow});
+  // The front profile z(y), every 1 mm, the mean of five sagittal planes 0.004 of the height
+  // apart (as for the shoulders: a scan's noise is correlated over a mesh edge or two).
+  constexpr int kPlanes = 5;
+  const double from = bottom;
+  const int n = static_cast<int>(std::floor(top - from)) + 1;
+  std::vector<double> sum(static_cast<size_t>(n), 0.0), centre(static_cast<size_t>(n), -1e300);
+  std::vector<int> count(static_cast<size_t>(n), 0);
+  for (int k = 0; k < kPlanes; ++k) {
+    const double x = (k - kPlanes / 2) * 0.004 * H;
+    const Plane sagittal(Eigen::Vector3d(x, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
+    const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {x, 0.5 * (top + bottom), neck.centre.y()}, 0.06 * H));
+    for (int i = 0; i < n; ++i) {
+      const double z = frontAt(c, sagittal, from + i);
+      if (z < -1e299) continue;
+      sum[static_cast<size_t>(i)] += z, ++count[static_cast<size_t>(i)];
+      if (k == kPlanes / 2) centre[static_cast<size_t>(i)] = z;
+    }
   }
-  const auto notch = peakOf(b, +1);
-  if (!notch) {
+  const auto front = [&](double y) {
+    const auto i = static_cast<size_t>(std::lround(y - from));
+    return i < sum.size() && count[i] == kPlanes ? sum[i] / kPlanes : -1e300;
+  };
+  // Going up, the front recedes from the chest and then rises up the neck: the notch is the
+  // point of the profile deepest behind the chord between its ends (0.785 of the height and
+  // the top), its height the vertex of a parabola fitted to the depths within ±0.012 of the
+  // height of the deepest sample. The sharpest bend (the earlier rule) moved by up to 7 mm
+  // under 1 mm of noise on the GarmentCode bodies, this by at most 1.3 mm (three seeds).
+  std::vector<Eigen::Vector2d> pr;  // (y, z)
+  for (double y = bottom; y <= top; y += 1.0) {
+    if (front(y) > -1e299) pr.emplace_back(y, front(y));
+  }
+  if (pr.size() < 20) {
+    record.missing("front_neck_point", "no front midline profile between 0.785 and 0.845 of the height");
+    return;
+  }
+  const Eigen::Vector2d a = pr.front(), e = (pr.back() - a).normalized();
+  const auto behind = [&](const Eigen::Vector2d& q) { return e.y() * (q.x() - a.x()) - e.x() * (q.y() - a.y()); };
+  size_t deepest = 0;
+  for (size_t k = 0; k < pr.size(); ++k) {
+    if (behind(pr[k]) > behind(pr[deepest])) deepest = k;
+  }
+  if (!(behind(pr[deepest]) > 0.002 * H)) {
     record.missing("front_neck_point", "the front midline does not bend into the neck between 0.785 and 0.845 of the height");
     return;
   }
-  const double y = notch->first.x();
-  record.found("front_neck_point", {0.0, y, frontAt(c, sagittal, y)}, 0.6);
+  const double w = 0.012 * H;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  for (const auto& q : pr) {
+    const double d = q.x() - pr[deepest].x();
+    if (std::abs(d) > w) continue;
+    const Eigen::Vector3d row(1.0, d, d * d);
+    A += row * row.transpose(), r += behind(q) * row;
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(r);
+  const double y = pr[deepest].x() + (c(2) < 0.0 ? std::clamp(-c(1) / (2.0 * c(2)), -w, w) : 0.0);
+  // On the midline plane itself (the others lie a little behind it).
+  const auto i = static_cast<size_t>(std::lround(y - from));
+  record.found("front_neck_point", {0.0, y, centre[i] > -1e299 ? centre[i] : front(y)}, 0.6);
 }
 
 // The crease between the arm and the trunk on one side (s) of a merged section loop, on the
 // front (+1) or the back (−1) of `midZ`: the pocket of the loop under its hull that is
 // deepest there, and in it the depth-weighted middle of the points within 80 % of its depth
 // (a flat-bottomed crease has no single deepest point).
-std::optional<Eigen::Vector2d> crease(const std::vector<Eigen::Vector2d>& loop, int s, int frontBack, double minX, double midZ) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+struct Crease {
+  Eigen::Vector2d at;  // (x, z)
+  double depth;        // below the hull (mm)
+};
+std::optional<Crease> crease(const std::vector<Eigen::Vector2d>& loop, int s, int frontBack, double minX, double midZ) {
   const std::vector<size_t> hull = orderPreservingGrahamScan(loop);
-  std::optional<Eigen::Vector2d> best;
+  std::optional<Crease> best;
   double bestDepth = 0.0;
   for (size_t h = 0; h < hull.size(); ++h) {
     const size_t i = hull[h], j = hull[(h + 1) % hull.size()];
@@ -323,38 +477,84 @@ std::optional<Eigen::Vector2d> crease(const std::vector<Eigen::Vector2d>& loop, 
       const double d = depthOf(p);
       if (s * p.x() >= minX && frontBack * (p.y() - midZ) >= 0.0 && d >= 0.8 * deepest) sum += d * p, weight += d;
     }
-    best = sum / weight;
+    best = Crease{sum / weight, deepest};
   }
   return best;
 }
 
-// How far above the armpit the fold points are taken (fraction of the stature): high enough
-// that the arm and the trunk have merged into one loop with a crease on either side.
-constexpr double kFoldAbove = 0.018;
+// The armpit fold points: the tops of the creases between the arm and the trunk, front and
+// back. Going up from the armpit, the crease (the pocket of the merged loop under its hull
+// between arm and trunk) gets shallower, by about a third every 5 mm on the GarmentCode
+// bodies; the fold point is where its depth falls to 0.004 of the height (about 7 mm): between
+// the highest whole level (no hole of the mesh bridged) within 0.035 of the height above the
+// armpit that is still that deep and the whole level above it, interpolated on the logarithm
+// of the depth; in x and z, the median of the creases within ±0.006 of the height of there
+// (just above the armpit the crease moves by up to 10 mm from one level to the next). Unlike
+// a fixed height above the armpit this does not follow the armpit's height, which a hole in
+// the armpit moves by up to 8 mm. Where the crease is shallower than that on the lowest whole
+// level (its top inside a hole), the crease there, the nearest seen.
+constexpr double kFoldDepth = 0.004;
+constexpr double kFoldReach = 0.035;
+constexpr double kFoldBand = 0.006;
 
-// The armpit fold points: the creases between the arm and the trunk, front and back, in the
-// section just above the armpit where the arm has joined the trunk.
 void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
+  const double H = body.stature;
   for (int s : {kLeft, kRight}) {
     const auto armpit = record.at("armpit_" + side(s));
-    const auto fail = [&](const std::string& why) {
-      for (const char* fb : {"front", "back"}) record.missing(std::string("armpit_fold_") + fb + "_" + side(s), why);
-    };
     if (!armpit) {
-      fail("needs the " + side(s) + " armpit (the arm never separates from the trunk)");
-      continue;
-    }
-    const Level* level = nearestLevel(body.sweep, armpit->y() + kFoldAbove * body.stature);
-    const auto t = level ? body.sweep.trunk(*level) : std::nullopt;
-    if (!t) {
-      fail("no trunk section just above the " + side(s) + " armpit");
+      for (const char* fb : {"front", "back"}) {
+        record.missing(std::string("armpit_fold_") + fb + "_" + side(s), "needs the " + side(s) + " armpit (the arm never separates from the trunk)");
+      }
       continue;
     }
     for (int fb : {+1, -1}) {
       const std::string name = std::string("armpit_fold_") + (fb > 0 ? "front" : "back") + "_" + side(s);
-      const auto p = crease(level->loops[*t].points, s, fb, 0.5 * std::abs(armpit->x()), armpit->z());
-      if (p) record.found(name, {p->x(), level->y, p->y()}, 0.5);
-      else record.missing(name, "no crease between the " + side(s) + " arm and the trunk just above the armpit");
+      // (level y, crease) on the whole levels from the armpit up.
+      std::vector<std::pair<double, std::optional<Crease>>> up;
+      for (const Level& level : body.sweep.levels()) {
+        if (level.y < armpit->y() || level.y > armpit->y() + kFoldReach * H) continue;
+        const auto t = body.sweep.trunk(level);
+        if (!t || level.loops[*t].bridged) continue;
+        // The loop averaged over ±2 of its points: a scan's noise would deepen every pocket.
+        const auto& raw = level.loops[*t].points;
+        const size_t m = raw.size();
+        std::vector<Eigen::Vector2d> loop(m);
+        for (size_t i = 0; i < m; ++i) loop[i] = (raw[(i + m - 2) % m] + raw[(i + m - 1) % m] + raw[i] + raw[(i + 1) % m] + raw[(i + 2) % m]) / 5.0;
+        up.emplace_back(level.y, crease(loop, s, fb, 0.5 * std::abs(armpit->x()), armpit->z()));
+      }
+      const double deep = kFoldDepth * H;
+      std::optional<size_t> top;
+      for (size_t i = 0; i + 1 < up.size(); ++i) {
+        if (up[i].second && up[i].second->depth >= deep) top = i;
+      }
+      if (!top && !up.empty() && up.front().second && up.front().second->depth > 0.0) {
+        // The crease's top is inside a hole: the lowest whole level's crease, the nearest seen.
+        std::vector<double> xs, zs;
+        for (const auto& [yy, c] : up) {
+          if (c && std::abs(yy - up.front().first) <= kFoldBand * H) xs.push_back(c->at.x()), zs.push_back(c->at.y());
+        }
+        record.found(name, {median(xs), up.front().first, median(zs)}, 0.4);
+        continue;
+      }
+      if (!top) {
+        record.missing(name, "no crease between the " + side(s) + " arm and the trunk just above the armpit");
+        continue;
+      }
+      const auto& [y0, c0] = up[*top];
+      const auto& [y1, c1] = up[*top + 1];
+      Eigen::Vector2d at = c0->at;
+      double y = y0;
+      if (c1 && c1->depth > 0.0) {
+        const double f = std::clamp(std::log(c0->depth / deep) / std::log(c0->depth / c1->depth), 0.0, 1.0);
+        at = (1.0 - f) * c0->at + f * c1->at, y = y0 + f * (y1 - y0);
+      }
+      // Its place across the levels near that height, robustly.
+      std::vector<double> xs, zs;
+      for (const auto& [yy, c] : up) {
+        if (c && std::abs(yy - y) <= kFoldBand * H) xs.push_back(c->at.x()), zs.push_back(c->at.y());
+      }
+      if (!xs.empty()) at = Eigen::Vector2d(median(xs), median(zs));
+      record.found(name, {at.x(), y, at.y()}, 0.5);
     }
   }
 }
@@ -461,9 +661,13 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
     // The side neck points sit in the fillet into the shoulders, so the plane through them
     // grazes the shoulders and its loop may run out over one (a scan's noise is enough): it
     // is taken 3 mm higher, and raised 2 mm at a time (up to 21 mm) until the loop stays
-    // round the neck (no wider than the side neck points allow).
+    // round the neck (no wider than the side neck points allow). The girth falls by 3-5 mm
+    // per mm of lift there, so it is interpolated between the last lift too wide and the
+    // first one round the neck, to where the loop is exactly that wide: a step of 2 mm
+    // changed it by up to 8 mm under noise.
     const double halfWidth = 0.5 * std::abs(p[1].x() - p[2].x());
     std::optional<double> girth;
+    std::optional<std::pair<double, double>> over;  // (width, girth) at the last lift too wide
     for (double lift = 3.0; lift <= 21.0 && !girth; lift += 2.0) {
       std::vector<Eigen::Vector3d> q = p;
       for (auto& x : q) x.y() += lift;
@@ -471,7 +675,16 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
       if (!g) continue;
       double width = 0.0;
       for (const auto& c : g->envelope) width = std::max(width, std::abs(c.x()));
-      if (width <= halfWidth) girth = g->convexLength;
+      if (width > halfWidth) {
+        over = std::make_pair(width, g->convexLength);
+        continue;
+      }
+      girth = g->convexLength;
+      if (over) {
+        // Between the two lifts, where the loop's width is the side neck points' exactly.
+        const double f = (over->first - halfWidth) / (over->first - width);
+        girth = over->second + f * (g->convexLength - over->second);
+      }
     }
     if (girth) {
       record.put("neck_base_girth", *girth, {"cervicale", "side_neck_point_left", "side_neck_point_right", "front_neck_point"});
@@ -480,11 +693,21 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
     }
   }
 
-  // Armscye: round the arm's root in the plane through the acromion and the armpit that
-  // holds the front-to-back direction; below the armpit that plane runs into the trunk, so
-  // the tape is the hull of the section above the armpit's level and the armpit itself.
+  // Armscye: round the arm's root in the plane through the acromion and the point under the
+  // arm that holds the front-to-back direction; below the armpit that plane runs into the
+  // trunk, so the tape is the hull of the section above the armpit's level and that point.
   if (have(record, {"acromion_right", "armpit_right"}, "armscye_girth")) {
-    const Eigen::Vector3d a = *record.at("acromion_right"), p = *record.at("armpit_right");
+    const Eigen::Vector3d a = *record.at("acromion_right");
+    // Under the arm at the armpit's height, but midway between the fold points in x and z:
+    // over a hole in the armpit its estimate moves by up to 6 mm sideways, which turned the
+    // plane and changed the girth by up to 15 mm; the fold points move by less than 2 mm there.
+    Eigen::Vector3d p = *record.at("armpit_right");
+    std::vector<std::string> used{"acromion_right", "armpit_right"};
+    const auto ff = record.at("armpit_fold_front_right"), fb = record.at("armpit_fold_back_right");
+    if (ff && fb) {
+      p = Eigen::Vector3d(0.5 * (ff->x() + fb->x()), p.y(), 0.5 * (ff->z() + fb->z()));
+      used.insert(used.end(), {"armpit_fold_front_right", "armpit_fold_back_right"});
+    }
     const Eigen::Vector3d normal = (a - p).cross(Eigen::Vector3d::UnitZ());
     std::optional<double> girth;
     if (normal.norm() > 1e-6) {
@@ -506,7 +729,7 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
         girth = g.convexLength;
       }
     }
-    if (girth) record.put("armscye_girth", *girth, {"acromion_right", "armpit_right"});
+    if (girth) record.put("armscye_girth", *girth, used);
     else record.cannot("armscye_girth", "no section round the right arm's root between the acromion and the armpit");
   }
 
