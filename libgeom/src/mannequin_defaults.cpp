@@ -80,7 +80,7 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   // The survey's chest girth is taken over the bust points: the bust section. A woman's has
   // breasts standing forward of it (GarmentCode's mean woman: underbust 0.83 of the bust).
   MannequinSection chest = section(chestY, 0.5 * m("chestbreadth", 0.285 * chestGirth), chestD, female ? 0.05 : 0.05);
-  chest.bust = (female ? 0.2 : 0.06) * chestD;  // a man's pectorals stand forward a little
+  chest.bust = (female ? 0.2 : 0.1) * chestD;  // a man's pectorals stand forward a little
   chest = withGirth(chest, chestGirth);
   // Above the waist, whose level is the trunk's narrowest.
   const double underbustGirth = m("underbustcircumference", std::max((female ? 0.83 : 0.905) * chestGirth, waistGirth + 0.05 * chestGirth));

@@ -116,9 +116,6 @@ class Fitter {
     keepArmsApart(p);
   }
 
-  // The body was not reached by a step (a step halved back): nothing to learn from it.
-  void forget() { pending_.clear(); }
-
  private:
   // Where a landmark's level moves with the girths (the thigh at the gluteal fold) a girth
   // changes more or less than its section: each row of the Jacobian is scaled by what the
@@ -304,31 +301,6 @@ class Fitter {
   std::map<std::string, std::pair<double, double>> pending_;  // by key: measured, predicted change
 };
 
-// The parameters a + t (b − a), section by section (both from the same defaults).
-MannequinParameters blended(const MannequinParameters& a, const MannequinParameters& b, double t) {
-  MannequinParameters out = b;
-  const auto mix = [t](double p, double q) { return p + t * (q - p); };
-  const auto sections = [&](const std::vector<MannequinSection>& x, std::vector<MannequinSection>& y) {
-    for (size_t k = 0; k < y.size() && k < x.size(); ++k) {
-      MannequinSection& s = y[k];
-      const MannequinSection& r = x[k];
-      s.height = mix(r.height, s.height), s.centreX = mix(r.centreX, s.centreX), s.centreZ = mix(r.centreZ, s.centreZ);
-      s.halfWidth = mix(r.halfWidth, s.halfWidth), s.halfDepth = mix(r.halfDepth, s.halfDepth);
-      s.asymmetry = mix(r.asymmetry, s.asymmetry), s.squareness = mix(r.squareness, s.squareness), s.bust = mix(r.bust, s.bust);
-    }
-  };
-  sections(a.trunk, out.trunk);
-  const auto limb = [&](const MannequinLimb& x, MannequinLimb& y) {
-    sections(x.sections, y.sections);
-    y.origin = x.origin + t * (y.origin - x.origin);
-    y.axis = (x.axis + t * (y.axis - x.axis)).normalized();
-    y.widthAxis = (x.widthAxis + t * (y.widthAxis - x.widthAxis)).normalized();
-  };
-  limb(a.leg, out.leg), limb(a.foot, out.foot), limb(a.arm, out.arm);
-  out.stature = mix(a.stature, b.stature);
-  return out;
-}
-
 void checkRequests(const std::map<std::string, double>& measurements) {
   for (const auto& [key, value] : measurements) {
     if (!findMeasurement(key)) throw InvalidInput("mannequin: \"" + key + "\" is not a body measurement key (sartor-cli measure lists them)");
@@ -419,11 +391,10 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   MannequinFit fit;
   fit.parameters = mannequinFromSurveyTable(sex, table);
   Fitter fitter(measurements);
-  // The best body so far by the sum of squared errors in tolerances: a step that makes it
-  // worse (the linear model's guess too far from where it holds) is halved back towards it.
+  // The best body so far by the sum of squared errors in tolerances: where the steps do not
+  // reach every tolerance (a landmark that jumps between levels), the best one is kept.
   std::optional<MannequinFit> best;
   double bestCost = std::numeric_limits<double>::infinity();
-  int halvings = 0;
   for (int build = 1;; ++build) {
     const Progress stage = progress.subRange(static_cast<double>(build - 1) / options.maxBuilds, static_cast<double>(build) / options.maxBuilds);
     stage.report(0.0, "building the body");
@@ -449,18 +420,11 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
     }
     fit.largestErrors.push_back(largest);
     if (fit.converged || build == options.maxBuilds) break;
-    if (cost > bestCost && halvings < 3) {
-      fit.parameters = blended(best->parameters, fit.parameters, 0.5);
-      fitter.forget();
-      ++halvings;
-      continue;
-    }
     if (cost <= bestCost) best = fit, bestCost = cost;
-    halvings = 0;
     fitter.step(fit.parameters, fit.measurement);
   }
   if (best && !fit.converged && bestCost < std::numeric_limits<double>::infinity()) {
-    // The last body may be a halved step that was still worse: keep the best one.
+    // The last step may have made it worse: keep the best body.
     double cost = 0.0;
     for (const auto& [key, value] : measurements) {
       if (!steered(key)) continue;
