@@ -14,10 +14,14 @@
 
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
+#include "public_bodies.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
 using namespace sartor::geom;
 namespace fs = std::filesystem;
+using sartor::testing::garmentCodeBody;
+using sartor::testing::published;
+using sartor::testing::surveyColumns;
 
 namespace {
 
@@ -33,47 +37,8 @@ double allowable(const std::string& key) {
   return it == e.end() ? 4.0 : it->second;
 }
 
-TriangleMesh garmentCodeBody(const std::string& name) {
-  return readMesh(kData / "garmentcode" / "bodies" / (name + ".obj"), InputFrame{.units = LengthUnit::Metre}).mesh;
-}
 
-// The published measurements in a GarmentCode yaml (cm), by their key.
-std::map<std::string, double> published(const std::string& name) {
-  std::ifstream in(kData / "garmentcode" / "bodies" / (name + ".yaml"));
-  std::map<std::string, double> values;
-  for (std::string line; std::getline(in, line);) {
-    const auto colon = line.find(':');
-    if (colon == std::string::npos || line.rfind("  ", 0) != 0) continue;
-    std::string key = line.substr(0, colon);
-    key.erase(0, key.find_first_not_of(' '));
-    try {
-      values[key] = std::stod(line.substr(colon + 1));
-    } catch (const std::exception&) {
-    }
-  }
-  return values;
-}
 
-// The survey's column `name` from an ANSUR II CSV, one value per subject (mm).
-std::map<std::string, std::vector<double>> surveyColumns(const fs::path& csv, const std::vector<std::string>& wanted) {
-  std::ifstream in(csv);
-  std::string header;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {
-  }
-  std::map<std::string, std::vector<double>> columns;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream row(line);
-    std::string cell;
-    for (size_t i = 0; std::getline(row, cell, ','); ++i) {
-      if (i < names.size() && std::find(wanted.begin(), wanted.end(), names[i]) != wanted.end()) {
-        columns[names[i]].push_back(std::atof(cell.c_str()));
-      }
-    }
-  }
-  return columns;
-}
 
 // The 1st and 99th percentiles.
 std::pair<double, double> percentiles1And99(std::vector<double> values) {

@@ -14,11 +14,14 @@
 
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/loft.hpp"
+#include "public_bodies.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "shoulder_neck.hpp"
 
 using namespace sartor::geom;
 namespace fs = std::filesystem;
+using sartor::testing::garmentCodeBody;
+using sartor::testing::published;
 
 namespace {
 
@@ -45,9 +48,6 @@ double ramanujan(double a, double b) {
   return std::numbers::pi * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
 }
 
-TriangleMesh garmentCodeBody(const std::string& name) {
-  return readMesh(kData / "garmentcode" / "bodies" / (name + ".obj"), InputFrame{.units = LengthUnit::Metre}).mesh;
-}
 
 TriangleMesh makeHumanBody() {
   MeshReadOptions options;
@@ -56,39 +56,10 @@ TriangleMesh makeHumanBody() {
   return readMesh(kData / "makehuman" / "base.obj", options).mesh;
 }
 
-// The published measurements in a GarmentCode yaml (cm), by their key.
-std::map<std::string, double> published(const std::string& name) {
-  std::ifstream in(kData / "garmentcode" / "bodies" / (name + ".yaml"));
-  std::map<std::string, double> values;
-  for (std::string line; std::getline(in, line);) {
-    const auto colon = line.find(':');
-    if (colon == std::string::npos || line.rfind("  ", 0) != 0) continue;
-    std::string key = line.substr(0, colon);
-    key.erase(0, key.find_first_not_of(' '));
-    try {
-      values[key] = std::stod(line.substr(colon + 1));
-    } catch (const std::exception&) {
-    }
-  }
-  return values;
-}
 
 // The 1st and 99th percentiles of ANSUR II female columns.
 std::map<std::string, std::pair<double, double>> femaleSurvey(const std::vector<std::string>& columns) {
-  std::ifstream in(kData / "ansur2" / "ANSUR_II_FEMALE_Public.csv");
-  std::string header;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {
-  }
-  std::map<std::string, std::vector<double>> samples;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream row(line);
-    std::string cell;
-    for (size_t i = 0; std::getline(row, cell, ','); ++i) {
-      if (i < names.size() && std::find(columns.begin(), columns.end(), names[i]) != columns.end()) samples[names[i]].push_back(std::atof(cell.c_str()));
-    }
-  }
+  auto samples = sartor::testing::surveyColumns(kData / "ansur2" / "ANSUR_II_FEMALE_Public.csv", columns);
   std::map<std::string, std::pair<double, double>> out;
   for (auto& [column, v] : samples) {
     std::sort(v.begin(), v.end());
