@@ -415,9 +415,11 @@ class BodyMeasurer {
     const auto waist = at("waist_side_left");
     if (!waist) return cannot("back_neck_to_waist", "no waist level");
     const Eigen::Vector3d from(0.0, best, backAt(best)), to(0.0, waist->y(), backAt(waist->y()));
-    if (const auto loop = loopNear(sagittal, from); loop && to.z() < 1e299) {
-      put("back_neck_to_waist", sectionArcLength(sagittal.contours[*loop], sagittal.plane, from, to, true).length,
-          {"cervicale", "waist_side_left"});
+    const auto loop = loopNear(sagittal, from);
+    const double arc = loop && to.z() < 1e299 ? sectionArcLength(sagittal.contours[*loop], sagittal.plane, from, to, true).length : 0.0;
+    // An arc shorter than its chord ran on another piece of the section (holes split it).
+    if (arc >= (to - from).norm() - 1.0 && arc > 0.0) {
+      put("back_neck_to_waist", arc, {"cervicale", "waist_side_left"});
     } else {
       cannot("back_neck_to_waist", "the midline section is not a closed loop (a hole at the crown or the crotch)");
     }
