@@ -117,7 +117,7 @@ class Fitter {
   }
 
  private:
-  // Where a landmark's level moves with the girths (the thigh at the gluteal fold) a girth
+  // Where a landmark's level moves with the girths (a man's bust on his pectorals) a girth
   // changes more or less than its section: each row of the Jacobian is scaled by what the
   // last step did against what it predicted (a diagonal Broyden update), within 1/4–4.
   void learnGains(const BodyMeasurement& m) {
