@@ -1,50 +1,16 @@
 // sartor-cli mannequin: the standard mannequin, deformed to a measurement file when one is
 // given, written as a mesh; prints what was asked next to what the body measures.
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "commands.hpp"
+#include "sartor/core/measurement_request.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin_fit.hpp"
 #include "sartor/geom/mesh_io.hpp"
-#include "sartor/geom/seamly_measurements.hpp"
 
 namespace sartor::cli {
-namespace {
-
-// A `measurements` object of {"value_mm": v} (the shape `measure --format json` prints), or
-// a Seamly2D individual measurements file.
-std::map<std::string, double> readRequest(const std::string& path) {
-  std::map<std::string, double> request;
-  if (std::filesystem::path(path).extension() == ".vit") {
-    const geom::MeasurementFile file = geom::readVit(path);
-    for (const auto& w : file.warnings) Output::warning(path + ": " + w);
-    for (const auto& [key, m] : file.set.values) request[key] = m.valueMm;
-    return request;
-  }
-  std::ifstream in(path);
-  if (!in) throw FileError(path + ": cannot open");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw FileError(path + ": not valid JSON: " + e.what());
-  }
-  if (!doc.is_object() || !doc.contains("measurements") || !doc["measurements"].is_object()) {
-    throw FileError(path + ": expected {\"measurements\": {key: {\"value_mm\": v}}}, as `sartor-cli measure --format json` prints");
-  }
-  for (const auto& [key, m] : doc["measurements"].items()) {
-    if (!m.is_object() || !m.contains("value_mm") || !m["value_mm"].is_number()) {
-      throw FileError(path + ": measurements." + key + " has no number \"value_mm\"");
-    }
-    request[key] = m["value_mm"].get<double>();
-  }
-  return request;
-}
-
-}  // namespace
 
 void addMannequinCommand(CLI::App& app, const Output& output, Action& action) {
   auto* command = app.add_subcommand("mannequin", "Write the standard mannequin, deformed to a set of body measurements");
@@ -65,7 +31,12 @@ void addMannequinCommand(CLI::App& app, const Output& output, Action& action) {
   command->callback([&output, &action, args] {
     action = [&output, args] {
       const geom::Sex sex = args->sex == "male" ? geom::Sex::Male : geom::Sex::Female;
-      const std::map<std::string, double> request = args->measurements.empty() ? std::map<std::string, double>{} : readRequest(args->measurements);
+      std::map<std::string, double> request;
+      if (!args->measurements.empty()) {
+        core::MeasurementRequest read = core::readMeasurementRequest(args->measurements);
+        for (const auto& w : read.warnings) Output::warning(args->measurements + ": " + w);
+        request = std::move(read.values);
+      }
       geom::MannequinFitOptions options;
       options.maxEdgeLength = args->edge;
       const geom::MannequinFit fit = geom::fitMannequin(sex, request, options, Output::progress());

@@ -1,6 +1,7 @@
 # sartor::core — the document model and the operations the CLI and GUI share. No Qt, no VTK.
 add_library(sartor_core
   src/demo.cpp
+  src/measurement_request.cpp
   src/section_measurement.cpp)
 add_library(sartor::core ALIAS sartor_core)
 target_include_directories(sartor_core PUBLIC
