@@ -1,6 +1,17 @@
 #include "main_window.hpp"
 
 #include <QApplication>
+#include <QDockWidget>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QPointer>
+#include <QProgressDialog>
+#include <QTableWidget>
+#include <QTimer>
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <thread>
 #include <QCloseEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -15,7 +26,10 @@
 #include "about_dialog.hpp"
 #include "body_viewport.hpp"
 #include "sartor/geom/mesh_io.hpp"
+#include "sartor/core/measurement_request.hpp"
+#include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
+#include "sartor/geom/mannequin_fit.hpp"
 #include "sartor/geom/placeholder_body.hpp"
 
 namespace sartor::gui {
@@ -57,6 +71,8 @@ void MainWindow::createMenus() {
   open->setShortcut(QKeySequence::Open);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   file->addAction(tr("&Standard Mannequin"), this, &MainWindow::showSampleBody);
+  QAction* fitMannequin = file->addAction(tr("Mannequin from &Measurements…"), this, &MainWindow::fitMannequinDialog);
+  fitMannequin->setShortcut(QKeySequence(tr("Ctrl+M")));
   file->addSeparator();
   QAction* exportImage = file->addAction(tr("&Export Viewport Image…"), this, &MainWindow::exportViewportImage);
   exportImage->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
@@ -125,6 +141,119 @@ void MainWindow::showSampleBody() {
   }
   viewport_->setBody(body);
   bodyStatus_->setText(describe(body));
+}
+
+void MainWindow::fitMannequinDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Measurements to Fit"), QString(),
+                                                    tr("Measurements (*.json *.vit *.smis);;All files (*)"));
+  if (path.isEmpty()) return;
+  bool ok = false;
+  const QString sex = QInputDialog::getItem(this, tr("Mannequin"), tr("Body:"), {tr("Female"), tr("Male")}, 0, false, &ok);
+  if (ok) fitMannequinTo(path, sex == tr("Male") ? geom::Sex::Male : geom::Sex::Female);
+}
+
+void MainWindow::fitMannequinTo(const QString& path, geom::Sex sex) {
+  if (fitting_) {
+    statusBar()->showMessage(tr("A mannequin is being fitted already"), 5000);
+    return;
+  }
+  std::map<std::string, double> request;
+  try {
+    request = core::readMeasurementRequest(path.toStdString()).values;
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot read the measurements"), QString::fromStdString(e.what()));
+    emit mannequinFitted(false);
+    return;
+  }
+  // The fit runs on a thread of its own; the dialog polls its progress and asks it to stop.
+  struct Job {
+    std::atomic<double> fraction{0.0};
+    std::atomic<bool> cancel{false};
+  };
+  const auto job = std::make_shared<Job>();
+  auto* dialog = new QProgressDialog(tr("Fitting the mannequin to %1…").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 100, this);
+  dialog->setWindowModality(Qt::WindowModal);
+  dialog->setMinimumDuration(300);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QProgressDialog::canceled, this, [job] { job->cancel = true; });
+  auto* timer = new QTimer(dialog);
+  connect(timer, &QTimer::timeout, dialog, [dialog, job] { dialog->setValue(static_cast<int>(100.0 * job->fraction)); });
+  timer->start(100);
+  fitting_ = true;
+  const QPointer<MainWindow> window(this);
+  const QPointer<QProgressDialog> progress(dialog);
+  std::thread([window, progress, job, request, sex, path] {
+    // Back on the window's thread: the window or the dialog may have gone meanwhile.
+    const auto finish = [window, progress](std::function<void(MainWindow&)> then) {
+      QMetaObject::invokeMethod(
+          qApp,
+          [window, progress, then] {
+            if (progress) progress->close();
+            if (!window) return;
+            window->fitting_ = false;
+            then(*window);
+          },
+          Qt::QueuedConnection);
+    };
+    try {
+      const geom::Progress report([job](double fraction, std::string_view) {
+        job->fraction = fraction;
+        return !job->cancel;
+      });
+      auto fit = std::make_shared<geom::MannequinFit>(geom::fitMannequin(sex, request, {}, report));
+      finish([fit, path](MainWindow& w) { w.showFit(*fit, path); });
+    } catch (const sartor::Cancelled&) {
+      finish([](MainWindow& w) {
+        w.statusBar()->showMessage(tr("Fitting cancelled; the body shown is unchanged"), 8000);
+        emit w.mannequinFitted(false);
+      });
+    } catch (const std::exception& e) {
+      const QString why = QString::fromStdString(e.what());
+      finish([why](MainWindow& w) {
+        QMessageBox::critical(&w, tr("Cannot fit the mannequin"), why);
+        emit w.mannequinFitted(false);
+      });
+    }
+  }).detach();
+}
+
+void MainWindow::showFit(const geom::MannequinFit& fit, const QString& path) {
+  viewport_->setBody(fit.mesh);
+  bodyStatus_->setText(describe(fit.mesh));
+  setWindowTitle(tr("Mannequin for %1 — Sartor").arg(QFileInfo(path).fileName()));
+  if (!measurementDock_) {
+    measurementDock_ = new QDockWidget(tr("Measurements"), this);
+    measurementDock_->setObjectName(QStringLiteral("measurements"));
+    measurementTable_ = new QTableWidget(0, 5, measurementDock_);
+    measurementTable_->setHorizontalHeaderLabels({tr("Measurement"), tr("Requested (mm)"), tr("Achieved (mm)"), tr("Difference"), tr("Fitted")});
+    measurementTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    measurementTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    measurementTable_->verticalHeader()->hide();
+    measurementDock_->setWidget(measurementTable_);
+    addDockWidget(Qt::RightDockWidgetArea, measurementDock_);
+  }
+  measurementDock_->show();
+  measurementTable_->setRowCount(0);
+  const auto number = [](double v) { return QString::number(v, 'f', 1); };
+  for (const geom::MeasurementDefinition& d : geom::bodyMeasurementKeys()) {
+    const auto it = fit.measurements.find(std::string(d.key));
+    if (it == fit.measurements.end()) continue;
+    const geom::FittedMeasurement& m = it->second;
+    const int row = measurementTable_->rowCount();
+    measurementTable_->insertRow(row);
+    measurementTable_->setItem(row, 0, new QTableWidgetItem(QString::fromUtf8(d.key.data(), static_cast<int>(d.key.size()))));
+    measurementTable_->setItem(row, 1, new QTableWidgetItem(m.requestedMm ? number(*m.requestedMm) : QString()));
+    measurementTable_->setItem(row, 2, new QTableWidgetItem(m.achievedMm ? number(*m.achievedMm) : QString()));
+    measurementTable_->setItem(row, 3, new QTableWidgetItem(m.requestedMm && m.achievedMm ? QString::asprintf("%+.1f", *m.achievedMm - *m.requestedMm) : QString()));
+    measurementTable_->setItem(row, 4, new QTableWidgetItem(m.requestedMm ? (m.steered ? tr("yes") : tr("no: follows from the others")) : QString()));
+  }
+  // Wide enough for every column, the viewport keeping the rest.
+  measurementTable_->resizeColumnsToContents();
+  measurementDock_->setMinimumWidth(std::min(width() / 2, measurementTable_->horizontalHeader()->length() + 30));
+  statusBar()->showMessage(fit.converged ? tr("Mannequin fitted (%1 bodies built and measured): every fitted measurement within tolerance").arg(fit.builds)
+                                         : tr("Mannequin fitted, but not every fitted measurement is within tolerance: see Measurements"),
+                           10000);
+  emit mannequinFitted(true);
 }
 
 void MainWindow::openBodyDialog() {

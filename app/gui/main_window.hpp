@@ -4,9 +4,16 @@
 #include <QStringList>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
+class QTableWidget;
 class QUndoStack;
+
+namespace sartor::geom {
+enum class Sex;
+struct MannequinFit;
+}  // namespace sartor::geom
 
 namespace sartor::gui {
 
@@ -24,6 +31,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] BodyViewport* viewport() const { return viewport_; }
   [[nodiscard]] QUndoStack* undoStack() const { return undoStack_; }
   [[nodiscard]] QStringList recentFiles() const { return recentFiles_; }
+  /// The Measurements dock's table: key, requested, achieved, difference (mm), fitted.
+  [[nodiscard]] QTableWidget* measurementTable() const { return measurementTable_; }
 
  public slots:
   /// Shows the body in `path` (any format geom::readMesh knows); on failure says why and keeps
@@ -31,6 +40,14 @@ class MainWindow : public QMainWindow {
   bool openBody(const QString& path);
   /// Shows the built-in standard mannequin (female, ANSUR II medians).
   void showSampleBody();
+  /// Fits the standard mannequin to the measurements in `path` (measure's JSON or a .vit)
+  /// on a worker thread, with a progress dialog that can cancel it; shows the body and the
+  /// requested and achieved values when done (mannequinFitted), says why when it cannot.
+  void fitMannequinTo(const QString& path, sartor::geom::Sex sex);
+
+ signals:
+  /// A fit has ended: `ok` false when it failed or was cancelled.
+  void mannequinFitted(bool ok);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -38,6 +55,8 @@ class MainWindow : public QMainWindow {
  private:
   void createMenus();
   void openBodyDialog();
+  void fitMannequinDialog();
+  void showFit(const sartor::geom::MannequinFit& fit, const QString& path);
   void exportViewportImage();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
@@ -48,6 +67,9 @@ class MainWindow : public QMainWindow {
   QUndoStack* undoStack_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QLabel* bodyStatus_ = nullptr;
+  QDockWidget* measurementDock_ = nullptr;
+  QTableWidget* measurementTable_ = nullptr;
+  bool fitting_ = false;
   QStringList recentFiles_;
 };
 

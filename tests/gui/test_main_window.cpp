@@ -5,6 +5,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -16,6 +17,7 @@
 #include "main_window.hpp"
 #include "sartor/core/build_info.hpp"
 #include "sartor/core/demo.hpp"
+#include "sartor/geom/mannequin.hpp"
 
 using sartor::gui::MainWindow;
 using sartor::gui::ViewPreset;
@@ -174,6 +176,51 @@ class MainWindowTest : public QObject {
     QVERIFY2(shown.contains(QStringLiteral("customer.off")), qPrintable(shown));
     const int after = silhouetteOf(window.viewport()->grabViewport()).pixels;
     QCOMPARE(after, before);
+  }
+
+  // A customer's measurements in, her mannequin shown and the achieved values listed.
+  void fitsTheMannequinToAMeasurementFile() {
+    QTemporaryDir dir;
+    const QString request = dir.filePath(QStringLiteral("customer.json"));
+    QFile file(request);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(R"({"measurements": {"stature": {"value_mm": 1700}, "waist_girth": {"value_mm": 780}, "hip_girth": {"value_mm": 1060}}})");
+    file.close();
+    MainWindow window;
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const int before = silhouetteOf(window.viewport()->grabViewport()).pixels;
+    QSignalSpy fitted(&window, &MainWindow::mannequinFitted);
+    window.fitMannequinTo(request, sartor::geom::Sex::Female);
+    QVERIFY(fitted.wait(30000));
+    QCOMPARE(fitted.front().front().toBool(), true);
+    QTableWidget* table = window.measurementTable();
+    QVERIFY(table != nullptr);
+    QMap<QString, int> row;
+    for (int r = 0; r < table->rowCount(); ++r) row[table->item(r, 0)->text()] = r;
+    QVERIFY(row.contains(QStringLiteral("waist_girth")));
+    QCOMPARE(table->item(row[QStringLiteral("waist_girth")], 1)->text(), QStringLiteral("780.0"));
+    QVERIFY(std::abs(table->item(row[QStringLiteral("waist_girth")], 2)->text().toDouble() - 780.0) <= 2.0);
+    QVERIFY(std::abs(table->item(row[QStringLiteral("stature")], 2)->text().toDouble() - 1700.0) <= 3.0);
+    QTest::qWait(100);
+    const QImage image = window.viewport()->grabViewport();
+    QVERIFY(image.save(outputPath(QStringLiteral("main_window_fitted.png"))));
+    QVERIFY(window.grab().save(outputPath(QStringLiteral("main_window_fitted_whole.png"))));
+    QVERIFY(silhouetteOf(image).pixels > 0 && silhouetteOf(image).pixels != before);  // another body
+  }
+
+  void aMeasurementFileThatCannotBeReadIsReported() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy fitted(&window, &MainWindow::mannequinFitted);
+    QString shown;
+    closeNextMessageBox(&shown);
+    window.fitMannequinTo(QStringLiteral("/nonexistent/customer.vit"), sartor::geom::Sex::Male);
+    QCOMPARE(fitted.count(), 1);
+    QCOMPARE(fitted.front().front().toBool(), false);
+    QVERIFY2(shown.contains(QStringLiteral("customer.vit")), qPrintable(shown));
   }
 
  private:
