@@ -5,6 +5,8 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QSurfaceFormat>
+#include <QProgressDialog>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -208,6 +210,28 @@ class MainWindowTest : public QObject {
     QVERIFY(image.save(outputPath(QStringLiteral("main_window_fitted.png"))));
     QVERIFY(window.grab().save(outputPath(QStringLiteral("main_window_fitted_whole.png"))));
     QVERIFY(silhouetteOf(image).pixels > 0 && silhouetteOf(image).pixels != before);  // another body
+  }
+
+  void cancellingAFitKeepsTheBodyShown() {
+    QTemporaryDir dir;
+    const QString request = dir.filePath(QStringLiteral("customer.json"));
+    QFile file(request);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(R"({"measurements": {"stature": {"value_mm": 1580}, "bust_girth": {"value_mm": 1010}, "hip_girth": {"value_mm": 1100}}})");
+    file.close();
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QString title = window.windowTitle();
+    QSignalSpy fitted(&window, &MainWindow::mannequinFitted);
+    window.fitMannequinTo(request, sartor::geom::Sex::Female);
+    QProgressDialog* progress = window.findChild<QProgressDialog*>();
+    QVERIFY(progress != nullptr);
+    emit progress->canceled();  // as its Cancel button does
+    QVERIFY(fitted.wait(30000));
+    QCOMPARE(fitted.front().front().toBool(), false);
+    QCOMPARE(window.windowTitle(), title);  // the standard mannequin still shown
+    QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("cancelled")), qPrintable(window.statusBar()->currentMessage()));
   }
 
   void aMeasurementFileThatCannotBeReadIsReported() {
