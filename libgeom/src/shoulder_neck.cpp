@@ -435,7 +435,8 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
     A += row * row.transpose(), r += behind(q) * row;
   }
   const Eigen::Vector3d c = A.ldlt().solve(r);
-  const double y = pr[deepest].x() + (c(2) < 0.0 ? std::clamp(-c(1) / (2.0 * c(2)), -w, w) : 0.0);
+  // (Kept inside the profile: a vertex beyond its ends has no depth there to stand on.)
+  const double y = std::clamp(pr[deepest].x() + (c(2) < 0.0 ? std::clamp(-c(1) / (2.0 * c(2)), -w, w) : 0.0), pr.front().x(), pr.back().x());
   // On the midline plane itself (the others lie a little behind it).
   const auto i = static_cast<size_t>(std::lround(y - from));
   record.found("front_neck_point", {0.0, y, centre[i] > -1e299 ? centre[i] : front(y)}, 0.6);
