@@ -71,7 +71,7 @@ TriangleMesh partMesh(const MannequinLimb& frame, const std::vector<MannequinSec
     curves.push_back(sectionCurve(frame, s));
   }
   const nurbs::Skinning skinning = nurbs::skin(curves);
-  return closedTube(nurbs::tessellate(skinning.surface, {.chordalTolerance = tolerance, .maxEdgeLength = maxEdge}));
+  return closedTube(nurbs::tessellate(skinning.surface, {.chordalTolerance = tolerance, .maxEdgeLength = maxEdge, .normals = false}));
 }
 
 TriangleMesh concatenated(const std::vector<TriangleMesh>& meshes) {

@@ -107,11 +107,11 @@ SurfaceTessellation tessellate(const Surface& surface, const TessellationOptions
   const auto nu = static_cast<Eigen::Index>(us.size());
   const auto nv = static_cast<Eigen::Index>(vs.size());
   out.mesh.vertices.resize(nu * nv, 3);
-  out.normals.resize(nu * nv, 3);
+  out.normals.resize(options.normals ? nu * nv : 0, 3);
   for (Eigen::Index i = 0; i < nu; ++i) {
     for (Eigen::Index j = 0; j < nv; ++j) {
       out.mesh.vertices.row(i * nv + j) = surface.point(us[static_cast<size_t>(i)], vs[static_cast<size_t>(j)]);
-      out.normals.row(i * nv + j) = surface.normal(us[static_cast<size_t>(i)], vs[static_cast<size_t>(j)]);
+      if (options.normals) out.normals.row(i * nv + j) = surface.normal(us[static_cast<size_t>(i)], vs[static_cast<size_t>(j)]);
     }
   }
   out.mesh.faces.resize(2 * (nu - 1) * (nv - 1), 3);

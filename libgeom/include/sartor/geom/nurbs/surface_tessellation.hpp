@@ -9,9 +9,10 @@ struct TessellationOptions {
   double chordalTolerance = 0.1;  ///< largest distance (mm) between the surface and a triangle edge
   int maxSegmentsPerDirection = 4096;
   double maxEdgeLength = 0.0;     ///< mm: grid edges longer than this are split too (0: no limit)
+  bool normals = true;            ///< the exact unit normal at every vertex (off: `normals` empty)
 };
 
-/// A triangle mesh of a surface with its exact unit normals, one per vertex.
+/// A triangle mesh of a surface with its exact unit normals, one per vertex (unless asked not).
 struct SurfaceTessellation {
   TriangleMesh mesh;
   Vertices normals;
