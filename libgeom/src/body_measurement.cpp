@@ -146,19 +146,13 @@ class BodyMeasurer {
       if (gap > 0.0) samples.emplace_back(levels[k].y, gap * gap);
     }
     if (samples.size() < 3) return std::nullopt;
-    double sy = 0, sg = 0, syy = 0, syg = 0;
-    for (const auto& [y, g] : samples) sy += y, sg += g, syy += y * y, syg += y * g;
-    const double n = static_cast<double>(samples.size());
-    const double slope = (n * syg - sy * sg) / (n * syy - sy * sy);
-    if (!(slope < 0.0)) return std::nullopt;
-    const double intercept = (sg - slope * sy) / n;
+    const StraightLine line = fitStraightLine(samples);
+    if (!(line.slope < 0.0)) return std::nullopt;
     // Only a gap that closes steadily (the line explains most of gap²'s variation) is
     // extrapolated; thighs that nearly touch all the way up (the GarmentCode man's, 2-5 mm)
     // merge where the hole begins, which is then the better estimate.
-    double residual = 0.0, total = 0.0;
-    for (const auto& [y, g] : samples) residual += std::pow(g - intercept - slope * y, 2), total += std::pow(g - sg / n, 2);
-    if (!(residual < 0.3 * total)) return std::nullopt;
-    const double root = -intercept / slope;
+    if (!(line.unexplained < 0.3)) return std::nullopt;
+    const double root = -line.intercept / line.slope;
     // Between the last two whole legs and the first whole trunk above the hole.
     return std::clamp(root, samples.front().first, samples.front().first + 0.05 * stature_);
   }

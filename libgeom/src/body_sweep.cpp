@@ -11,6 +11,19 @@ constexpr double kMinPartArea = 300.0;
 
 }  // namespace
 
+StraightLine fitStraightLine(const std::vector<std::pair<double, double>>& samples) {
+  double sy = 0, sv = 0, syy = 0, syv = 0;
+  for (const auto& [y, v] : samples) sy += y, sv += v, syy += y * y, syv += y * v;
+  const double n = static_cast<double>(samples.size());
+  StraightLine line;
+  line.slope = (n * syv - sy * sv) / (n * syy - sy * sy);
+  line.intercept = (sv - line.slope * sy) / n;
+  double residual = 0.0, total = 0.0;
+  for (const auto& [y, v] : samples) residual += std::pow(v - line.at(y), 2), total += std::pow(v - sv / n, 2);
+  line.unexplained = total > 0.0 ? residual / total : 1.0;
+  return line;
+}
+
 BodySweep::BodySweep(const TriangleMesh& mesh, double stature, double spacing) : mesh_(mesh), slicer_(mesh), stature_(stature) {
   std::vector<double> ys;
   for (double y = spacing; y < stature; y += spacing) ys.push_back(y);

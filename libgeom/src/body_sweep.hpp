@@ -3,6 +3,7 @@
 // labelled as trunk, leg or arm from where it lies.
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "sartor/geom/section.hpp"
@@ -26,6 +27,17 @@ struct Level {
   Section section;
   std::vector<LoopInfo> loops;
 };
+
+/// The least-squares line value = intercept + slope·y through (y, value) samples, and the
+/// share of the values' variation it leaves unexplained (residual over total, 0–1).
+struct StraightLine {
+  double slope = 0.0;
+  double intercept = 0.0;
+  double unexplained = 1.0;
+  [[nodiscard]] double at(double y) const { return intercept + slope * y; }
+};
+/// At least two samples at different y.
+[[nodiscard]] StraightLine fitStraightLine(const std::vector<std::pair<double, double>>& samples);
 
 class BodySweep {
  public:

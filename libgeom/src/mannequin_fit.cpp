@@ -14,33 +14,30 @@
 namespace sartor::geom {
 namespace {
 
-enum class Kind { Height, Length, Girth };
-
-// Our key, the survey column it fills in the table, and its kind.
+// Our key and the survey column it fills in the table.
 struct KeyColumn {
   const char* key;
   const char* column;
-  Kind kind;
 };
 constexpr KeyColumn kColumns[] = {
-    {"stature", "stature", Kind::Height},
-    {"cervicale_height", "cervicaleheight", Kind::Height},
-    {"waist_height", "waist_height_iso", Kind::Height},
-    {"hip_height", "buttockheight", Kind::Height},
-    {"crotch_height", "crotchheight", Kind::Height},
-    {"inside_leg_length", "crotchheight", Kind::Height},
-    {"knee_height", "kneeheightmidpatella", Kind::Height},
-    {"neck_girth", "neckcircumference", Kind::Girth},
-    {"neck_base_girth", "neckcircumferencebase", Kind::Girth},
-    {"bust_girth", "chestcircumference", Kind::Girth},  // the survey's chest is taken over the bust points
-    {"underbust_girth", "underbustcircumference", Kind::Girth},  // not in ANSUR II: estimated from the bust
-    {"waist_girth", "waistcircumference", Kind::Girth},
-    {"hip_girth", "buttockcircumference", Kind::Girth},
-    {"thigh_girth", "thighcircumference", Kind::Girth},
-    {"calf_girth", "calfcircumference", Kind::Girth},
-    {"ankle_girth", "anklecircumference", Kind::Girth},
-    {"wrist_girth", "wristcircumference", Kind::Girth},
-    {"shoulder_width", "biacromialbreadth", Kind::Length},
+    {"stature", "stature"},
+    {"cervicale_height", "cervicaleheight"},
+    {"waist_height", "waist_height_iso"},
+    {"hip_height", "buttockheight"},
+    {"crotch_height", "crotchheight"},
+    {"inside_leg_length", "crotchheight"},
+    {"knee_height", "kneeheightmidpatella"},
+    {"neck_girth", "neckcircumference"},
+    {"neck_base_girth", "neckcircumferencebase"},
+    {"bust_girth", "chestcircumference"},  // the survey's chest is taken over the bust points
+    {"underbust_girth", "underbustcircumference"},  // not in ANSUR II: estimated from the bust
+    {"waist_girth", "waistcircumference"},
+    {"hip_girth", "buttockcircumference"},
+    {"thigh_girth", "thighcircumference"},
+    {"calf_girth", "calfcircumference"},
+    {"ankle_girth", "anklecircumference"},
+    {"wrist_girth", "wristcircumference"},
+    {"shoulder_width", "biacromialbreadth"},
 };
 
 const KeyColumn* columnOf(const std::string& key) {
@@ -50,10 +47,10 @@ const KeyColumn* columnOf(const std::string& key) {
   return nullptr;
 }
 
-Kind kindOf(const std::string& key) {
-  if (const KeyColumn* c = columnOf(key)) return c->kind;
+// A girth, by its definition's method (the tolerances and the human range differ).
+bool isGirth(const std::string& key) {
   const MeasurementDefinition* d = findMeasurement(key);
-  return d && (d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth) ? Kind::Girth : Kind::Length;
+  return d && (d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth);
 }
 
 // A section that a girth steers, on the trunk (y), a leg (y) or the arm (along its axis).
@@ -80,7 +77,7 @@ constexpr SectionControl kControls[] = {
 // The heights the fit moves: key and the landmark whose y the engine reports for it.
 constexpr const char* kSteeredHeights[] = {"crotch_height", "hip_height", "waist_height", "cervicale_height"};
 
-double tolerance(const std::string& key, const MannequinFitOptions& o) { return kindOf(key) == Kind::Girth ? o.girthTolerance : o.lengthTolerance; }
+double tolerance(const std::string& key, const MannequinFitOptions& o) { return isGirth(key) ? o.girthTolerance : o.lengthTolerance; }
 
 std::vector<MannequinSection>& sectionsOf(MannequinParameters& p, Part part) {
   return part == Part::Trunk ? p.trunk : part == Part::Leg ? p.leg.sections : p.arm.sections;
@@ -304,7 +301,7 @@ class Fitter {
 void checkRequests(const std::map<std::string, double>& measurements) {
   for (const auto& [key, value] : measurements) {
     if (!findMeasurement(key)) throw InvalidInput("mannequin: \"" + key + "\" is not a body measurement key (sartor-cli measure lists them)");
-    const double lo = kindOf(key) == Kind::Girth ? 50.0 : 20.0;
+    const double lo = isGirth(key) ? 50.0 : 20.0;
     if (!(value >= lo && value <= 2500.0)) {
       throw InvalidInput("mannequin: " + key + " = " + std::to_string(value) + " mm is not a human measurement (" + std::to_string(static_cast<int>(lo)) +
                          "–2500 mm)");
@@ -394,7 +391,7 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   // The best body so far by the sum of squared errors in tolerances: where the steps do not
   // reach every tolerance (a landmark that jumps between levels), the best one is kept.
   std::optional<MannequinFit> best;
-  double bestCost = std::numeric_limits<double>::infinity();
+  double bestCost = std::numeric_limits<double>::infinity(), cost = 0.0;
   for (int build = 1;; ++build) {
     const Progress stage = progress.subRange(static_cast<double>(build - 1) / options.maxBuilds, static_cast<double>(build) / options.maxBuilds);
     stage.report(0.0, "building the body");
@@ -408,7 +405,7 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
     fit.measurement = measureBody(fit.mesh);
     fit.builds = build;
     fit.converged = true;
-    double cost = 0.0;
+    cost = 0.0;
     std::pair<std::string, double> largest{"", 0.0};
     for (const auto& [key, value] : measurements) {
       if (!steered(key)) continue;
@@ -423,20 +420,12 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
     if (cost <= bestCost) best = fit, bestCost = cost;
     fitter.step(fit.parameters, fit.measurement);
   }
-  if (best && !fit.converged && bestCost < std::numeric_limits<double>::infinity()) {
-    // The last step may have made it worse: keep the best body.
-    double cost = 0.0;
-    for (const auto& [key, value] : measurements) {
-      if (!steered(key)) continue;
-      const auto achieved = fit.measurement.measurements.valueMm(key);
-      cost += achieved ? std::pow((*achieved - value) / tolerance(key, options), 2) : 1e6;
-    }
-    if (bestCost < cost) {
-      const int builds = fit.builds;
-      auto errors = std::move(fit.largestErrors);
-      fit = std::move(*best);
-      fit.builds = builds, fit.largestErrors = std::move(errors);
-    }
+  if (best && !fit.converged && bestCost < cost) {
+    // The last step made it worse: keep the best body.
+    const int builds = fit.builds;
+    auto errors = std::move(fit.largestErrors);
+    fit = std::move(*best);
+    fit.builds = builds, fit.largestErrors = std::move(errors);
   }
   progress.report(1.0, "done");
   for (const auto& [key, value] : measurements) fit.measurements[key].requestedMm = value;

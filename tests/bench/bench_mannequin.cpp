@@ -26,9 +26,8 @@ void BM_BuildMannequin(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildMannequin)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// A woman given by the four numbers a shop takes first.
-void BM_FitMannequinFourMeasurements(benchmark::State& state) {
-  const std::map<std::string, double> request{{"stature", 1700.0}, {"bust_girth", 1000.0}, {"waist_girth", 800.0}, {"hip_girth", 1050.0}};
+// Fits a woman to `request` each iteration; the builds it took and whether it converged.
+void timeFits(benchmark::State& state, const std::map<std::string, double>& request) {
   int builds = 0;
   bool converged = false;
   for (auto _ : state) {
@@ -39,6 +38,12 @@ void BM_FitMannequinFourMeasurements(benchmark::State& state) {
   state.counters["builds"] = builds;
   state.counters["converged"] = converged;
   state.counters["target_ms"] = 1000.0;
+}
+
+// A woman given by the four numbers a shop takes first.
+void BM_FitMannequinFourMeasurements(benchmark::State& state) {
+  const std::map<std::string, double> request{{"stature", 1700.0}, {"bust_girth", 1000.0}, {"waist_girth", 800.0}, {"hip_girth", 1050.0}};
+  timeFits(state, request);
 }
 BENCHMARK(BM_FitMannequinFourMeasurements)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -52,17 +57,8 @@ void BM_FitMannequinEverySteeredKey(benchmark::State& state) {
       request[key] = *v * (d->method == MeasurementMethod::Girth ? 1.06 : 1.02);
     }
   }
-  int builds = 0;
-  bool converged = false;
-  for (auto _ : state) {
-    const MannequinFit fit = fitMannequin(Sex::Female, request);
-    builds = fit.builds, converged = fit.converged;
-    benchmark::DoNotOptimize(builds);
-  }
   state.counters["keys"] = static_cast<double>(request.size());
-  state.counters["builds"] = builds;
-  state.counters["converged"] = converged;
-  state.counters["target_ms"] = 1000.0;
+  timeFits(state, request);
 }
 BENCHMARK(BM_FitMannequinEverySteeredKey)->Unit(benchmark::kMillisecond)->Iterations(2);
 

@@ -21,6 +21,7 @@
 #include "sartor/geom/nurbs/arc_length.hpp"
 #include "sartor/geom/nurbs/curve_evaluator.hpp"
 #include "sartor/geom/nurbs/interpolation.hpp"
+#include "../geom/nurbs/curve_test_support.hpp"
 
 namespace {
 
@@ -44,28 +45,7 @@ Curve testCurve() {
   return {3, U, P};
 }
 
-Handle(Geom_BSplineCurve) toOcct(const Curve& c) {
-  const int n = c.nControlPoints();
-  TColgp_Array1OfPnt poles(1, n);
-  for (int i = 0; i < n; ++i) poles.SetValue(i + 1, gp_Pnt(c.controlPoints()(i, 0), c.controlPoints()(i, 1), c.controlPoints()(i, 2)));
-  std::vector<double> distinct;
-  std::vector<int> mults;
-  for (double u : c.knots()) {
-    if (!distinct.empty() && distinct.back() == u) {
-      ++mults.back();
-    } else {
-      distinct.push_back(u);
-      mults.push_back(1);
-    }
-  }
-  TColStd_Array1OfReal knots(1, static_cast<int>(distinct.size()));
-  TColStd_Array1OfInteger m(1, static_cast<int>(distinct.size()));
-  for (size_t i = 0; i < distinct.size(); ++i) {
-    knots.SetValue(static_cast<int>(i) + 1, distinct[i]);
-    m.SetValue(static_cast<int>(i) + 1, mults[i]);
-  }
-  return new Geom_BSplineCurve(poles, knots, m, 3);
-}
+using test::toOcct;  // the curve tests' conversion
 
 std::vector<double> parameters(bool random) {
   std::vector<double> u(kEvaluations);

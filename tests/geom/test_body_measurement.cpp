@@ -15,6 +15,7 @@
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
 #include "public_bodies.hpp"
+#include "scan_defects.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
 using namespace sartor::geom;
@@ -22,6 +23,9 @@ namespace fs = std::filesystem;
 using sartor::testing::garmentCodeBody;
 using sartor::testing::published;
 using sartor::testing::surveyColumns;
+using sartor::testing::throughAZUpFileInMetres;
+using sartor::testing::withHoles;
+using sartor::testing::withNoise;
 
 namespace {
 
@@ -125,41 +129,21 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
   const BodyMeasurement reference = measureBody(clean);
   std::printf("%s\n", GetParam().c_str());
 
-  TriangleMesh noisy = clean;
-  std::mt19937 random(8559);
-  std::normal_distribution<double> noise(0.0, 1.0);
-  for (Eigen::Index i = 0; i < noisy.nVertices(); ++i) noisy.vertices.row(i) += Eigen::RowVector3d(noise(random), noise(random), noise(random));
+  const TriangleMesh noisy = withNoise(clean);
 
   // Holes where a depth camera cannot see: the top of the head, round the crotch and under
   // each arm (faces within 20 mm of the armpit points found on the clean body).
-  TriangleMesh holes = clean;
   const double stature = boundingBox(clean).sizes().y();
   const Eigen::Vector3d armpitLeft = reference.landmarks.found.at("armpit_left").position;
   const Eigen::Vector3d armpitRight = reference.landmarks.found.at("armpit_right").position;
-  std::vector<int> keep;
-  for (Eigen::Index f = 0; f < holes.nFaces(); ++f) {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) c += holes.vertices.row(holes.faces(f, k)).transpose() / 3.0;
+  const TriangleMesh holes = withHoles(clean, [&](const Eigen::Vector3d& c) {
     const bool crown = c.y() > stature - 15.0 && std::hypot(c.x(), c.z()) < 30.0;
     const bool crotch = std::abs(c.y() - 0.455 * stature) < 12.0 && std::abs(c.x()) < 15.0;
-    const bool armpit = (c - armpitLeft).norm() < 20.0 || (c - armpitRight).norm() < 20.0;
-    if (!crown && !crotch && !armpit) keep.push_back(static_cast<int>(f));
-  }
-  std::printf("holes: %lld of %lld faces removed\n", static_cast<long long>(holes.nFaces() - static_cast<Eigen::Index>(keep.size())),
-              static_cast<long long>(holes.nFaces()));
-  Triangles faces(static_cast<Eigen::Index>(keep.size()), 3);
-  for (size_t i = 0; i < keep.size(); ++i) faces.row(static_cast<Eigen::Index>(i)) = holes.faces.row(keep[i]);
-  holes.faces = faces;
+    return crown || crotch || (c - armpitLeft).norm() < 20.0 || (c - armpitRight).norm() < 20.0;
+  });
+  std::printf("holes: %lld of %lld faces removed\n", static_cast<long long>(clean.nFaces() - holes.nFaces()), static_cast<long long>(clean.nFaces()));
 
-  // Turned Z up and written in metres, then read back with --up z --front -y.
-  const fs::path zUp = fs::path(SARTOR_TEST_OUTPUT_DIR) / (GetParam() + "_zup.off");
-  fs::create_directories(zUp.parent_path());
-  TriangleMesh turned = clean;
-  turned.vertices.col(0) = clean.vertices.col(0) / 1000.0;
-  turned.vertices.col(1) = -clean.vertices.col(2) / 1000.0;
-  turned.vertices.col(2) = clean.vertices.col(1) / 1000.0;
-  writeMesh(zUp, turned);
-  const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
+  const TriangleMesh back = throughAZUpFileInMetres(clean, fs::path(SARTOR_TEST_OUTPUT_DIR) / (GetParam() + "_zup.off"));
 
   const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
   std::printf("%-24s %9s %9s %9s (landmark moved, mm)\n", "landmark", "noise", "holes", "z-up");

@@ -9,11 +9,14 @@
 #include <numbers>
 #include <random>
 
+#include "analytic_shapes.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/girth.hpp"
 #include "sartor/geom/polygon_mesh.hpp"
 
 using namespace sartor::geom;
+using sartor::testing::cylinder;
+using sartor::testing::ellipsePerimeter;
 
 namespace {
 
@@ -64,11 +67,6 @@ double densePerimeter(const Outline& outline) {
 const double kA = 160.0, kB = 110.0;
 Eigen::Vector2d ellipse(double t) { return {kA * std::cos(2 * std::numbers::pi * t), kB * std::sin(2 * std::numbers::pi * t)}; }
 
-double ramanujan(double a, double b) {
-  const double h = std::pow((a - b) / (a + b), 2);
-  return std::numbers::pi * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
-}
-
 Eigen::Vector2d superellipse(double t) {  // |x/a|^2.5 + |z/b|^2.5 = 1
   const double th = 2 * std::numbers::pi * t, c = std::cos(th), s = std::sin(th);
   const auto sp = [](double v) { return std::copysign(std::pow(std::abs(v), 2.0 / 2.5), v); };
@@ -116,16 +114,16 @@ void print(const char* what, const Girth& g, double truth) {
 TEST(Girth, EllipseCleanIsWithinHalfAMillimetre) {
   const TriangleMesh mesh = prism(ellipse, 420);  // edges about 2.0 mm around
   const Girth g = girthAt(mesh, 152.5);
-  print("ellipse 160 x 110", g, ramanujan(kA, kB));
+  print("ellipse 160 x 110", g, ellipsePerimeter(kA, kB));
   EXPECT_EQ(g.fit, GirthFit::Interpolation);
-  EXPECT_NEAR(g.convexLength, ramanujan(kA, kB), 0.5);
-  EXPECT_NEAR(g.nurbsLength, ramanujan(kA, kB), 0.5);
-  EXPECT_NEAR(g.rawLength, ramanujan(kA, kB), 0.5);
+  EXPECT_NEAR(g.convexLength, ellipsePerimeter(kA, kB), 0.5);
+  EXPECT_NEAR(g.nurbsLength, ellipsePerimeter(kA, kB), 0.5);
+  EXPECT_NEAR(g.rawLength, ellipsePerimeter(kA, kB), 0.5);
   ASSERT_TRUE(g.lsqLength.has_value());
   // Split-and-integrate is the coarse method: z = f(x) cannot follow the vertical tangents at
   // the split points, so it reads short; it is reported to be compared, within 4 % here.
-  EXPECT_NEAR(*g.lsqLength, ramanujan(kA, kB), 0.04 * ramanujan(kA, kB));
-  EXPECT_LT(*g.lsqLength, ramanujan(kA, kB));
+  EXPECT_NEAR(*g.lsqLength, ellipsePerimeter(kA, kB), 0.04 * ellipsePerimeter(kA, kB));
+  EXPECT_LT(*g.lsqLength, ellipsePerimeter(kA, kB));
 }
 
 TEST(Girth, SuperellipseCleanIsWithinHalfAMillimetre) {
@@ -146,7 +144,7 @@ TEST(Girth, TheNotchIsSpannedLikeATape) {
 }
 
 TEST(Girth, OneMillimetreOfNoiseIsSmoothedToWithinTwo) {
-  for (auto [name, outline, truth] : {std::tuple{"ellipse + noise", Outline(ellipse), ramanujan(kA, kB)},
+  for (auto [name, outline, truth] : {std::tuple{"ellipse + noise", Outline(ellipse), ellipsePerimeter(kA, kB)},
                                       std::tuple{"notched + noise", Outline(peanut), kPeanutHull}}) {
     TriangleMesh mesh = prism(outline, 420);
     addNoise(mesh, 1.0, 17);
@@ -174,9 +172,9 @@ TEST(Girth, AFortyMillimetreHoleIsBridgedToWithinThree) {
   ASSERT_EQ(s.contours.size(), 1u);
   EXPECT_EQ(s.contours[0].kind, ContourKind::Bridged);
   const Girth g = measureGirth(s.contours[0], s.plane);
-  print("ellipse, 40 mm hole", g, ramanujan(kA, kB));
+  print("ellipse, 40 mm hole", g, ellipsePerimeter(kA, kB));
   std::printf("bridged %.2f mm\n", s.contours[0].bridgedLength);
-  EXPECT_NEAR(g.convexLength, ramanujan(kA, kB), 3.0);
+  EXPECT_NEAR(g.convexLength, ellipsePerimeter(kA, kB), 3.0);
 }
 
 TEST(Girth, ErrorAgainstTheNumberOfTypeValuePoints) {
@@ -190,9 +188,9 @@ TEST(Girth, ErrorAgainstTheNumberOfTypeValuePoints) {
     options.approximationControlPoints = std::min(n, 30);
     const Girth e = girthAt(ellipseMesh, 152.5, options);
     const Girth p = girthAt(notched, 150.0, options);
-    std::printf("%5d              %+9.4f / %+9.4f                 %+9.4f\n", n, e.nurbsLength - ramanujan(kA, kB),
-                e.convexLength - ramanujan(kA, kB), p.convexLength - kPeanutHull);
-    if (n == 30) error30 = std::abs(e.convexLength - ramanujan(kA, kB));
+    std::printf("%5d              %+9.4f / %+9.4f                 %+9.4f\n", n, e.nurbsLength - ellipsePerimeter(kA, kB),
+                e.convexLength - ellipsePerimeter(kA, kB), p.convexLength - kPeanutHull);
+    if (n == 30) error30 = std::abs(e.convexLength - ellipsePerimeter(kA, kB));
   }
   EXPECT_LT(error30, 0.5);
 }

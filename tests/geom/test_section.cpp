@@ -5,12 +5,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "analytic_shapes.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/loft.hpp"
 #include "sartor/geom/placeholder_body.hpp"
 #include "sartor/geom/section.hpp"
 
 using namespace sartor::geom;
+using sartor::testing::ellipsePerimeter;
 
 namespace {
 
@@ -46,8 +48,7 @@ TEST(Section, AnEllipticTubeGivesItsPolygonExactlyAndTheEllipseClosely) {
     const SectionContour& c = s.contours[0];
     EXPECT_EQ(c.kind, ContourKind::Closed);
     EXPECT_NEAR(contourLength(c), polygonPerimeter(a, b, n), 1e-9) << y;
-    const double h = std::pow((a - b) / (a + b), 2);
-    const double ramanujan = std::numbers::pi * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
+    const double ramanujan = ellipsePerimeter(a, b);
     std::printf("section at y=%.1f: %zu points, length %.4f mm, ellipse %.4f mm\n", y, c.points.size(), contourLength(c), ramanujan);
     EXPECT_NEAR(contourLength(c), ramanujan, 0.01);
     EXPECT_NEAR(contourArea(c, s.plane), 0.5 * n * a * b * std::sin(2 * std::numbers::pi / n), 1e-6);
@@ -129,8 +130,7 @@ TEST(Section, ObliquePlanesCutTheTubeInAnEllipse) {
   const Section s = sectionMesh(tube, Plane(Eigen::Vector3d::Zero(), Eigen::Vector3d(std::sin(tilt), std::cos(tilt), 0)));
   ASSERT_EQ(s.contours.size(), 1u);
   const double A = r / std::cos(tilt), B = r;
-  const double h = std::pow((A - B) / (A + B), 2);
-  const double ramanujan = std::numbers::pi * (A + B) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
+  const double ramanujan = ellipsePerimeter(A, B);
   EXPECT_NEAR(contourLength(s.contours[0]), ramanujan, 0.05);
   EXPECT_NEAR(contourArea(s.contours[0], s.plane), std::numbers::pi * A * B, 0.001 * std::numbers::pi * A * B);
 }

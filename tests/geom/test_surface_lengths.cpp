@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "analytic_shapes.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/girth.hpp"
 #include "sartor/geom/loft.hpp"
@@ -12,20 +13,10 @@
 #include "sartor/geom/surface_curve_length.hpp"
 
 using namespace sartor::geom;
+using sartor::testing::cylinder;
+using sartor::testing::ellipsePerimeter;
 
 namespace {
-
-// A closed circular tube of radius r along Y from 0 to 300 mm: n sides, rings every `step`.
-TriangleMesh cylinder(double r, int n, double step) {
-  std::vector<EllipseRing> rings;
-  for (double y = 0; y <= 300 + 1e-9; y += step) rings.push_back({{0, y, 0}, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), r, r});
-  return triangulate(loftClosedTube(rings, n));
-}
-
-double ramanujan(double a, double b) {
-  const double h = std::pow((a - b) / (a + b), 2);
-  return std::numbers::pi * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
-}
 
 }  // namespace
 
@@ -97,7 +88,7 @@ TEST(SurfaceLengths, TheObliqueTransformFlattensATiltedGirth) {
   const Section s = sectionMesh(tube, Plane({0, 150, 0}, {0, std::cos(tilt), std::sin(tilt)}));
   ASSERT_EQ(s.contours.size(), 1u);
   const Girth g = measureGirth2d(obliqueContourTo2d(s.contours[0].points, 150.0));
-  const double exact = ramanujan(r, r / std::cos(tilt));
+  const double exact = ellipsePerimeter(r, r / std::cos(tilt));
   std::printf("oblique girth: %.4f mm (exact ellipse %.4f)\n", g.convexLength, exact);
   EXPECT_NEAR(g.convexLength, exact, 0.5);
 }

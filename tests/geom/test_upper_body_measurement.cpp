@@ -12,16 +12,23 @@
 #include <random>
 #include <sstream>
 
+#include "analytic_shapes.hpp"
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/loft.hpp"
 #include "public_bodies.hpp"
+#include "scan_defects.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "shoulder_neck.hpp"
 
 using namespace sartor::geom;
+using sartor::testing::cylinder;
+using sartor::testing::ellipsePerimeter;
 namespace fs = std::filesystem;
 using sartor::testing::garmentCodeBody;
 using sartor::testing::published;
+using sartor::testing::throughAZUpFileInMetres;
+using sartor::testing::withHoles;
+using sartor::testing::withNoise;
 
 namespace {
 
@@ -35,18 +42,6 @@ const std::vector<std::string> kKeys{"shoulder_width",   "shoulder_length", "acr
 
 // ISO 20685-1 allowable differences as MEASUREMENTS.md assigns these keys (mm).
 double allowable(const std::string& key) { return key == "neck_base_girth" || key == "armscye_girth" ? 4.0 : 5.0; }
-
-// A closed circular tube of radius r along Y from 0 to 300 mm: n sides, rings every `step`.
-TriangleMesh cylinder(double r, int n, double step) {
-  std::vector<EllipseRing> rings;
-  for (double y = 0; y <= 300 + 1e-9; y += step) rings.push_back({{0, y, 0}, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), r, r});
-  return triangulate(loftClosedTube(rings, n));
-}
-
-double ramanujan(double a, double b) {
-  const double h = std::pow((a - b) / (a + b), 2);
-  return std::numbers::pi * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
-}
 
 
 TriangleMesh makeHumanBody() {
@@ -122,7 +117,7 @@ TEST(BodyMeasurementUpperBody, TheObliqueGirthOfACylinderIsItsEllipse) {
     }
     const auto g = obliqueGirthThrough(slicer, p, 150.0, {});
     ASSERT_TRUE(g) << degrees;
-    const double exact = ramanujan(r, r / std::cos(a));
+    const double exact = ellipsePerimeter(r, r / std::cos(a));
     std::printf("oblique girth at %2.0f°: %.3f mm (ellipse %.3f)\n", degrees, g->convexLength, exact);
     EXPECT_NEAR(g->convexLength, exact, 0.5) << degrees;
   }
@@ -247,34 +242,13 @@ TEST(BodyMeasurementUpperBody, LandmarksStayWithin10MmUnderNoiseHolesAndZUp) {
     const TriangleMesh clean = garmentCodeBody(body);
     const BodyMeasurement reference = measureBody(clean);
 
-    TriangleMesh noisy = clean;
-    std::mt19937 random(8559);
-    std::normal_distribution<double> noise(0.0, 1.0);
-    for (Eigen::Index i = 0; i < noisy.nVertices(); ++i) noisy.vertices.row(i) += Eigen::RowVector3d(noise(random), noise(random), noise(random));
-
+    const TriangleMesh noisy = withNoise(clean);
     // Holes where a depth camera cannot see, as in the whole-set test: the crown and the crotch.
-    TriangleMesh holes = clean;
     const double stature = boundingBox(clean).sizes().y();
-    std::vector<int> keep;
-    for (Eigen::Index f = 0; f < holes.nFaces(); ++f) {
-      Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (int k = 0; k < 3; ++k) c += holes.vertices.row(holes.faces(f, k)).transpose() / 3.0;
-      const bool crown = c.y() > stature - 15.0 && std::hypot(c.x(), c.z()) < 30.0;
-      const bool crotch = std::abs(c.y() - 0.455 * stature) < 12.0 && std::abs(c.x()) < 15.0;
-      if (!crown && !crotch) keep.push_back(static_cast<int>(f));
-    }
-    Triangles faces(static_cast<Eigen::Index>(keep.size()), 3);
-    for (size_t i = 0; i < keep.size(); ++i) faces.row(static_cast<Eigen::Index>(i)) = holes.faces.row(keep[i]);
-    holes.faces = faces;
-
-    const fs::path zUp = fs::path(SARTOR_TEST_OUTPUT_DIR) / ("upper_body_zup_" + body + ".off");
-    fs::create_directories(zUp.parent_path());
-    TriangleMesh turned = clean;
-    turned.vertices.col(0) = clean.vertices.col(0) / 1000.0;
-    turned.vertices.col(1) = -clean.vertices.col(2) / 1000.0;
-    turned.vertices.col(2) = clean.vertices.col(1) / 1000.0;
-    writeMesh(zUp, turned);
-    const TriangleMesh back = readMesh(zUp, {.units = LengthUnit::Metre, .up = Axis::PosZ, .front = Axis::NegY}).mesh;
+    const TriangleMesh holes = withHoles(clean, [&](const Eigen::Vector3d& c) {
+      return (c.y() > stature - 15.0 && std::hypot(c.x(), c.z()) < 30.0) || (std::abs(c.y() - 0.455 * stature) < 12.0 && std::abs(c.x()) < 15.0);
+    });
+    const TriangleMesh back = throughAZUpFileInMetres(clean, fs::path(SARTOR_TEST_OUTPUT_DIR) / ("upper_body_zup_" + body + ".off"));
 
     const BodyMeasurement a = measureBody(noisy), b = measureBody(holes), c = measureBody(back);
     std::printf("%s\n%-24s %8s %8s %8s (distance from the clean body's, mm)\n", body.c_str(), "landmark", "noise", "holes", "z-up");

@@ -68,6 +68,14 @@ QString outputPath(const QString& name) {
   return dir + QLatin1Char('/') + name;
 }
 
+// A customer's measurements in `dir` as `measure --format json` writes them ({key: {"value_mm": v}}).
+QString writeRequest(const QTemporaryDir& dir, const char* measurements) {
+  const QString path = dir.filePath(QStringLiteral("customer.json"));
+  QFile file(path);
+  if (file.open(QIODevice::WriteOnly)) file.write(QByteArray(R"({"measurements": )") + measurements + "}");
+  return path;
+}
+
 // Closes the next modal message box (an error the window shows) and records its text.
 void closeNextMessageBox(QString* text) {
   QTimer::singleShot(200, [text] {
@@ -183,11 +191,7 @@ class MainWindowTest : public QObject {
   // A customer's measurements in, her mannequin shown and the achieved values listed.
   void fitsTheMannequinToAMeasurementFile() {
     QTemporaryDir dir;
-    const QString request = dir.filePath(QStringLiteral("customer.json"));
-    QFile file(request);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(R"({"measurements": {"stature": {"value_mm": 1700}, "waist_girth": {"value_mm": 780}, "hip_girth": {"value_mm": 1060}}})");
-    file.close();
+    const QString request = writeRequest(dir, R"({"stature": {"value_mm": 1700}, "waist_girth": {"value_mm": 780}, "hip_girth": {"value_mm": 1060}})");
     MainWindow window;
     window.resize(1200, 800);
     window.show();
@@ -214,11 +218,7 @@ class MainWindowTest : public QObject {
 
   void cancellingAFitKeepsTheBodyShown() {
     QTemporaryDir dir;
-    const QString request = dir.filePath(QStringLiteral("customer.json"));
-    QFile file(request);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(R"({"measurements": {"stature": {"value_mm": 1580}, "bust_girth": {"value_mm": 1010}, "hip_girth": {"value_mm": 1100}}})");
-    file.close();
+    const QString request = writeRequest(dir, R"({"stature": {"value_mm": 1580}, "bust_girth": {"value_mm": 1010}, "hip_girth": {"value_mm": 1100}})");
     MainWindow window;
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
