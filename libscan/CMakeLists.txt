@@ -1,6 +1,7 @@
 # sartor::scan — depth capture and calibration. No Qt, no VTK.
 add_library(sartor_scan
   src/camera_intrinsics.cpp
+  src/depth_frame.cpp
   src/openni_runtime.cpp)
 add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
