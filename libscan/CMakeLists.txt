@@ -5,7 +5,10 @@ add_library(sartor_scan
   src/depth_rasteriser.cpp
   src/openni_runtime.cpp
   src/structured_light_model.cpp
-  src/synthetic_sensor.cpp)
+  src/synthetic_capture.cpp
+  src/synthetic_sensor.cpp
+  src/synthetic_source.cpp
+  src/turntable.cpp)
 add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_scan
