@@ -118,20 +118,6 @@ int clipToNearPlane(const std::array<Eigen::Vector3f, 3>& p, const std::array<in
   return n;
 }
 
-void checkCamera(const CameraIntrinsics& c) {
-  if (c.width <= 0 || c.height <= 0 || c.width > 16384 || c.height > 16384) {
-    throw InvalidInput("synthetic sensor: image size " + std::to_string(c.width) + "×" + std::to_string(c.height) +
-                       ", expected 1 to 16384 px each way");
-  }
-  if (!(c.fx > 0.0) || !(c.fy > 0.0) || !std::isfinite(c.cx) || !std::isfinite(c.cy)) {
-    throw InvalidInput("synthetic sensor: focal lengths " + std::to_string(c.fx) + ", " + std::to_string(c.fy) +
-                       " px, expected positive, and a finite principal point");
-  }
-  for (double k : c.distortion) {
-    if (k != 0.0) throw InvalidInput("synthetic sensor: the camera has lens distortion, which it does not render; expected all five coefficients 0");
-  }
-}
-
 }  // namespace
 
 RenderMesh prepareForRendering(const geom::TriangleMesh& mesh, std::string_view what) {
@@ -154,8 +140,22 @@ RenderMesh prepareForRendering(const geom::TriangleMesh& mesh, std::string_view 
   return r;
 }
 
+void checkRenderable(const CameraIntrinsics& c) {
+  if (c.width <= 0 || c.height <= 0 || c.width > 16384 || c.height > 16384) {
+    throw InvalidInput("synthetic sensor: image size " + std::to_string(c.width) + "×" + std::to_string(c.height) +
+                       ", expected 1 to 16384 px each way");
+  }
+  if (!(c.fx > 0.0) || !(c.fy > 0.0) || !std::isfinite(c.cx) || !std::isfinite(c.cy)) {
+    throw InvalidInput("synthetic sensor: focal lengths " + std::to_string(c.fx) + ", " + std::to_string(c.fy) +
+                       " px, expected positive, and a finite principal point");
+  }
+  for (double k : c.distortion) {
+    if (k != 0.0) throw InvalidInput("synthetic sensor: the camera has lens distortion, which it does not render; expected all five coefficients 0");
+  }
+}
+
 void rasterise(const RenderMesh& mesh, const CameraIntrinsics& camera, const Eigen::Isometry3d& cameraToWorld, RasterView& view) {
-  checkCamera(camera);
+  checkRenderable(camera);
   view.width = camera.width, view.height = camera.height;
   const std::size_t nPixels = static_cast<std::size_t>(camera.width) * camera.height;
   view.inverseDepth.assign(nPixels, 0.0f);

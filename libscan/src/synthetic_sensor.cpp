@@ -76,8 +76,7 @@ Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
 
 SyntheticSensor::SyntheticSensor(SyntheticSensorOptions options) : options_(std::move(options)) {
   checkModel(options_.model);
-  RenderMesh empty;
-  rasterise(empty, options_.intrinsics, Eigen::Isometry3d::Identity(), view_);  // checks the intrinsics
+  checkRenderable(options_.intrinsics);
 }
 
 DepthFrame SyntheticSensor::render(const RenderMesh& mesh, const Eigen::Isometry3d& cameraToWorld, std::int64_t frameIndex,

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "sartor/geom/error.hpp"
+#include "sartor/geom/mannequin.hpp"
 #include "sartor/scan/device_error.hpp"
 #include "sartor/scan/synthetic_capture.hpp"
 #include "sartor/scan/synthetic_source.hpp"
@@ -218,4 +219,22 @@ TEST(SyntheticDepthSource, RefusesBadOptions) {
   geom::TriangleMesh broken = ball;
   broken.faces(0, 0) = 100000;
   EXPECT_THROW(SyntheticDepthSource(broken, smallSource(2)), InvalidInput);
+}
+
+// The standard mannequin from the front at 1.5 m: the sensor sees its front, not the inside of
+// its back — the depth at the middle of the waist is the front of the body there.
+TEST(SyntheticSensor, SeesTheFrontOfTheMannequin) {
+  const geom::TriangleMesh body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
+  SyntheticSensorOptions options = exactSensor();
+  const Eigen::Isometry3d pose = lookAt({0, 1000, 1500}, {0, 1000, 0});
+  const DepthFrame frame = renderDepthFrame(body, pose, options);
+  double front = -1e9;
+  for (Eigen::Index i = 0; i < body.nVertices(); ++i) {
+    if (std::abs(body.vertices(i, 1) - 1000) < 15 && std::abs(body.vertices(i, 0)) < 15) front = std::max(front, body.vertices(i, 2));
+  }
+  const int seen = frame.depth.at(320, 240);
+  std::printf("mannequin: %zu returns; depth at the image centre %d mm, body front there %.1f mm from the camera\n", nReturns(frame.depth), seen,
+              1500 - front);
+  EXPECT_NEAR(seen, 1500 - front, 3.0);
+  EXPECT_GT(nReturns(frame.depth), 30000u);
 }

@@ -217,22 +217,62 @@ TEST(SyntheticSensor, SphereSilhouetteRadiusIsThePinholeProjection) {
     SyntheticSensor sensor(withModel(StructuredLightModel::exact()));
     (void)sensor.render(prepareForRendering(transformed(icosphere({0, 0, d}, radius, 5), kPose)), kPose);
     const RasterView& view = sensor.exactView();
-    size_t covered = 0;
+    const double expected = c.fx * radius / std::sqrt(d * d - radius * radius);
+    size_t covered = 0, holes = 0;
     int right = 0;
     for (int v = 0; v < c.height; ++v) {
       for (int u = 0; u < c.width; ++u) {
-        if (view.face[static_cast<size_t>(v) * c.width + u] < 0) continue;
+        if (view.face[static_cast<size_t>(v) * c.width + u] < 0) {
+          holes += std::hypot(u - c.cx, v - c.cy) < expected - 1.0;  // a pixel well inside not covered
+          continue;
+        }
         ++covered;
         if (v == 239 || v == 240) right = std::max(right, u);
       }
     }
-    const double expected = c.fx * radius / std::sqrt(d * d - radius * radius);
     const double fromArea = std::sqrt(static_cast<double>(covered) / std::numbers::pi);
     const double fromExtent = right + 0.5 - c.cx;
     std::printf("sphere at %.0f mm: silhouette radius %.2f px from its area, %.1f px across, pinhole %.2f px\n", d, fromArea, fromExtent, expected);
+    EXPECT_EQ(holes, 0u) << d;
     EXPECT_NEAR(fromArea, expected, 1.0) << d;
     EXPECT_NEAR(fromExtent, expected, 1.0) << d;
   }
+}
+
+// A floor 1 m below the camera, from 5 m behind it to 10 m ahead: its triangles cross the camera's
+// plane and are clipped; what is seen is still the floor, and nothing above the horizon.
+TEST(SyntheticSensor, SurfacesReachingBehindTheCameraAreClipped) {
+  const CameraIntrinsics c = primeSenseIntrinsics();
+  const geom::TriangleMesh floor = rectangle({0, 1000, 2500}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 8000, 7500);
+  SyntheticSensor sensor(withModel(StructuredLightModel::exact()));
+  (void)sensor.render(prepareForRendering(transformed(floor, kPose)), kPose);
+  const RasterView& view = sensor.exactView();
+  double worst = 0;
+  size_t checked = 0, missing = 0, aboveHorizon = 0;
+  for (int v = 0; v < c.height; ++v) {
+    for (int u = 0; u < c.width; ++u) {
+      const size_t i = static_cast<size_t>(v) * c.width + u;
+      const Eigen::Vector3d ray = pixelRay(c, u, v);
+      if (ray.y() <= 0) {
+        aboveHorizon += view.face[i] >= 0;
+        continue;
+      }
+      const double z = 1000 / ray.y();
+      if (z > 9000 || std::abs(z * ray.x()) > 7000) continue;
+      ++checked;
+      if (view.face[i] < 0) {
+        ++missing;
+        continue;
+      }
+      worst = std::max(worst, std::abs(view.depth(i) - z) / z);
+    }
+  }
+  std::printf("floor through the camera plane: %zu pixels checked, %zu missing, %zu above the horizon, worst relative depth error %.2e\n",
+              checked, missing, aboveHorizon, worst);
+  EXPECT_GT(checked, 100000u);
+  EXPECT_EQ(missing, 0u);
+  EXPECT_EQ(aboveHorizon, 0u);
+  EXPECT_LT(worst, 1e-5);
 }
 
 // A small patch on the optical axis at 2 m, tilted about the camera's X axis: its incidence

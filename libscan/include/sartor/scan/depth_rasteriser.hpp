@@ -52,13 +52,17 @@ struct RasterView {
   [[nodiscard]] double depth(std::size_t i) const { return inverseDepth[i] > 0.0f ? 1.0 / inverseDepth[i] : 0.0; }
 };
 
+/// Throws sartor::InvalidInput unless `camera` can be rendered: a size of 1 to 16384 px each
+/// way, positive focal lengths, a finite principal point and no lens distortion.
+void checkRenderable(const CameraIntrinsics& camera);
+
 /// Renders `mesh` seen by `camera` at `cameraToWorld` (the camera frame's pose in the project
 /// frame, mm) into `view`, reusing its storage: a z-buffer rasteriser over the triangles in
 /// fixed point (1/16 px, watertight: a pixel centre on an edge shared by two triangles belongs to
 /// exactly one), back faces culled, triangles crossing the camera's near plane (10 mm) clipped.
 /// The depth is perspective-correct: 1/z interpolated linearly over the image from the exact
-/// vertex projections. Lens distortion is not rendered: throws sartor::InvalidInput when
-/// `camera` has any, or a non-positive size or focal length. One thread; O(#V + #F + covered pixels).
+/// vertex projections. Lens distortion is not rendered: throws as checkRenderable for a
+/// camera with any. One thread; O(#V + #F + covered pixels).
 void rasterise(const RenderMesh& mesh, const CameraIntrinsics& camera, const Eigen::Isometry3d& cameraToWorld, RasterView& view);
 
 }  // namespace sartor::scan
