@@ -48,7 +48,13 @@ void dilate(std::vector<std::uint8_t>& mask, std::vector<std::uint8_t>& scratch,
   }
 }
 
-std::uint8_t toByte(double value) { return static_cast<std::uint8_t>(std::clamp(std::lround(value), 0l, 255l)); }
+std::uint8_t toByte(double value) { return static_cast<std::uint8_t>(std::clamp(value, 0.0, 255.0) + 0.5); }
+
+// r·n for a row of a #F×3 matrix, spelt out: Eigen's product over a row block is not inlined.
+Eigen::Vector3d rotate(const Eigen::Matrix3d& r, const geom::Vertices& rows, Eigen::Index row) {
+  const double x = rows(row, 0), y = rows(row, 1), z = rows(row, 2);
+  return {r(0, 0) * x + r(0, 1) * y + r(0, 2) * z, r(1, 0) * x + r(1, 1) * y + r(1, 2) * z, r(2, 0) * x + r(2, 1) * y + r(2, 2) * z};
+}
 
 }  // namespace
 
@@ -136,7 +142,7 @@ void SyntheticSensor::applyModel(const RenderMesh& mesh, DepthFrame& frame, std:
       if (cosMax > -1.0) {
         // Incidence: the angle between the face's normal and the ray back to the sensor.
         const double rx = (u - c.cx) / c.fx;
-        const Eigen::Vector3d normal = r * mesh.faceNormals.row(view_.face[i]).transpose();
+        const Eigen::Vector3d normal = rotate(r, mesh.faceNormals, view_.face[i]);
         const double cosIncidence = -(normal.x() * rx + normal.y() * ry + normal.z()) / std::sqrt(rx * rx + ry * ry + 1.0);
         if (cosIncidence < cosMax) continue;
       }
@@ -163,7 +169,7 @@ void SyntheticSensor::shade(const RenderMesh& mesh, DepthFrame& frame) const {
       const int f = view_.face[i];
       const Eigen::Vector3d ray((u - c.cx) / c.fx, ry, 1.0);
       const double rayLength = ray.norm();
-      Eigen::Vector3d base = surface, normal = r * mesh.faceNormals.row(f).transpose();
+      Eigen::Vector3d base = surface, normal = rotate(r, mesh.faceNormals, f);
       if (vertexColours || vertexNormals) {
         // Barycentric coordinates of the surface point on the pixel's ray in its triangle.
         const int ia = mesh.faces(f, 0), ib = mesh.faces(f, 1), ic = mesh.faces(f, 2);
