@@ -3,6 +3,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "sartor/scan/camera_intrinsics.hpp"
 #include "sartor/scan/depth_frame.hpp"
