@@ -41,6 +41,11 @@ struct SyntheticSensorOptions {
 /// Colour is the vertex colours (else surfaceColour) lit from the sensor, infrared a speckle-free
 /// intensity; both where the surface is seen, dropouts or not, black elsewhere.
 /// Keeps its buffers between frames: reuse one sensor for a sequence. Not thread-safe.
+///
+///     const RenderMesh body = prepareForRendering(buildMannequin(defaultMannequin(Sex::Female)));
+///     SyntheticSensor sensor;                            // PrimeSense-like, the error model
+///     const DepthFrame frame = sensor.render(body, lookAt({0, 1000, 1500}, {0, 1000, 0}));
+///     // frame.depth.at(320, 240): the body's front at waist height, about 1395 mm, with noise
 class SyntheticSensor {
  public:
   /// Throws sartor::InvalidInput for intrinsics the rasteriser refuses or a model out of range.
