@@ -101,13 +101,17 @@ TriangleMesh buildMannequin(const MannequinParameters& p, double chordalToleranc
   if (!(chordalTolerance > 0.0)) throw InvalidInput("mannequin: the chordal tolerance must be positive");
   // The trunk, the biggest part, lofted on a second thread while the limbs are lofted here.
   auto trunk = std::async(std::launch::async, [&] { return partMesh(trunkFrame(), p.trunk, chordalTolerance, maxEdgeLength, "trunk"); });
-  const TriangleMesh leg = partMesh(p.leg, p.leg.sections, chordalTolerance, maxEdgeLength, "leg");
-  const TriangleMesh foot = partMesh(p.foot, p.foot.sections, chordalTolerance, maxEdgeLength, "foot");
+  // Each leg meets only its own foot, and the right side is the left mirrored: the leg and
+  // foot are joined once and mirrored, so the one corefinement with the trunk is the only
+  // one over the whole body (a second one over the whole body, for the feet, cost as much).
+  const TriangleMesh leg = meshUnion({partMesh(p.leg, p.leg.sections, chordalTolerance, maxEdgeLength, "leg"),
+                                      partMesh(p.foot, p.foot.sections, chordalTolerance, maxEdgeLength, "foot")},
+                                     SelfIntersectionCheck::NearTheIntersection);
   const TriangleMesh arm = partMesh(p.arm, p.arm.sections, chordalTolerance, maxEdgeLength, "arm");
-  // Parts that do not touch each other go into the union as one mesh of several shells: two
-  // corefinements instead of six (the legs and arms are apart, and so are the feet).
-  std::vector<TriangleMesh> parts{trunk.get(), concatenated({leg, mirrored(leg), arm, mirrored(arm)}), concatenated({foot, mirrored(foot)})};
-  TriangleMesh body = meshUnion(parts);
+  // Parts that do not touch each other go into the union as one mesh of several shells. The
+  // lofts are checked for self-intersections only where they meet: each is a tube of
+  // star-shaped sections along a smooth path, sound away from the joins.
+  TriangleMesh body = meshUnion({trunk.get(), concatenated({leg, mirrored(leg), arm, mirrored(arm)})}, SelfIntersectionCheck::NearTheIntersection);
   // Soles exactly on the floor and the crown exactly at the stature (the loft between the
   // sections may stray a little from their nominal heights).
   const Eigen::AlignedBox3d box = boundingBox(body);

@@ -20,7 +20,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-SurfaceMesh toSurfaceMesh(const TriangleMesh& mesh, size_t index) {
+SurfaceMesh toSurfaceMesh(const TriangleMesh& mesh, size_t index, SelfIntersectionCheck check) {
   checkIndices(mesh, "mesh union input " + std::to_string(index));
   SurfaceMesh out;
   std::vector<SurfaceMesh::Vertex_index> v;
@@ -34,7 +34,7 @@ SurfaceMesh toSurfaceMesh(const TriangleMesh& mesh, size_t index) {
     }
   }
   if (!CGAL::is_closed(out)) throw InvalidInput("mesh union: input " + std::to_string(index) + " is not closed");
-  if (PMP::does_self_intersect(out)) throw InvalidInput("mesh union: input " + std::to_string(index) + " intersects itself");
+  if (check == SelfIntersectionCheck::WholeInputs && PMP::does_self_intersect(out)) throw InvalidInput("mesh union: input " + std::to_string(index) + " intersects itself");
   if (!PMP::is_outward_oriented(out)) throw InvalidInput("mesh union: input " + std::to_string(index) + " faces inwards");
   return out;
 }
@@ -61,21 +61,27 @@ TriangleMesh toTriangleMesh(const SurfaceMesh& mesh) {
 
 }  // namespace
 
-TriangleMesh meshUnion(const std::vector<TriangleMesh>& meshes) {
+TriangleMesh meshUnion(const std::vector<TriangleMesh>& meshes, SelfIntersectionCheck check) {
   if (meshes.empty()) return {};
   // Each input converted and checked (closed, no self-intersection, outward) on a thread of
   // its own; the corefinements then run one after the other.
   std::vector<std::future<SurfaceMesh>> checked;
   for (size_t i = 0; i < meshes.size(); ++i) {
-    checked.push_back(std::async(std::launch::async, [&meshes, i] { return toSurfaceMesh(meshes[i], i); }));
+    checked.push_back(std::async(std::launch::async, [&meshes, i, check] { return toSurfaceMesh(meshes[i], i, check); }));
   }
   SurfaceMesh result = checked.front().get();
   for (size_t i = 1; i < meshes.size(); ++i) {
     SurfaceMesh part = checked[i].get();
     SurfaceMesh out;
-    if (!PMP::corefine_and_compute_union(result, part, out)) {
-      throw InvalidInput("mesh union: the union with input " + std::to_string(i) + " is not a closed manifold surface");
+    bool closed = false;
+    try {
+      // The faces near the intersection checked here whatever `check` says: the
+      // corefinement needs them sound.
+      closed = PMP::corefine_and_compute_union(result, part, out, PMP::parameters::throw_on_self_intersection(true));
+    } catch (const PMP::Corefinement::Self_intersection_exception&) {
+      throw InvalidInput("mesh union: input " + std::to_string(i) + " or the union before it intersects itself where they meet");
     }
+    if (!closed) throw InvalidInput("mesh union: the union with input " + std::to_string(i) + " is not a closed manifold surface");
     result = std::move(out);
   }
   result.collect_garbage();

@@ -22,4 +22,14 @@ inline geom::TriangleMesh cylinder(double r, int n, double step) {
   return geom::triangulate(geom::loftClosedTube(rings, n));
 }
 
+/// The axis-aligned box from `lo` to `hi`: 8 vertices, 12 triangles facing outwards.
+inline geom::TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  geom::TriangleMesh box;
+  box.vertices.resize(8, 3);
+  for (int i = 0; i < 8; ++i) box.vertices.row(i) << ((i & 1) ? hi : lo).x(), ((i & 2) ? hi : lo).y(), ((i & 4) ? hi : lo).z();
+  box.faces.resize(12, 3);
+  box.faces << 0, 3, 1, 0, 2, 3, 4, 7, 6, 4, 5, 7, 0, 5, 4, 0, 1, 5, 2, 7, 3, 2, 6, 7, 0, 6, 2, 0, 4, 6, 1, 7, 5, 1, 3, 7;
+  return box;
+}
+
 }  // namespace sartor::testing

@@ -14,6 +14,7 @@
 
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
+#include "analytic_shapes.hpp"
 #include "public_bodies.hpp"
 #include "scan_defects.hpp"
 #include "sartor/geom/mesh_io.hpp"
@@ -256,11 +257,7 @@ TEST(BodyMeasurement, TheMakeHumanBaseMeshIsInsideTheSurveysRange) {
 }
 
 TEST(BodyMeasurement, MeshesThatAreNotStandingBodiesAreRefusedWithAReason) {
-  TriangleMesh cube;
-  cube.vertices.resize(8, 3);
-  for (int i = 0; i < 8; ++i) cube.vertices.row(i) << ((i & 1) ? 400 : -400), ((i & 2) ? 1700 : 0), ((i & 4) ? 150 : -150);
-  cube.faces.resize(12, 3);
-  cube.faces << 0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1, 2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3;
+  const TriangleMesh cube = sartor::testing::box({-400, 0, -150}, {400, 1700, 150});
   try {
     (void)measureBody(cube);
     FAIL() << "a box was measured as a body";

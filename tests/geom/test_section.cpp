@@ -147,11 +147,7 @@ TEST(Section, BadInputIsAClearError) {
 TEST(Section, APlaneThroughAFaceGivesOneContourNotTwo) {
   // A 200 × 100 × 120 box cut exactly through its top face: the top's vertices count as on
   // the plane's positive side, so the sides give the one loop round the top's edges.
-  TriangleMesh box;
-  box.vertices.resize(8, 3);
-  for (int i = 0; i < 8; ++i) box.vertices.row(i) << ((i & 1) ? 100 : -100), ((i & 2) ? 100 : 0), ((i & 4) ? 60 : -60);
-  box.faces.resize(12, 3);
-  box.faces << 0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1, 2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3;
+  const TriangleMesh box = sartor::testing::box({-100, 0, -60}, {100, 100, 60});
   const Section top = sectionMesh(box, Plane::horizontal(100));
   ASSERT_EQ(top.contours.size(), 1u);
   EXPECT_EQ(top.contours[0].kind, ContourKind::Closed);
