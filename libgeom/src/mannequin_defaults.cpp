@@ -16,6 +16,10 @@ namespace sartor::geom {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// How far inside the acromion section's outermost point the engine finds the shoulder point
+// (the corner of the shoulder's top profile), of the stature: a man's squarer shoulder
+// rounds into the arm farther in.
+double acromionInset(Sex sex) { return sex == Sex::Female ? 0.0068 : 0.0085; }
 
 // A measurement of the table, or, where the table lacks the column, an estimate from the
 // female ANSUR II medians' proportions (to the stature or to a girth), so that a table with
@@ -73,7 +77,9 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   const double chestY = m("chestheight", (female ? 0.719 : 0.722) * h), axillaY = m("axillaheight", 0.758 * h);
   const double acromialY = m("acromialheight", 0.819 * h), cervicaleY = m("cervicaleheight");
   const double chestGirth = m("chestcircumference"), waistGirth = m("waistcircumference"), hipGirth = m("buttockcircumference");
-  const double shoulder = 0.5 * m("biacromialbreadth");
+  // The shoulder point is the corner of the top profile, inside the acromion section's
+  // outermost point by about 0.005 of the stature.
+  const double shoulder = 0.5 * m("biacromialbreadth") + acromionInset(sex) * h;
   const double chestD = 0.5 * m("chestdepth", 0.261 * chestGirth);
   const MannequinSection hip = withGirth(section(hipY, 0.5 * m("hipbreadth", 0.3466 * hipGirth), 0.5 * m("buttockdepth", 0.2268 * hipGirth), -0.1), hipGirth);
   const MannequinSection waist = withGirth(section(waistY, 0.5 * m("waistbreadth", 0.350 * waistGirth), 0.5 * m("waistdepth", 0.245 * waistGirth), female ? 0.0 : 0.05), waistGirth);
@@ -89,8 +95,13 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   // The bottom closes like a bowl between the thighs: the legs, lofted apart, fill its sides.
   t.push_back(section(crotch + 0.15 * (hipY - crotch), 0.25 * hip.halfWidth, 0.55 * hip.halfDepth, -0.1));
   t.push_back(lerp(hip, hip, 0.0, crotch + 0.55 * (hipY - crotch)));
-  t.back().halfWidth *= 0.97, t.back().halfDepth *= 0.9;
+  t.back().halfWidth *= 0.97, t.back().halfDepth *= 0.95;
   t.push_back(hip), t.back().name = "hip";
+  // A section a little narrower just above the hip keeps the loft's greatest girth at the
+  // hip section's own level (the next one is far above, and the loft would bulge towards it).
+  MannequinSection nearHip = hip;
+  nearHip.halfWidth *= 0.99, nearHip.halfDepth *= 0.95, nearHip.height = hipY + 0.45 * (hipY - crotch);
+  t.push_back(nearHip);
   t.push_back(lerp(hip, waist, 0.45, 0.5 * (hipY + waistY)));
   // The natural waist is the trunk's narrowest level: a section a little wider just below and
   // above it keeps the loft's least girth at the waist section's own level.
@@ -115,13 +126,13 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   t.back().squareness = 0.3;
   t.push_back(section(acromialY - 0.01 * h, shoulder + 0.003 * h, 0.55 * chestD, 0.0, -0.1 * chestD));
   t.back().squareness = 0.3, t.back().name = "acromion";
-  t.push_back(section(cervicaleY - 0.012 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD));
+  t.push_back(section(cervicaleY + 0.004 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD));
   // Neck and head: the head proportions (breadth, length, girth) of the female medians.
   const double headHeight = 0.13 * h, chin = h - headHeight;
   const double headBreadth = m("headbreadth", 0.0904 * h), headLength = m("headlength", 0.1168 * h);
   const double headGirth = m("headcircumference", 0.3444 * h);
-  t.push_back(oval(cervicaleY, m("neckcircumferencebase"), 0.9, 0.0, 0.0, -0.1 * chestD)), t.back().name = "neck_base";
-  t.push_back(oval(cervicaleY + 0.015 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.06 * chestD)), t.back().name = "neck";
+  t.push_back(oval(cervicaleY + 0.014 * h, m("neckcircumferencebase"), 0.9, 0.0, 0.0, -0.1 * chestD)), t.back().name = "neck_base";
+  t.push_back(oval(cervicaleY + 0.026 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.06 * chestD)), t.back().name = "neck";
   const double jawY = std::max(chin + 0.12 * headHeight, cervicaleY + 0.04 * h);
   const double front = 0.475 * headLength, back = 0.3 * headLength;
   t.push_back(section(jawY, 0.42 * headBreadth, 0.5 * (front + back), (front - back) / (front + back), 0.0)), t.back().name = "jaw";
@@ -257,7 +268,7 @@ MannequinParameters mannequinFromSurveyTable(Sex sex, const std::map<std::string
   const MannequinSection& hip = *std::find_if(p.trunk.begin(), p.trunk.end(), [](const MannequinSection& s) { return s.name == "hip"; });
   p.leg = legLimb(m, hip);
   p.foot = footLimb(m, p.leg.sections.front().centreX);
-  p.arm = armLimb(m, 0.5 * m("biacromialbreadth"), m("acromialheight", 0.819 * p.stature));
+  p.arm = armLimb(m, 0.5 * m("biacromialbreadth") + acromionInset(sex) * p.stature, m("acromialheight", 0.819 * p.stature));
   keepArmsApart(p);
   return p;
 }

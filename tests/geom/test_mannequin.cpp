@@ -87,13 +87,17 @@ TEST_P(MannequinBody, MeasuresNearTheSurveyTable) {
     EXPECT_TRUE(result.landmarks.find(landmark)) << landmark << ": "
                                                  << (result.landmarks.missing.count(landmark) ? result.landmarks.missing.at(landmark) : "");
   }
-  // Our key, the survey column, whether asserted (within 5 %) or only reported.
+  // Our key, the survey column, whether asserted (within 5 %, and the levels and the
+  // shoulder width within 10 mm: the sections are placed so that the engine finds them where
+  // the table says) or only reported.
   const bool female = sex == Sex::Female;
   const std::vector<std::tuple<std::string, std::string, bool>> rows{
       {"stature", "stature", true},
       {"crotch_height", "crotchheight", true},
       {"hip_height", "buttockheight", true},
       {"waist_height", "waist_height_iso", true},
+      {"cervicale_height", "cervicaleheight", true},
+      {"shoulder_width", "biacromialbreadth", true},
       {"knee_height", "kneeheightmidpatella", false},
       {"bust_girth", "chestcircumference", female},
       {"chest_girth", "chestcircumference", !female},
@@ -123,6 +127,9 @@ TEST_P(MannequinBody, MeasuresNearTheSurveyTable) {
     std::printf("%-7s %-16s %10.1f %10.1f %+7.1f%s\n", name(sex), key.c_str(), table, *measured, diff, asserted ? "" : "  (reported)");
     if (asserted) {
       EXPECT_LT(std::abs(diff), 5.0) << key;
+      if (key.ends_with("_height") || key == "shoulder_width") {
+        EXPECT_LT(std::abs(*measured - table), 10.0) << key;
+      }
     }
   }
 }
