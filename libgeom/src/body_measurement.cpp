@@ -298,25 +298,6 @@ class BodyMeasurer {
     found("waist_side_right", {loop.min.x(), y, loop.centroid.y()}, 0.7);
   }
 
-  // The level of least value between the sweep's levels: a parabola fitted by least squares
-  // to the (level, value) samples within ±kWindow mm of y0, its vertex kept inside that window (the
-  // sweep's spacing would otherwise step the level by 5 mm; noise moves a fitted vertex less).
-  static double leastOfParabola(const std::vector<std::pair<double, double>>& girths, double y0, double kWindow = 20.0) {
-    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    double lo = y0, hi = y0;
-    for (const auto& [y, g] : girths) {
-      if (std::abs(y - y0) > kWindow) continue;
-      const Eigen::Vector3d row(1.0, y - y0, (y - y0) * (y - y0));
-      normal += row * row.transpose(), rhs += row * g;
-      lo = std::min(lo, y), hi = std::max(hi, y);
-    }
-    if (hi - lo < 2.0 * kWindow * 0.75) return y0;  // at the end of the range: no window to fit
-    const Eigen::Vector3d c = normal.ldlt().solve(rhs);
-    if (!(c(2) > 0.0)) return y0;
-    return std::clamp(y0 - c(1) / (2.0 * c(2)), lo, hi);
-  }
-
   // The hip level: the most rearward trunk point between the crotch and the waist.
   void findHip() {
     const auto crotch = at("crotch"), waist = at("waist_side_left");

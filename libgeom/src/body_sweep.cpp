@@ -24,6 +24,22 @@ StraightLine fitStraightLine(const std::vector<std::pair<double, double>>& sampl
   return line;
 }
 
+double leastOfParabola(const std::vector<std::pair<double, double>>& samples, double y0, double window) {
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  double lo = y0, hi = y0;
+  for (const auto& [y, v] : samples) {
+    if (std::abs(y - y0) > window) continue;
+    const Eigen::Vector3d row(1.0, y - y0, (y - y0) * (y - y0));
+    normal += row * row.transpose(), rhs += row * v;
+    lo = std::min(lo, y), hi = std::max(hi, y);
+  }
+  if (hi - lo < 2.0 * window * 0.75) return y0;  // at the end of the range: no window to fit
+  const Eigen::Vector3d c = normal.ldlt().solve(rhs);
+  if (!(c(2) > 0.0)) return y0;
+  return std::clamp(y0 - c(1) / (2.0 * c(2)), lo, hi);
+}
+
 BodySweep::BodySweep(const TriangleMesh& mesh, double stature, double spacing) : mesh_(mesh), slicer_(mesh), stature_(stature) {
   std::vector<double> ys;
   for (double y = spacing; y < stature; y += spacing) ys.push_back(y);

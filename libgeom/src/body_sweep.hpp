@@ -39,6 +39,12 @@ struct StraightLine {
 /// At least two samples at different y.
 [[nodiscard]] StraightLine fitStraightLine(const std::vector<std::pair<double, double>>& samples);
 
+/// The level of least value between the sweep's levels: a parabola fitted by least squares to
+/// the (level, value) samples within ±window mm of y0, its vertex kept inside that window (the
+/// sweep's spacing would otherwise step the level by 5 mm; noise moves a fitted vertex less).
+/// y0 where the window is cut short by the samples' range or the values do not bend upwards.
+[[nodiscard]] double leastOfParabola(const std::vector<std::pair<double, double>>& samples, double y0, double window = 20.0);
+
 class BodySweep {
  public:
   /// `mesh` with its floor at y = 0.

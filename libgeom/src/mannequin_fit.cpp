@@ -59,6 +59,10 @@ struct SectionControl {
   Part part;
   const char* section;  // MannequinSection::name
   const char* key;      // the girth it sets; none for an anchor that keeps its size
+  // Where its own girth is not steered, the girth whose change it takes: the neck's base and
+  // the jaw go with the neck, or a thicker neck would bulge out past them and its narrowest
+  // level (where the engine takes the girth) jump off the neck's section.
+  const char* follows = nullptr;
 };
 // Not steered yet: the underbust (its level, halfway from the bust to the waist, has no
 // section of its own on a man and falls between a woman's), the chest under the arms (its level, where the arms leave the trunk, lies
@@ -67,7 +71,8 @@ struct SectionControl {
 constexpr SectionControl kControls[] = {
     {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},   
     {Part::Trunk, "bust", "bust_girth"},       {Part::Trunk, "acromion", nullptr},
-    {Part::Trunk, "neck_base", "neck_base_girth"}, {Part::Trunk, "neck", "neck_girth"}, {Part::Trunk, "jaw", nullptr},
+    {Part::Trunk, "neck_base", "neck_base_girth", "neck_girth"}, {Part::Trunk, "neck", "neck_girth"},
+    {Part::Trunk, "jaw", nullptr, "neck_girth"},
     {Part::Leg, "ankle", "ankle_girth"},     {Part::Leg, "calf", "calf_girth"},       {Part::Leg, "knee", "knee_girth"},
     {Part::Leg, "thigh", nullptr},     {Part::Arm, "deltoid", nullptr},  // the arm's top stays inside the shoulder
     {Part::Arm, "upper_arm", "upper_arm_girth"}, {Part::Arm, "elbow", "elbow_girth"},
@@ -99,6 +104,7 @@ double hat(const std::vector<double>& nodes, size_t j, double y) {
 }
 
 constexpr double kLargestStep = 1.0 / 6.0;  // relative change of a section's size per step
+constexpr double kLargestShift = 40.0;      // of a level per step (mm)
 
 class Fitter {
  public:
@@ -152,6 +158,7 @@ class Fitter {
     if (key == "bust_girth" && y("bust_point_left") && y("bust_point_right")) return 0.5 * (y("bust_point_left")->y() + y("bust_point_right")->y());
     if (key == "chest_girth" && y("armpit_left") && y("armpit_right")) return 0.5 * (y("armpit_left")->y() + y("armpit_right")->y()) - 15.0;
     if (key == "knee_girth" && y("knee_right")) return y("knee_right")->y();
+    if (key == "neck_girth" && y("neck_front")) return y("neck_front")->y();
     if (key == "wrist_girth" && y("wrist_right")) return along(*y("wrist_right"));
     if (key == "elbow_girth" && y("elbow_right")) return along(*y("elbow_right"));
     if (key == "upper_arm_girth" && y("wrist_right") && y("arm_top_right")) {
@@ -166,26 +173,39 @@ class Fitter {
     std::vector<MannequinSection>& sections = sectionsOf(p, part);
     std::vector<double> nodes;          // levels of the named sections, increasing
     std::vector<std::string> nodeKeys;  // the key each steers, empty where it stays
+    std::vector<std::string> follows;   // the key whose change it takes, where it does not steer
+    const auto steers = [&](const char* key) { return key && requested(key) && m.measurements.valueMm(key); };
     for (const SectionControl& c : kControls) {
       if (c.part != part) continue;
       const auto s = std::find_if(sections.begin(), sections.end(), [&](const MannequinSection& x) { return x.name == c.section; });
       if (s == sections.end()) continue;
-      const bool steered = c.key && requested(c.key) && m.measurements.valueMm(c.key);
-      nodes.push_back(s->height), nodeKeys.push_back(steered ? c.key : "");
+      nodes.push_back(s->height), nodeKeys.push_back(steers(c.key) ? c.key : "");
+      follows.push_back(!steers(c.key) && steers(c.follows) ? c.follows : "");
     }
     std::vector<size_t> unknowns;
     for (size_t j = 0; j < nodes.size(); ++j) {
       if (!nodeKeys[j].empty()) unknowns.push_back(j);
     }
     if (unknowns.empty()) return;
+    // Each node's unknown: its own, that of the key it follows, or none.
+    std::vector<std::optional<Eigen::Index>> owner(nodes.size());
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      for (size_t u = 0; u < unknowns.size(); ++u) {
+        const std::string& key = nodeKeys[unknowns[u]];
+        if (key == nodeKeys[j] && !key.empty()) owner[j] = static_cast<Eigen::Index>(u);
+        if (key == follows[j]) owner[j] = static_cast<Eigen::Index>(u);
+      }
+    }
     const auto n = static_cast<Eigen::Index>(unknowns.size());
-    Eigen::MatrixXd J(n, n);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd r(n);
     for (Eigen::Index i = 0; i < n; ++i) {
       const std::string& key = nodeKeys[unknowns[i]];
       const double measured = *m.measurements.valueMm(key);
       const double level = levelOf(key, m, p).value_or(nodes[unknowns[i]]);
-      for (Eigen::Index j = 0; j < n; ++j) J(i, j) = gain(key) * measured * hat(nodes, unknowns[j], level);
+      for (size_t j = 0; j < nodes.size(); ++j) {
+        if (owner[j]) J(i, *owner[j]) += gain(key) * measured * hat(nodes, j, level);
+      }
       r(i) = *requested(key) - measured;
     }
     Eigen::VectorXd delta = J.colPivHouseholderQr().solve(r);
@@ -199,7 +219,9 @@ class Fitter {
       pending_[key] = {*m.measurements.valueMm(key), predicted(i)};
     }
     std::vector<double> nodeDelta(nodes.size(), 0.0);
-    for (Eigen::Index j = 0; j < n; ++j) nodeDelta[unknowns[j]] = delta(j);
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      if (owner[j]) nodeDelta[j] = delta(*owner[j]);
+    }
     const auto factor = [&](double y) {
       double f = 1.0;
       for (size_t j = 0; j < nodes.size(); ++j) f += nodeDelta[j] * hat(nodes, j, y);
@@ -248,9 +270,10 @@ class Fitter {
       p.arm.origin.x() += half;
     }
     if (const auto r = residual("arm_length")) {
-      // d length / d stretch is about twice the length: the wrist, found as the forearm's
-      // narrowest section, moves along with the stretch. The factor is learnt as a girth's is.
-      const double length = *m.measurements.valueMm("arm_length"), slope = 2.0 * gain("arm_length") * length;
+      // d length / d stretch is about 0.9 of the length (0.84–0.98 on the standard bodies,
+      // their arms' girths as they are and 10 % larger): the tape also runs over the
+      // shoulder, which the stretch leaves. The factor is learnt as a girth's is.
+      const double length = *m.measurements.valueMm("arm_length"), slope = 0.9 * gain("arm_length") * length;
       const double stretch = std::clamp(*r / slope, -0.08, 0.08);
       pending_["arm_length"] = {length, slope * stretch};
       const double k = 1.0 + stretch;
@@ -262,10 +285,19 @@ class Fitter {
 
   // The heights: a piecewise-linear map of y through (measured, requested) at each steered
   // level, from the floor to the crown, moves every horizontal section and the arms.
-  void moveHeights(MannequinParameters& p, const BodyMeasurement& m) const {
+  // A level moves by less than the map where the shape round it changes too (the hip, the
+  // greatest protrusion, moves with the girths round it): each level's shift is divided by
+  // its gain, learnt as a girth's is.
+  void moveHeights(MannequinParameters& p, const BodyMeasurement& m) {
     std::vector<std::pair<double, double>> points{{0.0, 0.0}};
     const auto add = [&](const std::string& key, std::optional<double> target) {
-      if (const auto measured = m.measurements.valueMm(key); measured && target) points.emplace_back(*measured, *target);
+      const auto measured = m.measurements.valueMm(key);
+      if (!measured || !target) return;
+      // At most 40 mm a step: a landmark that jumps to another bend must not throw the
+      // body out of shape.
+      const double shift = std::clamp((*target - *measured) / gain(key), -kLargestShift, kLargestShift);
+      points.emplace_back(*measured, *measured + shift);
+      pending_[key] = {*measured, shift * gain(key)};
     };
     add("crotch_height", requested("crotch_height") ? requested("crotch_height") : requested("inside_leg_length"));
     for (const char* key : {"hip_height", "waist_height", "cervicale_height"}) add(key, requested(key));

@@ -123,14 +123,33 @@ void measureUpperBody(const BodyInputs& body, BodyRecord& record) {
 
   // Neck girth: the smallest tape round the neck, over planes tilted ±15° about the x axis
   // through the narrowest horizontal neck section.
-  double narrowest = 1e300;
-  Eigen::Vector3d neckCentre = Eigen::Vector3d::Zero();
+  // The narrowest level refined between the sweep's levels (a parabola through the
+  // lengths within ±15 mm): the neck's girth is flat round its least, and noise moved the
+  // narrowest sampled level by up to 10 mm.
+  double narrowest = 1e300, y0 = 0.0;
+  std::vector<std::pair<double, double>> lengths, fronts;  // by level
+  std::vector<std::pair<double, Eigen::Vector2d>> centres;
   for (const Level& level : body.sweep.levels()) {
     if (level.y < 0.80 * H || level.y > 0.90 * H) continue;
     const auto t = body.sweep.trunk(level);
     if (!t) continue;
     const double length = convexEnvelope(level.loops[*t].points).length;
-    if (length < narrowest) narrowest = length, neckCentre = {level.loops[*t].centroid.x(), level.y, level.loops[*t].centroid.y()};
+    lengths.emplace_back(level.y, length), fronts.emplace_back(level.y, level.loops[*t].max.y());
+    centres.emplace_back(level.y, level.loops[*t].centroid);
+    if (length < narrowest) narrowest = length, y0 = level.y;
+  }
+  Eigen::Vector3d neckCentre = Eigen::Vector3d::Zero();
+  double front = 0.0;
+  if (narrowest < 1e299) {
+    const double y = leastOfParabola(lengths, y0, 15.0);
+    // The centre and front between the two levels either side of y.
+    size_t k = 0;
+    while (k + 2 < centres.size() && centres[k + 1].first < y) ++k;
+    const size_t j = std::min(k + 1, centres.size() - 1);
+    const double t = centres[j].first > centres[k].first ? std::clamp((y - centres[k].first) / (centres[j].first - centres[k].first), 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d c = centres[k].second + t * (centres[j].second - centres[k].second);
+    neckCentre = {c.x(), y, c.y()};
+    front = fronts[k].second + t * (fronts[j].second - fronts[k].second);
   }
   if (narrowest < 1e299) {
     double best = 1e300;
@@ -140,8 +159,11 @@ void measureUpperBody(const BodyInputs& body, BodyRecord& record) {
                                 neckCentre, body.girth);
       if (g) best = std::min(best, g->convexLength);
     }
-    record.put("neck_girth", best, {});
+    // The level it is taken at, on the front of the neck.
+    record.found("neck_front", {neckCentre.x(), neckCentre.y(), front}, 0.6);
+    record.put("neck_girth", best, {"neck_front"});
   } else {
+    record.missing("neck_front", "no neck between 0.80 and 0.90 of the height");
     record.cannot("neck_girth", "no neck between 0.80 and 0.90 of the height");
   }
 
