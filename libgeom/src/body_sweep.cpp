@@ -9,6 +9,12 @@ namespace {
 // Loops smaller than this are debris, fingers or hair, not a body part (mm²).
 constexpr double kMinPartArea = 300.0;
 
+std::vector<double> levelsEvery(double spacing, double stature) {
+  std::vector<double> ys;
+  for (double y = spacing; y < stature; y += spacing) ys.push_back(y);
+  return ys;
+}
+
 }  // namespace
 
 StraightLine fitStraightLine(const std::vector<std::pair<double, double>>& samples) {
@@ -40,12 +46,18 @@ double leastOfParabola(const std::vector<std::pair<double, double>>& samples, do
   return std::clamp(y0 - c(1) / (2.0 * c(2)), lo, hi);
 }
 
-BodySweep::BodySweep(const TriangleMesh& mesh, double stature, double spacing) : mesh_(mesh), slicer_(mesh), stature_(stature) {
-  std::vector<double> ys;
-  for (double y = spacing; y < stature; y += spacing) ys.push_back(y);
-  std::vector<Section> sections = sectionsAtLevels(mesh, Eigen::Vector3d::UnitY(), ys);
+BodySweep::BodySweep(const TriangleMesh& mesh, double stature, double spacing) : BodySweep(mesh, stature, levelsEvery(spacing, stature)) {}
+
+// The sweep's sections are cut on a thread of their own while the slicer's grid is built on
+// this one.
+BodySweep::BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys)
+    : BodySweep(mesh, stature, ys, std::async(std::launch::async, [&mesh, ys] { return sectionsAtLevels(mesh, Eigen::Vector3d::UnitY(), ys); })) {}
+
+BodySweep::BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys, std::future<std::vector<Section>> sections)
+    : mesh_(mesh), slicer_(mesh), stature_(stature) {
+  std::vector<Section> cut = sections.get();
   levels_.reserve(ys.size());
-  for (size_t k = 0; k < ys.size(); ++k) levels_.push_back(makeLevel(ys[k], std::move(sections[k])));
+  for (size_t k = 0; k < ys.size(); ++k) levels_.push_back(makeLevel(ys[k], std::move(cut[k])));
 }
 
 Level BodySweep::levelAt(double y) const { return makeLevel(y, slicer_.section(Plane::horizontal(y))); }

@@ -2,6 +2,7 @@
 // Private to libgeom's body measurement: a body cut every few millimetres, with each loop
 // labelled as trunk, leg or arm from where it lies.
 
+#include <future>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -47,7 +48,8 @@ struct StraightLine {
 
 class BodySweep {
  public:
-  /// `mesh` with its floor at y = 0.
+  /// `mesh` with its floor at y = 0. The sections and the slicer's grid are made on two
+  /// threads.
   BodySweep(const TriangleMesh& mesh, double stature, double spacing);
 
   [[nodiscard]] const std::vector<Level>& levels() const { return levels_; }
@@ -66,6 +68,8 @@ class BodySweep {
   [[nodiscard]] std::optional<size_t> arm(const Level& level, int side) const;
 
  private:
+  BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys);
+  BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys, std::future<std::vector<Section>> sections);
   [[nodiscard]] Level makeLevel(double y, Section section) const;
 
   const TriangleMesh& mesh_;

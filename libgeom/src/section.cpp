@@ -180,8 +180,7 @@ std::vector<SectionContour> finish(std::vector<SectionContour> contours, const P
 
 void checkMesh(const TriangleMesh& mesh) {
   if (mesh.nFaces() == 0 || mesh.nVertices() == 0) throw InvalidInput("section: the mesh is empty");
-  if (!mesh.vertices.allFinite()) throw InvalidInput("section: a vertex coordinate is not a finite number");
-  checkIndices(mesh, "section");
+  checkIndices(mesh, "section");  // the coordinates finite, the indices in range
 }
 
 // The section through the faces given (all when `faces` is null), the mesh already checked.
