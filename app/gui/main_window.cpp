@@ -63,7 +63,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), undoStack_(new QU
   showSampleBody();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  if (sampleBuild_.joinable()) sampleBuild_.join();
+}
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -114,9 +116,7 @@ void MainWindow::createMenus() {
 bool MainWindow::openBody(const QString& path) {
   try {
     const geom::MeshFile read = geom::readMesh(path.toStdString());
-    viewport_->setBody(read.mesh);
-    bodyStatus_->setText(describe(read.mesh));
-    setWindowTitle(tr("%1 — Sartor").arg(QFileInfo(path).fileName()));
+    showBody(read.mesh, tr("%1 — Sartor").arg(QFileInfo(path).fileName()));
     rememberRecent(QFileInfo(path).absoluteFilePath());
     QString message = tr("Opened %1").arg(path);
     if (!read.warnings.empty()) message += tr(" (%1)").arg(QString::fromStdString(read.warnings.front()));
@@ -128,19 +128,55 @@ bool MainWindow::openBody(const QString& path) {
   }
 }
 
-void MainWindow::showSampleBody() {
-  geom::TriangleMesh body;
-  try {
-    body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
-    setWindowTitle(tr("Standard mannequin — Sartor"));
-  } catch (const std::exception& e) {
-    // Without its proportion tables the mannequin cannot be built: show the figure made by code.
-    body = geom::makePlaceholderBody();
-    statusBar()->showMessage(tr("The standard mannequin is unavailable (%1); showing a placeholder figure").arg(QString::fromStdString(e.what())));
-    setWindowTitle(tr("Sample body — Sartor"));
-  }
+void MainWindow::showBody(const geom::TriangleMesh& body, const QString& title) {
+  ++shownBodies_;
   viewport_->setBody(body);
   bodyStatus_->setText(describe(body));
+  setWindowTitle(title);
+}
+
+void MainWindow::showSampleBody() {
+  if (standardMannequin_) {
+    showBody(*standardMannequin_, tr("Standard mannequin — Sartor"));
+    return;
+  }
+  const int shownBefore = shownBodies_;
+  if (buildingSample_) return;
+  buildingSample_ = true;
+  statusBar()->showMessage(tr("Building the standard mannequin…"));
+  const QPointer<MainWindow> window(this);
+  if (sampleBuild_.joinable()) sampleBuild_.join();  // the last one, ended
+  sampleBuild_ = std::thread([window, shownBefore] {
+    std::shared_ptr<const geom::TriangleMesh> body;
+    QString why;
+    try {
+      body = std::make_shared<const geom::TriangleMesh>(geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female)));
+    } catch (const std::exception& e) {
+      why = QString::fromStdString(e.what());
+    }
+    // Back on the window's thread, which may have gone meanwhile.
+    QMetaObject::invokeMethod(
+        qApp,
+        [window, shownBefore, body, why] {
+          if (!window) return;
+          MainWindow& w = *window;
+          w.buildingSample_ = false;
+          const bool replace = w.shownBodies_ == shownBefore;  // nothing else shown since it was asked for
+          if (body) {
+            w.standardMannequin_ = body;
+            if (replace) {
+              w.showBody(*body, tr("Standard mannequin — Sartor"));
+              w.statusBar()->clearMessage();
+            }
+          } else if (replace) {
+            // Without its proportion tables the mannequin cannot be built: the figure made by code.
+            w.showBody(geom::makePlaceholderBody(), tr("Sample body — Sartor"));
+            w.statusBar()->showMessage(tr("The standard mannequin is unavailable (%1); showing a placeholder figure").arg(why));
+          }
+          emit w.sampleBodyReady();
+        },
+        Qt::QueuedConnection);
+  });
 }
 
 void MainWindow::fitMannequinDialog() {
@@ -218,9 +254,7 @@ void MainWindow::fitMannequinTo(const QString& path, geom::Sex sex) {
 }
 
 void MainWindow::showFit(const geom::MannequinFit& fit, const QString& path) {
-  viewport_->setBody(fit.mesh);
-  bodyStatus_->setText(describe(fit.mesh));
-  setWindowTitle(tr("Mannequin for %1 — Sartor").arg(QFileInfo(path).fileName()));
+  showBody(fit.mesh, tr("Mannequin for %1 — Sartor").arg(QFileInfo(path).fileName()));
   if (!measurementDock_) {
     measurementDock_ = new QDockWidget(tr("Measurements"), this);
     measurementDock_->setObjectName(QStringLiteral("measurements"));

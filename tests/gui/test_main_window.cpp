@@ -91,6 +91,12 @@ void closeNextMessageBox(QString* text) {
 
 }  // namespace
 
+// The standard mannequin, built on a worker thread at start, shown (or kept) by now.
+void waitForTheMannequin(const MainWindow& window) {
+  QTRY_VERIFY_WITH_TIMEOUT(!window.sampleBodyPending(), 30000);
+  QTest::qWait(100);  // the layouts it changed, redone
+}
+
 class MainWindowTest : public QObject {
   Q_OBJECT
 
@@ -106,6 +112,7 @@ class MainWindowTest : public QObject {
     window.resize(1000, 800);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    waitForTheMannequin(window);
     const QImage image = window.viewport()->grabViewport();
     QVERIFY(image.save(outputPath(QStringLiteral("main_window_front.png"))));
     QVERIFY(window.grab().save(outputPath(QStringLiteral("main_window_whole.png"))));
@@ -127,6 +134,7 @@ class MainWindowTest : public QObject {
     window.resize(1000, 800);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    waitForTheMannequin(window);
     const Silhouette front = silhouetteOf(window.viewport()->grabViewport());
     window.viewport()->setView(ViewPreset::Right);
     const QImage sideImage = window.viewport()->grabViewport();
@@ -162,6 +170,23 @@ class MainWindowTest : public QObject {
     QCOMPARE(again.size(), QSize(913, 677));
   }
 
+  // The standard mannequin is built on a worker thread at start: a body opened before it is
+  // ready stays shown.
+  void aBodyOpenedWhileTheMannequinIsBuiltStaysShown() {
+    QTemporaryDir dir;
+    (void)sartor::core::runDemo(dir.path().toStdString());
+    MainWindow window;
+    window.show();
+    QVERIFY(window.sampleBodyPending());
+    QVERIFY(window.openBody(dir.filePath(QStringLiteral("body.off"))));
+    waitForTheMannequin(window);
+    QVERIFY2(window.windowTitle().startsWith(QStringLiteral("body.off")), qPrintable(window.windowTitle()));
+    // Asked for again, it is shown at once.
+    window.showSampleBody();
+    QVERIFY(!window.sampleBodyPending());
+    QVERIFY2(window.windowTitle().startsWith(QStringLiteral("Standard mannequin")), qPrintable(window.windowTitle()));
+  }
+
   void openingABodyAddsItToRecentFiles() {
     QTemporaryDir dir;
     const auto report = sartor::core::runDemo(dir.path().toStdString());
@@ -179,6 +204,7 @@ class MainWindowTest : public QObject {
     window.resize(800, 700);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    waitForTheMannequin(window);
     const int before = silhouetteOf(window.viewport()->grabViewport()).pixels;
     QString shown;
     closeNextMessageBox(&shown);
@@ -196,6 +222,7 @@ class MainWindowTest : public QObject {
     window.resize(1200, 800);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    waitForTheMannequin(window);
     const int before = silhouetteOf(window.viewport()->grabViewport()).pixels;
     QSignalSpy fitted(&window, &MainWindow::mannequinFitted);
     window.fitMannequinTo(request, sartor::geom::Sex::Female);
@@ -222,6 +249,7 @@ class MainWindowTest : public QObject {
     MainWindow window;
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    waitForTheMannequin(window);
     const QString title = window.windowTitle();
     QSignalSpy fitted(&window, &MainWindow::mannequinFitted);
     window.fitMannequinTo(request, sartor::geom::Sex::Female);
@@ -238,6 +266,7 @@ class MainWindowTest : public QObject {
     MainWindow window;
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    waitForTheMannequin(window);
     QSignalSpy fitted(&window, &MainWindow::mannequinFitted);
     QString shown;
     closeNextMessageBox(&shown);
