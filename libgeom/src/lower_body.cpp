@@ -196,11 +196,15 @@ void findLowerBodyLandmarks(const BodyInputs& body, BodyRecord& record) {
 
 void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
   const auto crotch = record.at("crotch");
-  if (!crotch) return record.cannot("thigh_girth", "needs the crotch to find the legs: " + record.whyMissing("crotch"));
+  if (!crotch) {
+    record.missing("gluteal_fold_right", "needs the crotch");
+    return record.cannot("thigh_girth", "needs the crotch to find the legs: " + record.whyMissing("crotch"));
+  }
   // The right thigh's tape girth at each level from well below the crotch to a little above
   // it: round the right leg's loop, or, where the thighs touch and their loops have merged,
   // round the right half of the merged loop (the tape passes between the thighs).
   std::vector<double> ys, gs;
+  std::vector<Eigen::Vector2d> backs;  // the back of the right thigh at each level (x, z)
   for (const Level& level : body.sweep.levels()) {
     if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.02 * body.stature) continue;
     // (A loop closed only by bridging a hole is not a tape's girth: left out.)
@@ -216,25 +220,37 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     if (points.size() < 3) continue;
     ys.push_back(level.y);
     gs.push_back(closedPolygonLength(convexHull2d(points)));
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero(), back = points.front();
+    for (const auto& p : points) centre += p / static_cast<double>(points.size()), back = p.y() < back.y() ? p : back;
+    backs.emplace_back(centre.x(), back.y());
   }
   const double spacing = body.sweep.levels().size() > 1 ? body.sweep.levels()[1].y - body.sweep.levels()[0].y : 5.0;
   // The growth over two level spacings (noise in one level's girth moves it little). Going
   // down from above the crotch it falls from the crotch's to a thigh's taper; the fold is
   // where it first drops to kFoldGrowth, between levels linearly; the girth there.
+  // A fold is a taper that holds: the growth at the level below too is a taper's (where the
+  // thighs part from the trunk's loop, the growth can dip to a taper's for one level above
+  // the parting, and a fold there jumped by 45 mm of girth as it came and went).
+  const auto growthAt = [&](size_t i) { return (gs[i + 1] - gs[i - 1]) / (ys[i + 1] - ys[i - 1]); };
   std::optional<double> previous;
   for (size_t i = ys.size() - 1; i-- > 1;) {
-    const double growth = (gs[i + 1] - gs[i - 1]) / (ys[i + 1] - ys[i - 1]);
-    if (growth <= kFoldGrowth) {
+    const double growth = growthAt(i);
+    if (growth <= kFoldGrowth && (i < 2 || growthAt(i - 1) <= kFoldGrowth)) {
       if (!previous) break;
       const double s = (*previous - kFoldGrowth) / (*previous - growth);  // from level i + 1 down to level i
       // Where a hole hides the levels above i + 1 (a depth camera does not see between the
       // thighs), the growth there is not known: the last whole level's girth.
       const bool hidden = i + 2 < ys.size() && ys[i + 2] - ys[i + 1] > 1.5 * spacing;
-      record.put("thigh_girth", hidden ? gs[i + 1] : gs[i + 1] + s * (gs[i] - gs[i + 1]), {"crotch"});
+      const double t = hidden ? 0.0 : s;
+      // The fold's level, on the back of the thigh.
+      const Eigen::Vector2d b = backs[i + 1] + t * (backs[i] - backs[i + 1]);
+      record.found("gluteal_fold_right", {b.x(), ys[i + 1] + t * (ys[i] - ys[i + 1]), b.y()}, 0.5);
+      record.put("thigh_girth", gs[i + 1] + t * (gs[i] - gs[i + 1]), {"crotch", "gluteal_fold_right"});
       return;
     }
     previous = growth;
   }
+  record.missing("gluteal_fold_right", "the right leg's girth never turns from a thigh's taper below the crotch");
   record.cannot("thigh_girth", "no gluteal fold on the right leg below the crotch (the leg's girth never turns from a thigh's taper)");
 }
 

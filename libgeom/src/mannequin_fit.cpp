@@ -64,17 +64,18 @@ struct SectionControl {
   // level (where the engine takes the girth) jump off the neck's section.
   const char* follows = nullptr;
 };
-// Not steered yet: the underbust (its level, halfway from the bust to the waist, has no
-// section of its own on a man and falls between a woman's), the chest under the arms (its level, where the arms leave the trunk, lies
-// a few centimetres above the bust's on the mannequin, too close to set the two apart) and
-// the thigh (its level, the gluteal fold, moves with the leg's girths).
+// Not steered yet: the underbust (scaled on its own it can fall below the waist, whose level
+// is the trunk's narrowest, and the waist's level jumps up to it) and the chest under the
+// arms (its level, where the arms leave the trunk, lies a few centimetres above the bust's on
+// the mannequin, too close to set the two apart). The thigh is steered at the gluteal fold,
+// whose level the engine reports.
 constexpr SectionControl kControls[] = {
-    {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},   
+    {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},
     {Part::Trunk, "bust", "bust_girth"},       {Part::Trunk, "acromion", nullptr},
     {Part::Trunk, "neck_base", "neck_base_girth", "neck_girth"}, {Part::Trunk, "neck", "neck_girth"},
     {Part::Trunk, "jaw", nullptr, "neck_girth"},
     {Part::Leg, "ankle", "ankle_girth"},     {Part::Leg, "calf", "calf_girth"},       {Part::Leg, "knee", "knee_girth"},
-    {Part::Leg, "thigh", nullptr},     {Part::Arm, "deltoid", nullptr},  // the arm's top stays inside the shoulder
+    {Part::Leg, "thigh", "thigh_girth"},     {Part::Arm, "deltoid", nullptr},  // the arm's top stays inside the shoulder
     {Part::Arm, "upper_arm", "upper_arm_girth"}, {Part::Arm, "elbow", "elbow_girth"},
     {Part::Arm, "wrist", "wrist_girth"},  // the hand grows with the wrist: it must stay the wider
 };
@@ -158,6 +159,7 @@ class Fitter {
     if (key == "bust_girth" && y("bust_point_left") && y("bust_point_right")) return 0.5 * (y("bust_point_left")->y() + y("bust_point_right")->y());
     if (key == "chest_girth" && y("armpit_left") && y("armpit_right")) return 0.5 * (y("armpit_left")->y() + y("armpit_right")->y()) - 15.0;
     if (key == "knee_girth" && y("knee_right")) return y("knee_right")->y();
+    if (key == "thigh_girth" && y("gluteal_fold_right")) return y("gluteal_fold_right")->y();
     if (key == "neck_girth" && y("neck_front")) return y("neck_front")->y();
     if (key == "wrist_girth" && y("wrist_right")) return along(*y("wrist_right"));
     if (key == "elbow_girth" && y("elbow_right")) return along(*y("elbow_right"));
