@@ -37,7 +37,7 @@ endforeach()
 string(SUBSTRING "${OpenSubdiv_VERSION}" 1 -1 OpenSubdiv_VERSION)
 
 # OpenCV: the config exists only with libopencv-dev; name the modules used.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 
 # OpenNI2: pkg-config only.
 pkg_check_modules(OpenNI2 REQUIRED IMPORTED_TARGET libopenni2)

@@ -1,9 +1,18 @@
 # sartor::scan — depth capture and calibration. No Qt, no VTK.
 add_library(sartor_scan
+  src/board.cpp
+  src/board_detection.cpp
+  src/board_image.cpp
+  src/board_layout.cpp
+  src/board_render.cpp
+  src/calibration_file.cpp
+  src/calibration_intrinsics.cpp
+  src/calibration_opencv.cpp
   src/camera_intrinsics.cpp
+  src/charuco_opencv.cpp
   src/openni_runtime.cpp)
 add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_scan
   PUBLIC sartor::geom Eigen3::Eigen
-  PRIVATE sartor::warnings PkgConfig::OpenNI2 opencv_core opencv_calib3d)
+  PRIVATE sartor::warnings PkgConfig::OpenNI2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)

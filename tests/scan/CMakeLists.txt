@@ -1,4 +1,5 @@
 sartor_add_gtest(test_scan unit
+  test_calibration.cpp
   test_camera_intrinsics.cpp
   test_openni_runtime.cpp)
 target_link_libraries(test_scan PRIVATE sartor::scan)

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sartor/scan/board.hpp"
+#include "sartor/scan/board_image.hpp"
+
+namespace sartor::scan {
+
+/// The board's corners found in one image.
+struct BoardObservation {
+  std::string imageName;
+  int imageWidth = 0, imageHeight = 0;       ///< the image's size (px)
+  std::vector<int> cornerIds;                ///< which corner of boardCorners(board) each pixel is
+  std::vector<Eigen::Vector2d> pixels;       ///< sub-pixel corner positions (px, OpenCV's: pixel centres at integers)
+};
+
+/// Finds the board in an image; nullopt when it is not there (or not whole, for a chessboard).
+/// - Chessboard: cv::findChessboardCornersSB with CALIB_CB_ACCURACY (on exact renders its
+///   corners are within ≈ 0.03 px RMS of the truth, cornerSubPix's ≈ 0.06 px); where it finds
+///   nothing, cv::findChessboardCorners then cv::cornerSubPix (half-window 11 px as OpenCV's
+///   sample, smaller when the squares are small in the image). All corners, in the order of boardCorners(board): OpenCV's
+///   order is turned round when the square before corner 0 is white, so that the same physical
+///   corner has the same id in every view (stereo and rig calibration need that).
+/// - ChArUco: cv::aruco::detectMarkers, refineDetectedMarkers, interpolateCornersCharuco; the
+///   corners found (at least 6, not all on one line), by id.
+[[nodiscard]] std::optional<BoardObservation> detectBoard(const CalibrationBoard& board, const BoardImage& image);
+
+}  // namespace sartor::scan

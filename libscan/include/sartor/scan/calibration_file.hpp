@@ -1,0 +1,29 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "sartor/scan/calibration_result.hpp"
+
+namespace sartor::scan {
+
+/// Writes a calibration as OpenCV FileStorage YAML, atomically, with the keys OpenCV's
+/// calibration sample writes — `calibration_time`, `nframes`, `image_width`, `image_height`,
+/// `board_width`, `board_height`, `square_size` (metres, as the sample's files have it), `flags`,
+/// `camera_matrix`, `distortion_coefficients` (5×1), `avg_reprojection_error`,
+/// `per_view_reprojection_errors` — and the sensor's identity (`sensor_uri`, `sensor_name`),
+/// the board (`board`, e.g. "chessboard:9x6", and for ChArUco `marker_size`, `dictionary`) and
+/// the views' names (`view_names`). An empty calibration time is written as now.
+/// Throws sartor::FileError naming the file.
+void saveCalibration(const std::filesystem::path& path, const CameraCalibration& calibration);
+
+/// Reads what saveCalibration writes, or OpenCV's own sample files. Requires `camera_matrix`
+/// (3×3), `distortion_coefficients` (4, 5, 8, 12 or 14 values: the first 5 kept, a missing k3
+/// read as 0), `image_width`, `image_height` and `avg_reprojection_error`; the rest is read when
+/// present. Throws sartor::FileError naming the file and the missing or malformed field.
+[[nodiscard]] CameraCalibration loadCalibration(const std::filesystem::path& path);
+
+/// The time now as OpenCV's calibration sample writes it (strftime "%c", local time).
+[[nodiscard]] std::string calibrationTimeNow();
+
+}  // namespace sartor::scan

@@ -1,0 +1,80 @@
+#pragma once
+// Synthetic views of calibration boards for the calibration tests: a camera with known
+// intrinsics and distortion, a spread of board poses, and Gaussian noise on detected corners.
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sartor/scan/board.hpp"
+#include "sartor/scan/board_detection.hpp"
+#include "sartor/scan/camera_intrinsics.hpp"
+
+namespace sartor::testing {
+
+/// The truth the synthetic calibrations must recover: 640×480, fx ≠ fy, an off-centre principal
+/// point, barrel distortion with some tangential.
+inline scan::CameraIntrinsics trueCamera() {
+  return {640, 480, 600.0, 603.0, 318.5, 241.2, {-0.12, 0.04, 0.0008, -0.0005, 0.0}};
+}
+
+inline double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+/// Board frame → camera frame: the board's centre at `centreInCamera` (mm), turned by `rx`, `ry`,
+/// `rz` (degrees, about the camera's X, then Y, then Z), its front towards the camera.
+inline Eigen::Isometry3d boardPose(const scan::CalibrationBoard& board, double rx, double ry, double rz, const Eigen::Vector3d& centreInCamera) {
+  const std::vector<Eigen::Vector3d> corners = scan::boardCorners(board);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& c : corners) centre += c;
+  centre /= static_cast<double>(corners.size());
+  // ChArUco's board frame has Y up on the printed board: turn it over the X axis so that it faces
+  // the camera the right way up like the chessboard.
+  const Eigen::Matrix3d facing = board.kind == scan::BoardKind::Charuco ? Eigen::Matrix3d::Identity()
+                                                                        : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(radians(rz), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(radians(ry), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(radians(rx), Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix() *
+                            facing;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = r;
+  pose.translation() = centreInCamera - r * centre;
+  return pose;
+}
+
+/// Twenty-five poses of a 250 mm board 0.3–0.4 m from the camera (× `scale`), tilted up to 40°
+/// and moved about the image so that corners reach its edges, where distortion shows (farther,
+/// the distortion is poorly seen and the noisy calibrations miss the principal point by 2–3 px).
+inline std::vector<Eigen::Isometry3d> calibrationPoses(const scan::CalibrationBoard& board, double scale = 1.0) {
+  scale *= 0.8;
+  struct P { double rx, ry, rz, x, y, z; };
+  const std::vector<P> poses{{0, 0, 0, 0, 0, 420},       {25, 0, 5, 0, 0, 430},      {-25, 0, -5, 0, 0, 430},
+                             {0, 30, 0, 0, 0, 440},      {0, -30, 3, 0, 0, 440},     {20, 20, 10, -60, -45, 430},
+                             {-20, 20, -10, 60, -45, 430}, {20, -20, -10, -60, 45, 430}, {-20, -20, 10, 60, 45, 430},
+                             {10, -35, 0, -40, 0, 460},  {-35, 10, 0, 0, 40, 460},   {15, 15, 30, 0, 0, 480},
+                             {0, 0, -20, 50, 35, 390},   {30, -10, 0, -50, -30, 410}, {-10, 30, 45, 20, -20, 500},
+                             {40, 0, 0, 0, -25, 470},    {-40, 0, 0, 0, 25, 470},    {0, 40, 0, -35, 0, 470},
+                             {0, -40, 0, 35, 0, 470},    {30, 30, -15, -30, -25, 450}, {-30, 30, 15, 30, -25, 450},
+                             {30, -30, 15, -30, 25, 450}, {-30, -30, -15, 30, 25, 450}, {0, 0, 90, 0, 0, 460},
+                             {25, 25, 80, 0, 0, 480}};
+  std::vector<Eigen::Isometry3d> out;
+  for (const P& p : poses) out.push_back(boardPose(board, p.rx, p.ry, p.rz, scale * Eigen::Vector3d(p.x, p.y, p.z)));
+  return out;
+}
+
+/// Adds Gaussian noise to every detected corner so that the RMS of the corners' 2D
+/// displacement is `rmsPx` (σ = rmsPx/√2 along each image axis): the same measure as the
+/// reprojection RMS that calibration reports.
+inline std::vector<scan::BoardObservation> withCornerNoise(std::span<const scan::BoardObservation> observations, double rmsPx, unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0.0, rmsPx / std::sqrt(2.0));
+  std::vector<scan::BoardObservation> out(observations.begin(), observations.end());
+  for (scan::BoardObservation& o : out) {
+    for (Eigen::Vector2d& p : o.pixels) p += Eigen::Vector2d(noise(random), noise(random));
+  }
+  return out;
+}
+
+}  // namespace sartor::testing
