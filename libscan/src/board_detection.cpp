@@ -28,26 +28,27 @@ double greyAt(const cv::Mat& grey, const cv::Mat& boardToImage, double x, double
   return grey.at<uint8_t>(v, u);
 }
 
-/// cv::cornerSubPix with a window that stays inside the squares around each corner.
-void refineCorners(const cv::Mat& grey, const CalibrationBoard& board, std::vector<cv::Point2f>& corners) {
-  double spacing = 1e9;
-  for (int j = 0; j < board.rows; ++j) {
+/// cv::cornerSubPix with OpenCV's sample's half-window of 11 px, or with `fit` a window that
+/// stays inside the squares around each corner when they are small in the image.
+void refineCorners(const cv::Mat& grey, const CalibrationBoard& board, bool fit, std::vector<cv::Point2f>& corners) {
+  double spacing = fit ? 1e9 : 100.0;
+  for (int j = 0; fit && j < board.rows; ++j) {
     for (int i = 0; i + 1 < board.columns; ++i) {
       spacing = std::min(spacing, cv::norm(corners[static_cast<size_t>(j * board.columns + i + 1)] - corners[static_cast<size_t>(j * board.columns + i)]));
     }
   }
   const int half = std::clamp(static_cast<int>(0.35 * spacing), 2, 11);
   cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 100, 1e-4));
+                   cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 1e-4));
 }
 
-std::optional<BoardObservation> detectChessboard(const CalibrationBoard& board, const BoardImage& image) {
+std::optional<BoardObservation> detectChessboard(const CalibrationBoard& board, const BoardImage& image, ChessboardCorners method) {
   const cv::Mat grey = asMat(image);
   const cv::Size pattern(board.columns, board.rows);
   std::vector<cv::Point2f> corners;
-  if (!cv::findChessboardCornersSB(grey, pattern, corners, cv::CALIB_CB_ACCURACY)) {
-    if (!cv::findChessboardCorners(grey, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) return std::nullopt;
-    refineCorners(grey, board, corners);
+  if (method == ChessboardCorners::SubPixel || !cv::findChessboardCornersSB(grey, pattern, corners, cv::CALIB_CB_ACCURACY)) {
+    if (!cv::findChessboardCorners(grey, pattern, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK)) return std::nullopt;
+    refineCorners(grey, board, method == ChessboardCorners::SectorBased, corners);
   }
   // OpenCV may start from either end: corner 0 has the black square diagonally before it.
   std::vector<cv::Point2f> grid;
@@ -87,9 +88,9 @@ std::optional<BoardObservation> detectCharuco(const CalibrationBoard& board, con
 
 }  // namespace
 
-std::optional<BoardObservation> detectBoard(const CalibrationBoard& board, const BoardImage& image) {
+std::optional<BoardObservation> detectBoard(const CalibrationBoard& board, const BoardImage& image, ChessboardCorners method) {
   validateBoard(board);
-  return board.kind == BoardKind::Chessboard ? detectChessboard(board, image) : detectCharuco(board, image);
+  return board.kind == BoardKind::Chessboard ? detectChessboard(board, image, method) : detectCharuco(board, image);
 }
 
 }  // namespace sartor::scan

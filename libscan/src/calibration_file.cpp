@@ -85,6 +85,7 @@ void saveCalibration(const std::filesystem::path& path, const CameraCalibration&
 }
 
 CameraCalibration loadCalibration(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path)) throw FileError(path.string() + ": no such calibration file");
   cv::FileStorage fs;
   try {
     if (!fs.open(path.string(), cv::FileStorage::READ)) throw FileError(path.string() + ": cannot open the calibration file");

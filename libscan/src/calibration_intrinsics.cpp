@@ -77,7 +77,7 @@ CameraCalibration calibrateCamera(const CalibrationBoard& board, std::span<const
   for (const BoardImage& image : images) {
     if (image.width != width || image.height != height) {
       rejected.push_back({image.name, "is " + sizeText(image.width, image.height) + ", the other images " + sizeText(width, height)});
-    } else if (std::optional<BoardObservation> o = detectBoard(board, image)) {
+    } else if (std::optional<BoardObservation> o = detectBoard(board, image, options.chessboardCorners)) {
       found.push_back(std::move(*o));
     } else {
       rejected.push_back({image.name, "no " + boardSpec(board) + " found"});

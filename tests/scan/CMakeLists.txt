@@ -1,5 +1,7 @@
 sartor_add_gtest(test_scan unit
   test_calibration.cpp
+  test_calibration_file.cpp
+  test_calibration_opencv_samples.cpp
   test_camera_intrinsics.cpp
   test_openni_runtime.cpp)
-target_link_libraries(test_scan PRIVATE sartor::scan)
+target_link_libraries(test_scan PRIVATE sartor::scan opencv_core)

@@ -85,6 +85,12 @@ TEST(Calibration, RecoversTheIntrinsicsFromNoiseFreeRenders) {
   for (const CalibratedView& v : c.views) EXPECT_LT(v.rms, 0.08) << v.imageName;
   EXPECT_EQ(c.views.front().nCorners, 54);
   EXPECT_EQ(c.views.front().imageName, "view0.png");
+  // For comparison: the corners as OpenCV's sample finds them (findChessboardCorners, cornerSubPix).
+  const CameraCalibration subPixel = calibrateCamera(kChessboard, chessboardViews(), {.chessboardCorners = ChessboardCorners::SubPixel});
+  const Errors s = errorsAgainstTruth(subPixel, "noise-free, sub-pixel corners");
+  EXPECT_LT(std::abs(s.fx), 0.5);
+  EXPECT_LT(std::abs(s.cx), 2.0);
+  EXPECT_LT(subPixel.rms, 0.1);
 }
 
 TEST(Calibration, RecoversTheIntrinsicsWithHalfAPixelOfCornerNoise) {

@@ -18,15 +18,21 @@ struct BoardObservation {
   std::vector<Eigen::Vector2d> pixels;       ///< sub-pixel corner positions (px, OpenCV's: pixel centres at integers)
 };
 
+/// How a chessboard's corners are found.
+enum class ChessboardCorners {
+  SectorBased,  ///< cv::findChessboardCornersSB with CALIB_CB_ACCURACY, falling back to SubPixel where it finds nothing
+  SubPixel,     ///< cv::findChessboardCorners then cv::cornerSubPix (half-window 11 px, 30 iterations), as OpenCV's calibration sample does
+};
+
 /// Finds the board in an image; nullopt when it is not there (or not whole, for a chessboard).
-/// - Chessboard: cv::findChessboardCornersSB with CALIB_CB_ACCURACY (on exact renders its
-///   corners are within ≈ 0.03 px RMS of the truth, cornerSubPix's ≈ 0.06 px); where it finds
-///   nothing, cv::findChessboardCorners then cv::cornerSubPix (half-window 11 px as OpenCV's
-///   sample, smaller when the squares are small in the image). All corners, in the order of boardCorners(board): OpenCV's
+/// - Chessboard: by `method`. On exact renders SectorBased corners are within ≈ 0.04 px RMS of
+///   the truth, SubPixel's ≈ 0.06 px; SubPixel reproduces the results OpenCV published for its
+///   sample images (SectorBased's fallback shrinks the half-window where squares are small). All corners, in the order of boardCorners(board): OpenCV's
 ///   order is turned round when the square before corner 0 is white, so that the same physical
 ///   corner has the same id in every view (stereo and rig calibration need that).
 /// - ChArUco: cv::aruco::detectMarkers, refineDetectedMarkers, interpolateCornersCharuco; the
 ///   corners found (at least 6, not all on one line), by id.
-[[nodiscard]] std::optional<BoardObservation> detectBoard(const CalibrationBoard& board, const BoardImage& image);
+[[nodiscard]] std::optional<BoardObservation> detectBoard(const CalibrationBoard& board, const BoardImage& image,
+                                                        ChessboardCorners method = ChessboardCorners::SectorBased);
 
 }  // namespace sartor::scan

@@ -14,6 +14,7 @@ struct CalibrationOptions {
   bool zeroTangentDistortion = false;  ///< p1 = p2 = 0 (CALIB_ZERO_TANGENT_DIST)
   bool fixK3 = false;              ///< k3 = 0 (CALIB_FIX_K3)
   int minViews = 3;                ///< fewer accepted views than this is an error
+  ChessboardCorners chessboardCorners = ChessboardCorners::SectorBased;  ///< how calibrateCamera finds a chessboard's corners
 };
 
 /// Intrinsic calibration from images of a board: each image is searched (detectBoard), those

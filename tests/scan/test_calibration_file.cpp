@@ -1,0 +1,122 @@
+// Calibrations saved and loaded as OpenCV FileStorage YAML with the keys of OpenCV's sample.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <sstream>
+
+#include "sartor/geom/error.hpp"
+#include "sartor/scan/calibration_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace sartor::scan;
+
+namespace {
+
+fs::path outputFolder() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(SARTOR_TEST_OUTPUT_DIR) / (std::string(info->test_suite_name()) + "." + info->name());
+  fs::create_directories(dir);
+  return dir;
+}
+
+CameraCalibration sample() {
+  CameraCalibration c;
+  c.intrinsics = {640, 480, 600.25, 603.5, 318.5, 241.25, {-0.12, 0.04, 0.0008, -0.0005, 0.001}};
+  c.rms = 0.0371;
+  c.views = {{"view0.png", 0.03, 54, {}}, {"view1.png", 0.041, 54, {}}};
+  c.board = {BoardKind::Charuco, 5, 7, 40.0, 20.0, "6x6_250"};
+  c.flags = 2;
+  c.sensorUri = "synth://0";
+  c.sensorName = "Sartor synthetic sensor";
+  c.calibrationTime = "Sun Dec 13 09:10:51 2026";
+  return c;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(CalibrationFile, SaveThenLoadGivesTheSameCalibration) {
+  const fs::path path = outputFolder() / "camera.yml";
+  const CameraCalibration c = sample();
+  saveCalibration(path, c);
+  const std::string text = slurp(path);
+  for (const char* key : {"calibration_time", "camera_matrix", "distortion_coefficients", "image_width", "image_height", "avg_reprojection_error",
+                          "sensor_uri", "sensor_name", "per_view_reprojection_errors", "square_size"}) {
+    EXPECT_NE(text.find(std::string(key) + ":"), std::string::npos) << key;
+  }
+  const CameraCalibration back = loadCalibration(path);
+  EXPECT_EQ(back.intrinsics.width, 640);
+  EXPECT_EQ(back.intrinsics.height, 480);
+  EXPECT_DOUBLE_EQ(back.intrinsics.fx, c.intrinsics.fx);
+  EXPECT_DOUBLE_EQ(back.intrinsics.fy, c.intrinsics.fy);
+  EXPECT_DOUBLE_EQ(back.intrinsics.cx, c.intrinsics.cx);
+  EXPECT_DOUBLE_EQ(back.intrinsics.cy, c.intrinsics.cy);
+  for (size_t i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(back.intrinsics.distortion[i], c.intrinsics.distortion[i]) << i;
+  EXPECT_DOUBLE_EQ(back.rms, c.rms);
+  EXPECT_EQ(back.sensorUri, c.sensorUri);
+  EXPECT_EQ(back.sensorName, c.sensorName);
+  EXPECT_EQ(back.calibrationTime, c.calibrationTime);
+  EXPECT_EQ(back.flags, 2);
+  EXPECT_EQ(back.board.kind, BoardKind::Charuco);
+  EXPECT_EQ(back.board.columns, 5);
+  EXPECT_EQ(back.board.rows, 7);
+  EXPECT_NEAR(back.board.squareMm, 40.0, 1e-9);
+  EXPECT_NEAR(back.board.markerMm, 20.0, 1e-9);
+  EXPECT_EQ(back.board.dictionary, "6x6_250");
+  ASSERT_EQ(back.views.size(), 2u);
+  EXPECT_EQ(back.views[1].imageName, "view1.png");
+  EXPECT_DOUBLE_EQ(back.views[1].rms, 0.041);
+}
+
+TEST(CalibrationFile, AnEmptyTimeIsWrittenAsNow) {
+  const fs::path path = outputFolder() / "camera.yml";
+  CameraCalibration c = sample();
+  c.calibrationTime.clear();
+  saveCalibration(path, c);
+  EXPECT_FALSE(loadCalibration(path).calibrationTime.empty());
+}
+
+TEST(CalibrationFile, AFileWithoutARequiredFieldIsRefusedNamingIt) {
+  const std::vector<std::string> required{"camera_matrix", "distortion_coefficients", "image_width", "image_height", "avg_reprojection_error"};
+  for (const std::string& missing : required) {
+    const fs::path path = outputFolder() / ("without_" + missing + ".yml");
+    {
+      cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+      fs << "calibration_time" << "Sun Dec 13 09:10:51 2026";
+      if (missing != "image_width") fs << "image_width" << 640;
+      if (missing != "image_height") fs << "image_height" << 480;
+      if (missing != "camera_matrix") fs << "camera_matrix" << cv::Mat(cv::Matx33d(600, 0, 320, 0, 600, 240, 0, 0, 1));
+      if (missing != "distortion_coefficients") fs << "distortion_coefficients" << cv::Mat(cv::Matx<double, 5, 1>(0.1, 0.01, 0, 0, 0));
+      if (missing != "avg_reprojection_error") fs << "avg_reprojection_error" << 0.2;
+    }
+    try {
+      (void)loadCalibration(path);
+      ADD_FAILURE() << "loaded without " << missing;
+    } catch (const sartor::FileError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + missing + "'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path.filename().string()), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(CalibrationFile, MalformedFieldsAndFilesAreRefused) {
+  const fs::path path = outputFolder() / "bad.yml";
+  {
+    cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+    fs << "image_width" << 640 << "image_height" << 480 << "avg_reprojection_error" << 0.2;
+    fs << "camera_matrix" << cv::Mat(cv::Matx22d(1, 0, 0, 1));
+    fs << "distortion_coefficients" << cv::Mat(cv::Matx<double, 5, 1>(0.1, 0.01, 0, 0, 0));
+  }
+  EXPECT_THROW((void)loadCalibration(path), sartor::FileError);
+  std::ofstream(path) << "not: [a calibration";
+  EXPECT_THROW((void)loadCalibration(path), sartor::FileError);
+  EXPECT_THROW((void)loadCalibration(outputFolder() / "absent.yml"), sartor::FileError);
+}
