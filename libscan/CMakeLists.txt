@@ -8,6 +8,9 @@ add_library(sartor_scan
   src/calibration_file.cpp
   src/calibration_intrinsics.cpp
   src/calibration_opencv.cpp
+  src/calibration_rig.cpp
+  src/calibration_stereo.cpp
+  src/calibration_turntable.cpp
   src/camera_intrinsics.cpp
   src/charuco_opencv.cpp
   src/openni_runtime.cpp)

@@ -1,5 +1,6 @@
 sartor_add_gtest(test_scan unit
   test_calibration.cpp
+  test_calibration_extrinsics.cpp
   test_calibration_file.cpp
   test_calibration_opencv_samples.cpp
   test_camera_intrinsics.cpp
