@@ -4,6 +4,7 @@ add_library(sartor_scan
   src/board_detection.cpp
   src/board_image.cpp
   src/board_layout.cpp
+  src/board_pdf.cpp
   src/board_render.cpp
   src/calibration_file.cpp
   src/calibration_intrinsics.cpp
