@@ -1,6 +1,7 @@
 # sartor-cli — CLI11 front end over sartor::core.
 add_executable(sartor_cli
   main.cpp
+  calibrate_command.cpp
   curve_command.cpp
   demo_command.cpp
   input_frame_options.cpp
