@@ -1,6 +1,7 @@
 # sartor::scan — depth capture and calibration. No Qt, no VTK.
 add_library(sartor_scan
   src/board.cpp
+  src/board_corner_noise.cpp
   src/board_detection.cpp
   src/board_image.cpp
   src/board_layout.cpp

@@ -1,11 +1,9 @@
 #pragma once
 // Synthetic views of calibration boards for the calibration tests: a camera with known
-// intrinsics and distortion, a spread of board poses, and Gaussian noise on detected corners.
+// intrinsics and distortion, and a spread of board poses.
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-#include <random>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -61,19 +59,6 @@ inline std::vector<Eigen::Isometry3d> calibrationPoses(const scan::CalibrationBo
                              {25, 25, 80, 0, 0, 480}};
   std::vector<Eigen::Isometry3d> out;
   for (const P& p : poses) out.push_back(boardPose(board, p.rx, p.ry, p.rz, scale * Eigen::Vector3d(p.x, p.y, p.z)));
-  return out;
-}
-
-/// Adds Gaussian noise to every detected corner so that the RMS of the corners' 2D
-/// displacement is `rmsPx` (σ = rmsPx/√2 along each image axis): the same measure as the
-/// reprojection RMS that calibration reports.
-inline std::vector<scan::BoardObservation> withCornerNoise(std::span<const scan::BoardObservation> observations, double rmsPx, unsigned seed) {
-  std::mt19937 random(seed);
-  std::normal_distribution<double> noise(0.0, rmsPx / std::sqrt(2.0));
-  std::vector<scan::BoardObservation> out(observations.begin(), observations.end());
-  for (scan::BoardObservation& o : out) {
-    for (Eigen::Vector2d& p : o.pixels) p += Eigen::Vector2d(noise(random), noise(random));
-  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "board_views.hpp"
 #include "sartor/geom/error.hpp"
+#include "sartor/scan/board_corner_noise.hpp"
 #include "sartor/scan/board_render.hpp"
 #include "sartor/scan/calibration_intrinsics.hpp"
 
@@ -99,7 +100,7 @@ TEST(Calibration, RecoversTheIntrinsicsWithHalfAPixelOfCornerNoise) {
   std::vector<BoardObservation> found;
   for (const BoardImage& image : chessboardViews()) found.push_back(*detectBoard(kChessboard, image));
   for (unsigned seed : {1u, 2u, 3u}) {
-    const std::vector<BoardObservation> noisy = sartor::testing::withCornerNoise(found, 0.5, seed);
+    const std::vector<BoardObservation> noisy = withCornerNoise(found, 0.5, seed);
     const CameraCalibration c = calibrateFromObservations(kChessboard, noisy, 640, 480);
     const Errors e = errorsAgainstTruth(c, ("0.5 px noise, seed " + std::to_string(seed)).c_str());
     EXPECT_LT(std::abs(e.fx), 0.5);
@@ -109,6 +110,11 @@ TEST(Calibration, RecoversTheIntrinsicsWithHalfAPixelOfCornerNoise) {
     EXPECT_LT(c.rms, 0.6);
     EXPECT_GT(c.rms, 0.4);  // the noise is there: the fit cannot explain it away
   }
+  // For the record, the other reading of "0.5 px of noise": σ = 0.5 px along each axis (0.71 px RMS).
+  const CameraCalibration perAxis = calibrateFromObservations(kChessboard, withCornerNoise(found, 0.5 * std::sqrt(2.0), 1), 640, 480);
+  const Errors e = errorsAgainstTruth(perAxis, "sigma 0.5 px per axis, seed 1");
+  EXPECT_LT(std::abs(e.fx), 0.5);
+  EXPECT_LT(perAxis.rms, 0.75);
 }
 
 TEST(Calibration, RejectsAnImageWithoutABoardByName) {
@@ -176,6 +182,9 @@ TEST(Calibration, RecoversTheIntrinsicsFromChArUcoRenders) {
     }
   }
   std::printf("[ChArUco detection] %zu corners: %.4f px RMS from the true projection, worst %.4f px, mean (%.3f %.3f)\n", n, std::sqrt(sum / static_cast<double>(n)), worst, mean.x() / n, mean.y() / n);
+  // OpenCV 4.6's ChArUco corners sit ≈ (+0.5, +0.5) px from the truth on these renders (the
+  // chessboard's are unbiased); refining them again with cornerSubPix removes that here but
+  // spoils the calibration of OpenCV's own tutorial images, so they are kept as OpenCV gives them.
   EXPECT_LT(worst, 2.0);
   const Errors e = errorsAgainstTruth(c, "ChArUco noise-free");
   EXPECT_LT(std::abs(e.fx), 0.5);
