@@ -9,8 +9,10 @@
 namespace sartor::scan {
 
 BoardImage readBoardImage(const std::filesystem::path& path) {
+  // Checked first: OpenCV would print its own warning on stderr.
+  if (!std::filesystem::is_regular_file(path)) throw FileError(path.string() + ": no such image file");
   cv::Mat image = cv::imread(path.string(), cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
-  if (image.empty()) throw FileError(path.string() + ": not an image OpenCV can read (or no such file)");
+  if (image.empty()) throw FileError(path.string() + ": not an image OpenCV can read");
   if (image.depth() != CV_8U) {
     cv::Mat scaled;
     cv::normalize(image, scaled, 0, 255, cv::NORM_MINMAX, CV_8U);
