@@ -79,6 +79,32 @@ TEST(CliCalibrate, CalibratesRenderedChessboardImagesListingTheRejected) {
   }
 }
 
+TEST(CliCalibrate, CalibratesRenderedChArUcoImages) {
+  const CalibrationBoard board{BoardKind::Charuco, 5, 7, 40.0, 20.0, "6x6_250"};
+  const BoardRenderer renderer(sartor::testing::trueCamera());
+  const auto poses = sartor::testing::calibrationPoses(board, 1.6);
+  std::string images;
+  for (size_t i = 0; i < 12; ++i) {
+    const fs::path path = testFolder() / ("charuco" + std::to_string(i) + ".png");
+    writeBoardImage(path, renderer.render(board, poses[2 * i]));
+    images += " " + path.string();
+  }
+  const fs::path out = testFolder() / "camera.yml";
+  const CliRun r = cli("calibrate" + images + " --board charuco:5x7 --square 40mm --marker 20mm --dict 6x6_250 -o " + out.string() + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  const CameraIntrinsics truth = sartor::testing::trueCamera();
+  std::printf("[cli ChArUco] rms %.4f px, fx %.3f (true %.3f), cy %.3f (true %.3f)\n", json["rms_px"].get<double>(), json["fx"].get<double>(), truth.fx,
+              json["cy"].get<double>(), truth.cy);
+  EXPECT_EQ(json["views"].size(), 12u);
+  EXPECT_NEAR(json["fx"].get<double>(), truth.fx, 0.005 * truth.fx);
+  EXPECT_NEAR(json["cy"].get<double>(), truth.cy, 2.0);
+  EXPECT_LT(json["rms_px"].get<double>(), 0.1);
+  const CameraCalibration saved = loadCalibration(out);
+  EXPECT_EQ(saved.board.kind, BoardKind::Charuco);
+  EXPECT_NEAR(saved.board.markerMm, 20.0, 1e-9);
+}
+
 TEST(CliCalibrate, PrintsBoardsAsPdf) {
   const fs::path chessboard = testFolder() / "chessboard.pdf", charuco = testFolder() / "charuco.pdf";
   const CliRun a = cli("calibrate --print-board chessboard:9x6 --square 25mm -o " + chessboard.string());
