@@ -1,6 +1,7 @@
 #include "sartor/scan/calibration_intrinsics.hpp"
 
 #include <map>
+#include <optional>
 #include <opencv2/calib3d.hpp>
 #include <utility>
 
@@ -68,30 +69,71 @@ CameraCalibration calibrateFromObservations(const CalibrationBoard& board, std::
   return result;
 }
 
+IntrinsicCalibrator::IntrinsicCalibrator(const CalibrationBoard& board, int width, int height, const CalibrationOptions& options)
+    : board_(board), width_(width), height_(height), options_(options) {
+  validateBoard(board);
+  if (width <= 0 || height <= 0) throw InvalidInput("calibration: the image size must be positive, is " + sizeText(width, height));
+}
+
+bool IntrinsicCalibrator::addFrame(const BoardImage& frame) {
+  if (frame.width != width_ || frame.height != height_) {
+    rejected_.push_back({frame.name, "is " + sizeText(frame.width, frame.height) + ", the other images " + sizeText(width_, height_)});
+    return false;
+  }
+  std::optional<BoardObservation> o = detectBoard(board_, frame, options_.chessboardCorners);
+  if (!o) {
+    rejected_.push_back({frame.name, "no " + boardSpec(board_) + " found"});
+    return false;
+  }
+  return addObservation(std::move(*o));
+}
+
+bool IntrinsicCalibrator::addObservation(BoardObservation observation) {
+  if (observation.imageWidth != width_ || observation.imageHeight != height_) {
+    rejected_.push_back({observation.imageName, "is " + sizeText(observation.imageWidth, observation.imageHeight) + ", the other images " +
+                                                    sizeText(width_, height_)});
+    return false;
+  }
+  if (options_.minCornerMotionPx > 0.0) {
+    for (const BoardObservation& kept : views_) {
+      // The mean distance between the corners both views saw.
+      double sum = 0.0;
+      int common = 0;
+      for (size_t i = 0; i < observation.cornerIds.size(); ++i) {
+        for (size_t j = 0; j < kept.cornerIds.size(); ++j) {
+          if (kept.cornerIds[j] == observation.cornerIds[i]) sum += (kept.pixels[j] - observation.pixels[i]).norm(), ++common;
+        }
+      }
+      if (common > 0 && sum / common < options_.minCornerMotionPx) {
+        rejected_.push_back({observation.imageName, "nearly the same view as " + kept.imageName});
+        return false;
+      }
+    }
+  }
+  views_.push_back(std::move(observation));
+  return true;
+}
+
+CameraCalibration IntrinsicCalibrator::calibrate() const {
+  const int minimum = std::max(options_.minViews, 1);
+  if (static_cast<int>(views_.size()) < minimum) {
+    std::string list;
+    for (const RejectedImage& r : rejected_) list += "\n  " + r.imageName + ": " + r.reason;
+    throw InvalidInput("calibration needs the board in at least " + std::to_string(minimum) + " images, found it in " + std::to_string(views_.size()) +
+                       " of " + std::to_string(views_.size() + rejected_.size()) + (list.empty() ? "" : "; rejected:" + list));
+  }
+  CameraCalibration result = calibrateFromObservations(board_, views_, width_, height_, options_);
+  result.rejected = rejected_;
+  return result;
+}
+
 CameraCalibration calibrateCamera(const CalibrationBoard& board, std::span<const BoardImage> images, const CalibrationOptions& options) {
   validateBoard(board);
   if (images.empty()) throw InvalidInput("calibration: no images");
   const auto [width, height] = commonSize(images);
-  std::vector<BoardObservation> found;
-  std::vector<RejectedImage> rejected;
-  for (const BoardImage& image : images) {
-    if (image.width != width || image.height != height) {
-      rejected.push_back({image.name, "is " + sizeText(image.width, image.height) + ", the other images " + sizeText(width, height)});
-    } else if (std::optional<BoardObservation> o = detectBoard(board, image, options.chessboardCorners)) {
-      found.push_back(std::move(*o));
-    } else {
-      rejected.push_back({image.name, "no " + boardSpec(board) + " found"});
-    }
-  }
-  if (static_cast<int>(found.size()) < std::max(options.minViews, 1)) {
-    std::string list;
-    for (const RejectedImage& r : rejected) list += "\n  " + r.imageName + ": " + r.reason;
-    throw InvalidInput("calibration needs the board in at least " + std::to_string(std::max(options.minViews, 1)) + " images, found it in " +
-                       std::to_string(found.size()) + " of " + std::to_string(images.size()) + (list.empty() ? "" : "; rejected:" + list));
-  }
-  CameraCalibration result = calibrateFromObservations(board, found, width, height, options);
-  result.rejected = std::move(rejected);
-  return result;
+  IntrinsicCalibrator calibrator(board, width, height, options);
+  for (const BoardImage& image : images) calibrator.addFrame(image);
+  return calibrator.calibrate();
 }
 
 }  // namespace sartor::scan

@@ -193,3 +193,26 @@ TEST(Calibration, RecoversTheIntrinsicsFromChArUcoRenders) {
   EXPECT_LT(std::abs(e.cy), 2.0);
   EXPECT_LT(c.rms, 0.1);
 }
+
+TEST(Calibration, LiveFramesAreKeptOrRejectedAsTheyArrive) {
+  IntrinsicCalibrator calibrator(kChessboard, 640, 480, {.minCornerMotionPx = 15.0});
+  EXPECT_TRUE(calibrator.addFrame(chessboardViews()[0]));
+  BoardImage again = chessboardViews()[0];
+  again.name = "frame_still.png";  // the camera did not move
+  EXPECT_FALSE(calibrator.addFrame(again));
+  EXPECT_FALSE(calibrator.addFrame({"frame_dark.png", 640, 480, std::vector<uint8_t>(640 * 480, 10)}));
+  EXPECT_FALSE(calibrator.addFrame({"frame_small.png", 320, 240, std::vector<uint8_t>(320 * 240, 10)}));
+  ASSERT_EQ(calibrator.rejected().size(), 3u);
+  EXPECT_EQ(calibrator.rejected()[0].reason, "nearly the same view as view0.png");
+  EXPECT_EQ(calibrator.rejected()[1].reason, "no chessboard:9x6 found");
+  EXPECT_NE(calibrator.rejected()[2].reason.find("320x240"), std::string::npos);
+  EXPECT_THROW((void)calibrator.calibrate(), sartor::InvalidInput);  // one view so far
+  for (size_t i = 1; i < chessboardViews().size(); ++i) calibrator.addFrame(chessboardViews()[i]);
+  const CameraCalibration c = calibrator.calibrate();
+  EXPECT_EQ(c.views.size(), static_cast<size_t>(calibrator.nViews()));
+  EXPECT_EQ(c.rejected.size(), calibrator.rejected().size());
+  const Errors e = errorsAgainstTruth(c, "live frames");
+  EXPECT_LT(std::abs(e.fx), 0.5);
+  EXPECT_LT(std::abs(e.cx), 2.0);
+  EXPECT_THROW(IntrinsicCalibrator(kChessboard, 0, 480), sartor::InvalidInput);
+}
