@@ -41,6 +41,38 @@ std::string optionalString(const cv::FileStorage& fs, const char* key) {
   return node.isString() ? static_cast<std::string>(node) : std::string();
 }
 
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  geom::writeFileAtomically(path, [&text](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw FileError(temporary.string() + ": cannot write");
+  });
+}
+
+cv::FileStorage openForReading(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path)) throw FileError(path.string() + ": no such calibration file");
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path.string(), cv::FileStorage::READ)) throw FileError(path.string() + ": cannot open the calibration file");
+  } catch (const cv::Exception& e) {
+    throw FileError(path.string() + ": not an OpenCV FileStorage file (" + e.msg + ")");
+  }
+  return fs;
+}
+
+/// A camera from its 3×3 matrix and 4 to 14 distortion coefficients (the first 5 kept).
+CameraIntrinsics cameraFrom(const std::filesystem::path& path, const cv::Mat& k, const char* kKey, const cv::Mat& d, const char* dKey) {
+  if (k.rows != 3 || k.cols != 3) throw FileError(path.string() + ": '" + kKey + "' must be 3x3");
+  const int nd = static_cast<int>(d.total());
+  if (nd != 4 && nd != 5 && nd != 8 && nd != 12 && nd != 14) {
+    throw FileError(path.string() + ": '" + dKey + "' must have 4, 5, 8, 12 or 14 values, has " + std::to_string(nd));
+  }
+  CameraIntrinsics c;
+  c.fx = k.at<double>(0, 0), c.fy = k.at<double>(1, 1), c.cx = k.at<double>(0, 2), c.cy = k.at<double>(1, 2);
+  for (int i = 0; i < std::min(nd, 5); ++i) c.distortion[static_cast<size_t>(i)] = d.at<double>(i);
+  return c;
+}
+
 }  // namespace
 
 std::string calibrationTimeNow() {
@@ -76,38 +108,20 @@ void saveCalibration(const std::filesystem::path& path, const CameraCalibration&
     fs << "]";
     fs << "per_view_reprojection_errors" << perView;
   }
-  const std::string text = fs.releaseAndGetString();
-  geom::writeFileAtomically(path, [&text](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw FileError(temporary.string() + ": cannot write");
-  });
+  writeText(path, fs.releaseAndGetString());
 }
 
 CameraCalibration loadCalibration(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw FileError(path.string() + ": no such calibration file");
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path.string(), cv::FileStorage::READ)) throw FileError(path.string() + ": cannot open the calibration file");
-  } catch (const cv::Exception& e) {
-    throw FileError(path.string() + ": not an OpenCV FileStorage file (" + e.msg + ")");
-  }
+  cv::FileStorage fs = openForReading(path);
   CameraCalibration c;
   const cv::Mat k = requiredMatrix(fs, path, "camera_matrix");
-  if (k.rows != 3 || k.cols != 3) throw FileError(path.string() + ": 'camera_matrix' must be 3x3");
   const cv::Mat d = requiredMatrix(fs, path, "distortion_coefficients");
-  const int nd = static_cast<int>(d.total());
-  if (nd != 4 && nd != 5 && nd != 8 && nd != 12 && nd != 14) {
-    throw FileError(path.string() + ": 'distortion_coefficients' must have 4, 5, 8, 12 or 14 values, has " + std::to_string(nd));
-  }
+  c.intrinsics = cameraFrom(path, k, "camera_matrix", d, "distortion_coefficients");
   c.intrinsics.width = requiredInt(fs, path, "image_width");
   c.intrinsics.height = requiredInt(fs, path, "image_height");
   const cv::FileNode error = required(fs, path, "avg_reprojection_error");
   if (!error.isReal() && !error.isInt()) throw FileError(path.string() + ": 'avg_reprojection_error' must be a number");
   c.rms = static_cast<double>(error);
-  c.intrinsics.fx = k.at<double>(0, 0), c.intrinsics.fy = k.at<double>(1, 1);
-  c.intrinsics.cx = k.at<double>(0, 2), c.intrinsics.cy = k.at<double>(1, 2);
-  for (int i = 0; i < std::min(nd, 5); ++i) c.intrinsics.distortion[static_cast<size_t>(i)] = d.at<double>(i);
 
   c.calibrationTime = optionalString(fs, "calibration_time");
   c.sensorUri = optionalString(fs, "sensor_uri");
@@ -133,6 +147,38 @@ CameraCalibration loadCalibration(const std::filesystem::path& path) {
     c.views.push_back(view);
   }
   return c;
+}
+
+void saveStereoCalibration(const std::filesystem::path& path, const StereoCalibration& s, const std::string& sensorUri, const std::string& sensorName) {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  fs << "calibration_time" << calibrationTimeNow() << "sensor_uri" << sensorUri << "sensor_name" << sensorName;
+  fs << "image_width_1" << s.first.width << "image_height_1" << s.first.height;
+  fs << "image_width_2" << s.second.width << "image_height_2" << s.second.height;
+  fs << "M1" << detail::cameraMatrix(s.first) << "D1" << detail::distortionCoefficients(s.first);
+  fs << "M2" << detail::cameraMatrix(s.second) << "D2" << detail::distortionCoefficients(s.second);
+  cv::Mat r(3, 3, CV_64F), t(3, 1, CV_64F);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.at<double>(i, j) = s.firstToSecond.linear()(i, j);
+    t.at<double>(i) = s.firstToSecond.translation()(i);
+  }
+  fs << "R" << r << "T" << t << "avg_reprojection_error" << s.rms << "npairs" << s.nPairs;
+  writeText(path, fs.releaseAndGetString());
+}
+
+StereoCalibration loadStereoCalibration(const std::filesystem::path& path) {
+  cv::FileStorage fs = openForReading(path);
+  StereoCalibration s;
+  s.first = cameraFrom(path, requiredMatrix(fs, path, "M1"), "M1", requiredMatrix(fs, path, "D1"), "D1");
+  s.second = cameraFrom(path, requiredMatrix(fs, path, "M2"), "M2", requiredMatrix(fs, path, "D2"), "D2");
+  const cv::Mat r = requiredMatrix(fs, path, "R"), t = requiredMatrix(fs, path, "T");
+  if (r.rows != 3 || r.cols != 3) throw FileError(path.string() + ": 'R' must be 3x3");
+  if (t.total() != 3) throw FileError(path.string() + ": 'T' must have 3 values");
+  s.firstToSecond = detail::pose(r, t.reshape(1, 3));
+  if (fs["image_width_1"].isInt()) s.first.width = static_cast<int>(fs["image_width_1"]), s.first.height = static_cast<int>(fs["image_height_1"]);
+  if (fs["image_width_2"].isInt()) s.second.width = static_cast<int>(fs["image_width_2"]), s.second.height = static_cast<int>(fs["image_height_2"]);
+  if (fs["avg_reprojection_error"].isReal()) s.rms = static_cast<double>(fs["avg_reprojection_error"]);
+  if (fs["npairs"].isInt()) s.nPairs = static_cast<int>(fs["npairs"]);
+  return s;
 }
 
 }  // namespace sartor::scan

@@ -120,3 +120,36 @@ TEST(CalibrationFile, MalformedFieldsAndFilesAreRefused) {
   EXPECT_THROW((void)loadCalibration(path), sartor::FileError);
   EXPECT_THROW((void)loadCalibration(outputFolder() / "absent.yml"), sartor::FileError);
 }
+
+TEST(CalibrationFile, StereoCalibrationRoundTripsWithOpenCVsStereoKeys) {
+  const fs::path path = outputFolder() / "depth_to_colour.yml";
+  StereoCalibration s;
+  s.first = {640, 480, 575.0, 575.5, 319.5, 239.5, {-0.06, 0.01, 0.0, 0.0, 0.0}};
+  s.second = {1280, 960, 1050.0, 1052.0, 644.0, 488.0, {0.08, -0.15, 0.001, 0.0005, 0.0}};
+  s.firstToSecond.linear() = Eigen::AngleAxisd(0.01, Eigen::Vector3d(0.2, 1.0, -0.1).normalized()).toRotationMatrix();
+  s.firstToSecond.translation() = Eigen::Vector3d(-25.0, 0.4, 1.1);
+  s.rms = 0.067;
+  s.nPairs = 13;
+  saveStereoCalibration(path, s, "synth://0", "bench");
+  const std::string text = slurp(path);
+  for (const char* key : {"M1:", "D1:", "M2:", "D2:", "R:", "T:", "sensor_uri:", "calibration_time:"}) EXPECT_NE(text.find(key), std::string::npos) << key;
+  const StereoCalibration back = loadStereoCalibration(path);
+  EXPECT_TRUE(back.firstToSecond.isApprox(s.firstToSecond, 1e-12));
+  EXPECT_DOUBLE_EQ(back.second.fx, 1050.0);
+  EXPECT_EQ(back.second.width, 1280);
+  EXPECT_DOUBLE_EQ(back.first.distortion[0], -0.06);
+  EXPECT_EQ(back.nPairs, 13);
+  EXPECT_DOUBLE_EQ(back.rms, 0.067);
+  // Without T, it is refused by name.
+  {
+    cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+    fs << "M1" << cv::Mat(cv::Matx33d::eye()) << "D1" << cv::Mat(cv::Matx<double, 5, 1>()) << "M2" << cv::Mat(cv::Matx33d::eye())
+       << "D2" << cv::Mat(cv::Matx<double, 5, 1>()) << "R" << cv::Mat(cv::Matx33d::eye());
+  }
+  try {
+    (void)loadStereoCalibration(path);
+    FAIL() << "loaded without T";
+  } catch (const sartor::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("'T'"), std::string::npos) << e.what();
+  }
+}

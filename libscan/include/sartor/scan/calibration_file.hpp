@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sartor/scan/calibration_result.hpp"
+#include "sartor/scan/calibration_stereo.hpp"
 
 namespace sartor::scan {
 
@@ -22,6 +23,18 @@ void saveCalibration(const std::filesystem::path& path, const CameraCalibration&
 /// read as 0), `image_width`, `image_height` and `avg_reprojection_error`; the rest is read when
 /// present. Throws sartor::FileError naming the file and the missing or malformed field.
 [[nodiscard]] CameraCalibration loadCalibration(const std::filesystem::path& path);
+
+/// Writes a stereo (depth-to-colour) calibration as OpenCV FileStorage YAML, atomically, with
+/// the keys of OpenCV's stereo_calib sample: `M1`, `D1` (the first camera: infrared/depth),
+/// `M2`, `D2` (the second: colour), `R`, `T` (X_second = R·X_first + T; T in mm), and
+/// `calibration_time`, `sensor_uri`, `sensor_name`, `image_width_1`, `image_height_1`,
+/// `image_width_2`, `image_height_2`, `avg_reprojection_error`, `npairs`.
+void saveStereoCalibration(const std::filesystem::path& path, const StereoCalibration& calibration, const std::string& sensorUri = {},
+                           const std::string& sensorName = {});
+
+/// Reads what saveStereoCalibration writes; `M1`, `D1`, `M2`, `D2`, `R` and `T` are required.
+/// Throws sartor::FileError naming the file and the missing or malformed field.
+[[nodiscard]] StereoCalibration loadStereoCalibration(const std::filesystem::path& path);
 
 /// The time now as OpenCV's calibration sample writes it (strftime "%c", local time).
 [[nodiscard]] std::string calibrationTimeNow();
