@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/version.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "charuco_opencv.hpp"
@@ -82,7 +83,12 @@ std::optional<BoardObservation> detectCharuco(const CalibrationBoard& board, con
   cv::aruco::interpolateCornersCharuco(markers, markerIds, grey, charuco, corners, ids);
   if (ids.size() < 6 || cv::aruco::testCharucoCornersCollinear(charuco, ids)) return std::nullopt;
   BoardObservation observation{image.name, image.width, image.height, ids, {}};
-  for (const cv::Point2f& p : corners) observation.pixels.emplace_back(p.x, p.y);
+  // OpenCV 4.6's interpolated ChArUco corners come out half a pixel right of and below where
+  // cornerSubPix puts the same corners (measured on exact renders, where the shift is
+  // (0.500, 0.500) px, and on OpenCV's tutorial photographs, (0.49–0.53, 0.43–0.50) px):
+  // moved back, they are unbiased.
+  constexpr double kOpenCVCharucoShift = CV_VERSION_MAJOR == 4 && CV_VERSION_MINOR == 6 ? 0.5 : 0.0;
+  for (const cv::Point2f& p : corners) observation.pixels.emplace_back(p.x - kOpenCVCharucoShift, p.y - kOpenCVCharucoShift);
   return observation;
 }
 

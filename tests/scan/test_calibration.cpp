@@ -182,10 +182,10 @@ TEST(Calibration, RecoversTheIntrinsicsFromChArUcoRenders) {
     }
   }
   std::printf("[ChArUco detection] %zu corners: %.4f px RMS from the true projection, worst %.4f px, mean (%.3f %.3f)\n", n, std::sqrt(sum / static_cast<double>(n)), worst, mean.x() / n, mean.y() / n);
-  // OpenCV 4.6's ChArUco corners sit ≈ (+0.5, +0.5) px from the truth on these renders (the
-  // chessboard's are unbiased); refining them again with cornerSubPix removes that here but
-  // spoils the calibration of OpenCV's own tutorial images, so they are kept as OpenCV gives them.
-  EXPECT_LT(worst, 2.0);
+  // Unbiased: OpenCV 4.6 alone puts them (+0.5, +0.5) px off, which detectBoard takes back.
+  EXPECT_LT(mean.norm() / static_cast<double>(n), 0.05);
+  EXPECT_LT(std::sqrt(sum / static_cast<double>(n)), 0.15);
+  EXPECT_LT(worst, 0.6);
   const Errors e = errorsAgainstTruth(c, "ChArUco noise-free");
   EXPECT_LT(std::abs(e.fx), 0.5);
   EXPECT_LT(std::abs(e.fy), 0.5);

@@ -31,7 +31,8 @@ enum class ChessboardCorners {
 ///   order is turned round when the square before corner 0 is white, so that the same physical
 ///   corner has the same id in every view (stereo and rig calibration need that).
 /// - ChArUco: cv::aruco::detectMarkers, refineDetectedMarkers, interpolateCornersCharuco; the
-///   corners found (at least 6, not all on one line), by id.
+///   corners found (at least 6, not all on one line), by id, moved by (−0.5, −0.5) px with
+///   OpenCV 4.6, whose corners are that far off (on exact renders and on its own photographs).
 [[nodiscard]] std::optional<BoardObservation> detectBoard(const CalibrationBoard& board, const BoardImage& image,
                                                         ChessboardCorners method = ChessboardCorners::SectorBased);
 
