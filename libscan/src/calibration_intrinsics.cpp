@@ -57,9 +57,13 @@ CameraCalibration calibrateFromObservations(const CalibrationBoard& board, std::
   CameraCalibration result;
   result.board = board;
   result.flags = calibrationFlags(options);
-  result.rms = cv::calibrateCamera(objectPoints, imagePoints, cv::Size(width, height), k, d, rvecs, tvecs, deviationsIntrinsic,
-                                   deviationsExtrinsic, perView, result.flags,
-                                   cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  try {
+    result.rms = cv::calibrateCamera(objectPoints, imagePoints, cv::Size(width, height), k, d, rvecs, tvecs, deviationsIntrinsic,
+                                     deviationsExtrinsic, perView, result.flags,
+                                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  } catch (const cv::Exception& e) {
+    throw InvalidInput("calibration of " + std::to_string(observations.size()) + " views failed in OpenCV: " + e.err);
+  }
   result.intrinsics = {width, height, k.at<double>(0, 0), k.at<double>(1, 1), k.at<double>(0, 2), k.at<double>(1, 2), {}};
   for (int i = 0; i < 5; ++i) result.intrinsics.distortion[static_cast<size_t>(i)] = d.at<double>(i);
   for (size_t v = 0; v < observations.size(); ++v) {

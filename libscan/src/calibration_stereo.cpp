@@ -55,8 +55,12 @@ StereoCalibration calibrateStereo(const CalibrationBoard& board, std::span<const
   cv::Mat k2 = detail::cameraMatrix(secondCamera), d2 = detail::distortionCoefficients(secondCamera);
   cv::Mat r, t, e, f;
   const int flags = options.refineIntrinsics ? cv::CALIB_USE_INTRINSIC_GUESS : cv::CALIB_FIX_INTRINSIC;
-  result.rms = cv::stereoCalibrate(objectPoints, points1, points2, k1, d1, k2, d2, cv::Size(firstCamera.width, firstCamera.height), r, t, e, f,
-                                   flags, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10));
+  try {
+    result.rms = cv::stereoCalibrate(objectPoints, points1, points2, k1, d1, k2, d2, cv::Size(firstCamera.width, firstCamera.height), r, t, e, f,
+                                     flags, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10));
+  } catch (const cv::Exception& e) {
+    throw InvalidInput("stereo calibration of " + std::to_string(objectPoints.size()) + " pairs failed in OpenCV: " + e.err);
+  }
   result.firstToSecond = detail::pose(r, t);
   result.nPairs = static_cast<int>(objectPoints.size());
   result.first = fromOpenCV(firstCamera, k1, d1);

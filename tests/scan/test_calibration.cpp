@@ -216,3 +216,15 @@ TEST(Calibration, LiveFramesAreKeptOrRejectedAsTheyArrive) {
   EXPECT_LT(std::abs(e.cx), 2.0);
   EXPECT_THROW(IntrinsicCalibrator(kChessboard, 0, 480), sartor::InvalidInput);
 }
+
+TEST(Calibration, ObservationsOpenCVCannotUseAreRefusedAsBadInput) {
+  // Three views of four collinear corners: no homography, no calibration — an error, not a crash.
+  std::vector<BoardObservation> views(3);
+  for (size_t v = 0; v < views.size(); ++v) {
+    views[v] = {"line" + std::to_string(v) + ".png", 640, 480, {0, 1, 2, 3}, {}};
+    for (int k = 0; k < 4; ++k) views[v].pixels.emplace_back(100.0 + 30.0 * k + 5.0 * static_cast<double>(v), 200.0);
+  }
+  EXPECT_THROW((void)calibrateFromObservations(kChessboard, views, 640, 480), sartor::InvalidInput);
+  views[0].cornerIds[0] = 999;  // not a corner of the board
+  EXPECT_THROW((void)calibrateFromObservations(kChessboard, views, 640, 480), sartor::InvalidInput);
+}
