@@ -2,6 +2,7 @@
 
 #include <ctime>
 #include <fstream>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
 #include "calibration_opencv.hpp"
@@ -107,6 +108,21 @@ void saveCalibration(const std::filesystem::path& path, const CameraCalibration&
     }
     fs << "]";
     fs << "per_view_reprojection_errors" << perView;
+    // As OpenCV's sample writes them: per view the rotation vector and the translation, in the
+    // unit of square_size (metres).
+    cv::Mat extrinsics(static_cast<int>(c.views.size()), 6, CV_64F);
+    for (size_t v = 0; v < c.views.size(); ++v) {
+      cv::Mat r(3, 3, CV_64F), rvec;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) r.at<double>(i, j) = c.views[v].boardToCamera.linear()(i, j);
+      }
+      cv::Rodrigues(r, rvec);
+      for (int i = 0; i < 3; ++i) {
+        extrinsics.at<double>(static_cast<int>(v), i) = rvec.at<double>(i);
+        extrinsics.at<double>(static_cast<int>(v), 3 + i) = c.views[v].boardToCamera.translation()(i) / 1000.0;
+      }
+    }
+    fs << "extrinsic_parameters" << extrinsics;
   }
   writeText(path, fs.releaseAndGetString());
 }
@@ -140,9 +156,17 @@ CameraCalibration loadCalibration(const std::filesystem::path& path) {
   if (!fs["per_view_reprojection_errors"].empty()) fs["per_view_reprojection_errors"] >> perView;
   perView.convertTo(perView, CV_64F);
   const cv::FileNode names = fs["view_names"];
+  cv::Mat extrinsics;
+  if (!fs["extrinsic_parameters"].empty()) fs["extrinsic_parameters"] >> extrinsics;
+  extrinsics.convertTo(extrinsics, CV_64F);
   for (int v = 0; v < static_cast<int>(perView.total()); ++v) {
     CalibratedView view;
     view.rms = perView.at<double>(v);
+    if (extrinsics.cols == 6 && v < extrinsics.rows) {
+      const cv::Mat rvec = extrinsics.row(v).colRange(0, 3).clone().reshape(1, 3);
+      const cv::Mat tvec = extrinsics.row(v).colRange(3, 6).clone().reshape(1, 3) * 1000.0;
+      view.boardToCamera = detail::pose(rvec, tvec);
+    }
     if (names.isSeq() && v < static_cast<int>(names.size()) && names[v].isString()) view.imageName = static_cast<std::string>(names[v]);
     c.views.push_back(view);
   }

@@ -26,6 +26,8 @@ CameraCalibration sample() {
   c.intrinsics = {640, 480, 600.25, 603.5, 318.5, 241.25, {-0.12, 0.04, 0.0008, -0.0005, 0.001}};
   c.rms = 0.0371;
   c.views = {{"view0.png", 0.03, 54, {}}, {"view1.png", 0.041, 54, {}}};
+  c.views[1].boardToCamera.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1.0, 0.5, 0.2).normalized()).toRotationMatrix();
+  c.views[1].boardToCamera.translation() = Eigen::Vector3d(-80.0, 35.5, 420.25);
   c.board = {BoardKind::Charuco, 5, 7, 40.0, 20.0, "6x6_250"};
   c.flags = 2;
   c.sensorUri = "synth://0";
@@ -74,6 +76,8 @@ TEST(CalibrationFile, SaveThenLoadGivesTheSameCalibration) {
   ASSERT_EQ(back.views.size(), 2u);
   EXPECT_EQ(back.views[1].imageName, "view1.png");
   EXPECT_DOUBLE_EQ(back.views[1].rms, 0.041);
+  EXPECT_TRUE(back.views[1].boardToCamera.isApprox(c.views[1].boardToCamera, 1e-12));
+  EXPECT_NE(text.find("extrinsic_parameters:"), std::string::npos);
 }
 
 TEST(CalibrationFile, AnEmptyTimeIsWrittenAsNow) {

@@ -33,6 +33,8 @@ TEST(CalibrationOpenCVSamples, LeftChessboardImagesGiveOpenCVsPublishedIntrinsic
   const CameraCalibration published = loadCalibration(folder / "left_intrinsics.yml");
   EXPECT_EQ(published.board.columns, 9);
   EXPECT_NEAR(published.board.squareMm, 25.0, 1e-6);
+  ASSERT_EQ(published.views.size(), 13u);  // with their errors and board poses
+  EXPECT_NEAR(published.views[1].rms, 1.182, 1e-3);
   std::vector<BoardImage> images;
   for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"}) {
     images.push_back(readBoardImage(folder / ("left" + std::string(n) + ".jpg")));
@@ -52,6 +54,10 @@ TEST(CalibrationOpenCVSamples, LeftChessboardImagesGiveOpenCVsPublishedIntrinsic
   EXPECT_NEAR(c.intrinsics.cy, published.intrinsics.cy, 1.0);
   EXPECT_NEAR(c.intrinsics.distortion[0], published.intrinsics.distortion[0], 0.01);
   EXPECT_NEAR(c.rms, published.rms, 0.1);
+  // The boards' poses agree with the published ones (translations in mm, the file's in metres).
+  for (size_t v = 0; v < c.views.size(); ++v) {
+    EXPECT_LT((c.views[v].boardToCamera.translation() - published.views[v].boardToCamera.translation()).norm(), 3.0) << c.views[v].imageName;
+  }
 }
 
 TEST(CalibrationOpenCVSamples, ChArUcoTutorialImagesGiveOpenCVsPublishedIntrinsics) {

@@ -12,7 +12,8 @@ namespace sartor::scan {
 /// calibration sample writes — `calibration_time`, `nframes`, `image_width`, `image_height`,
 /// `board_width`, `board_height`, `square_size` (metres, as the sample's files have it), `flags`,
 /// `camera_matrix`, `distortion_coefficients` (5×1), `avg_reprojection_error`,
-/// `per_view_reprojection_errors` — and the sensor's identity (`sensor_uri`, `sensor_name`),
+/// `per_view_reprojection_errors`, `extrinsic_parameters` (per view the board's rotation vector
+/// and translation, in metres like square_size) — and the sensor's identity (`sensor_uri`, `sensor_name`),
 /// the board (`board`, e.g. "chessboard:9x6", and for ChArUco `marker_size`, `dictionary`) and
 /// the views' names (`view_names`). An empty calibration time is written as now.
 /// Throws sartor::FileError naming the file.
