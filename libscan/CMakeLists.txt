@@ -14,10 +14,12 @@ add_library(sartor_scan
   src/calibration_stereo.cpp
   src/calibration_turntable.cpp
   src/camera_intrinsics.cpp
+  src/capture_session.cpp
   src/charuco_opencv.cpp
   src/depth_frame.cpp
   src/depth_rasteriser.cpp
   src/openni_runtime.cpp
+  src/session_recording.cpp
   src/structured_light_model.cpp
   src/synthetic_capture.cpp
   src/synthetic_sensor.cpp
@@ -27,4 +29,4 @@ add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_scan
   PUBLIC sartor::geom Eigen3::Eigen
-  PRIVATE sartor::warnings PkgConfig::OpenNI2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)
+  PRIVATE sartor::warnings nlohmann_json::nlohmann_json PkgConfig::OpenNI2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sartor/geom/progress.hpp"
+#include "sartor/scan/capture_session.hpp"
+#include "sartor/scan/depth_source.hpp"
+#include "sartor/scan/turntable.hpp"
+
+namespace sartor::scan {
+
+struct RecordingOptions {
+  int framesPerView = 1;  ///< frames kept at each view (several for temporal averaging)
+  std::chrono::milliseconds timeout{3000};  ///< with no frame for this long the capture stops
+};
+
+/// The views of a turntable capture with a sensor standing at `sensorPose` (camera to world):
+/// view k at the turntable's angle k, its camera pose in the subject's frame.
+[[nodiscard]] std::vector<SessionView> turntableViews(const Turntable& turntable, const Eigen::Isometry3d& sensorPose);
+
+/// How a recording ended.
+struct Recording {
+  CaptureSession session;  ///< as written: every frame taken is in it
+  /// Why it stopped before every view had its frames (the device was lost, no frame came,
+  /// the source ended); none when it is complete.
+  std::optional<std::string> stoppedEarly;
+};
+
+/// Captures a session from `source` into `folder`: for each view in `views` (its pose from
+/// calibration; its frames are ignored), `framesPerView` frames, read in order — a turntable
+/// source turns between views itself. Every frame is written as it arrives. A lost device,
+/// a source that ends early or no frame within the timeout stops the capture with the reason
+/// in `stoppedEarly`, keeping what was taken. Cancelling through `progress` stops it too
+/// (sartor::Cancelled, the frames taken kept). Throws what SessionWriter throws for the folder.
+[[nodiscard]] Recording recordSession(DepthSource& source, const std::vector<SessionView>& views, const std::filesystem::path& folder,
+                                      const RecordingOptions& options = {}, const geom::Progress& progress = {});
+
+}  // namespace sartor::scan

@@ -1,0 +1,65 @@
+#include "sartor/scan/session_recording.hpp"
+
+#include <string>
+
+#include "sartor/geom/error.hpp"
+#include "sartor/scan/device_error.hpp"
+
+namespace sartor::scan {
+
+std::vector<SessionView> turntableViews(const Turntable& turntable, const Eigen::Isometry3d& sensorPose) {
+  std::vector<SessionView> views;
+  for (int k = 0; k < turntable.steps; ++k) {
+    SessionView view;
+    view.cameraToSubject = turntable.cameraPoseInSubject(k, sensorPose);
+    view.turntableAngleDeg = turntable.angle(k) * 180.0 / 3.14159265358979323846;
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
+Recording recordSession(DepthSource& source, const std::vector<SessionView>& views, const std::filesystem::path& folder,
+                        const RecordingOptions& options, const geom::Progress& progress) {
+  if (views.empty()) throw InvalidInput("recording: no views to capture");
+  if (options.framesPerView < 1) throw InvalidInput("recording: at least one frame per view");
+  SessionWriter writer(folder, {source.uri(), source.name(), source.intrinsics()});
+  Recording recording;
+  const auto stop = [&](std::string why) {
+    source.stop();
+    recording.session = writer.session();
+    recording.stoppedEarly = std::move(why) + "; the " + std::to_string(writer.session().nFrames()) + " frames taken are kept in " +
+                             folder.string();
+    return recording;
+  };
+  try {
+    source.start();
+  } catch (const DeviceError& e) {
+    return stop(std::string("the sensor could not start: ") + e.what());
+  }
+  const double total = static_cast<double>(views.size()) * options.framesPerView;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    const int view = writer.addView(views[v]);
+    for (int k = 0; k < options.framesPerView; ++k) {
+      progress.report((static_cast<double>(v) * options.framesPerView + k) / total, "capturing");
+      FrameRead read;
+      try {
+        read = source.readFrame(options.timeout);
+      } catch (const DeviceError& e) {
+        return stop(e.what());
+      }
+      if (read.status == FrameRead::Status::Timeout) {
+        return stop("no frame came from " + source.uri() + " within " + std::to_string(options.timeout.count()) + " ms");
+      }
+      if (read.status == FrameRead::Status::End) {
+        return stop(source.uri() + " ended after " + std::to_string(writer.session().nFrames()) + " frames");
+      }
+      writer.addFrame(view, *read.frame);
+    }
+  }
+  source.stop();
+  progress.report(1.0, "captured");
+  recording.session = writer.session();
+  return recording;
+}
+
+}  // namespace sartor::scan

@@ -1,0 +1,159 @@
+// Capture sessions: a folder written as frames arrive, read back frame for frame.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "sartor/geom/error.hpp"
+#include "sartor/scan/capture_session.hpp"
+#include "sartor/scan/session_recording.hpp"
+#include "sartor/scan/synthetic_source.hpp"
+#include "synthetic_scenes.hpp"
+
+using namespace sartor::scan;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh folder under the build's test output.
+fs::path freshFolder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("sartor_session_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  return folder;
+}
+
+// A ball on a 4-step turntable, 2 frames a view, colour and infrared.
+SyntheticSourceOptions turntableOptions() {
+  SyntheticSourceOptions o;
+  o.name = "ball";
+  o.turntable = Turntable{{0.0, 1000.0, 0.0}, 4};
+  o.framesPerView = 2;
+  return o;
+}
+
+sartor::geom::TriangleMesh ball() { return sartor::scan::test::icosphere({0.0, 1000.0, 0.0}, 250.0, 4); }
+
+}  // namespace
+
+TEST(CaptureSession, ATurntableRecordingReadsBackFrameForFrame) {
+  const fs::path folder = freshFolder("turntable");
+  SyntheticDepthSource source(ball(), turntableOptions());
+  const auto views = turntableViews(source.options().turntable, source.options().sensorPose);
+  const Recording r = recordSession(source, views, folder, {.framesPerView = 2});
+  ASSERT_FALSE(r.stoppedEarly) << *r.stoppedEarly;
+  EXPECT_EQ(r.session.nFrames(), 8u);
+
+  const CaptureSession s = readSession(folder);
+  EXPECT_EQ(s.sensor.uri, "synth://ball");
+  EXPECT_EQ(s.sensor.intrinsics.width, source.intrinsics().width);
+  EXPECT_DOUBLE_EQ(s.sensor.intrinsics.fx, source.intrinsics().fx);
+  ASSERT_EQ(s.views.size(), 4u);
+  // The same frames again from a second source: byte for byte what the files hold.
+  SyntheticDepthSource again(ball(), turntableOptions());
+  again.start();
+  double worstPose = 0.0;
+  for (int v = 0; v < 4; ++v) {
+    ASSERT_EQ(s.views[static_cast<size_t>(v)].frames.size(), 2u);
+    EXPECT_NEAR(*s.views[static_cast<size_t>(v)].turntableAngleDeg, 90.0 * v, 1e-9);
+    worstPose = std::max(worstPose, (s.views[static_cast<size_t>(v)].cameraToSubject.matrix() - again.cameraPoseInSubject(2 * v).matrix()).norm());
+    for (int k = 0; k < 2; ++k) {
+      const DepthFrame truth = *again.readFrame(std::chrono::milliseconds(100)).frame;
+      const DepthFrame read = loadFrame(s, v, k);
+      EXPECT_EQ(read.depth.data, truth.depth.data) << "view " << v << " frame " << k;
+      EXPECT_EQ(read.colour.data, truth.colour.data);
+      EXPECT_EQ(read.infrared.data, truth.infrared.data);
+      EXPECT_EQ(read.index, truth.index);
+      EXPECT_GT(nReturns(read.depth), 10000u);
+    }
+  }
+  std::printf("8 frames of 4 views read back byte for byte; poses within %.1e\n", worstPose);
+  EXPECT_LT(worstPose, 1e-9);
+  fs::remove_all(folder);
+}
+
+TEST(CaptureSession, ASensorLostMidCaptureKeepsEveryFrameTaken) {
+  const fs::path folder = freshFolder("lost");
+  SyntheticSourceOptions o = turntableOptions();
+  o.disconnectAfterFrames = 3;
+  SyntheticDepthSource source(ball(), o);
+  const Recording r = recordSession(source, turntableViews(o.turntable, o.sensorPose), folder, {.framesPerView = 2});
+  ASSERT_TRUE(r.stoppedEarly);
+  std::printf("%s\n", r.stoppedEarly->c_str());
+  EXPECT_NE(r.stoppedEarly->find("disconnected"), std::string::npos) << *r.stoppedEarly;
+  EXPECT_NE(r.stoppedEarly->find("3 frames taken are kept"), std::string::npos) << *r.stoppedEarly;
+  const CaptureSession s = readSession(folder);
+  EXPECT_EQ(s.nFrames(), 3u);
+  EXPECT_EQ(loadFrame(s, 1, 0).index, 2);
+  fs::remove_all(folder);
+}
+
+TEST(CaptureSession, ASourceThatEndsEarlyStopsTheCaptureWithTheReason) {
+  const fs::path folder = freshFolder("ends");
+  SyntheticSourceOptions o = turntableOptions();
+  o.framesPerView = 1;  // 4 frames, 8 asked for
+  SyntheticDepthSource source(ball(), o);
+  const Recording r = recordSession(source, turntableViews(o.turntable, o.sensorPose), folder, {.framesPerView = 2});
+  ASSERT_TRUE(r.stoppedEarly);
+  EXPECT_NE(r.stoppedEarly->find("ended after 4 frames"), std::string::npos) << *r.stoppedEarly;
+  EXPECT_EQ(readSession(folder).nFrames(), 4u);
+  fs::remove_all(folder);
+}
+
+TEST(CaptureSession, BadSessionsAreRefusedNamingWhy) {
+  const fs::path folder = freshFolder("bad");
+  SyntheticSourceOptions o = turntableOptions();
+  o.turntable.steps = 1, o.framesPerView = 1;
+  SyntheticDepthSource source(ball(), o);
+  (void)recordSession(source, turntableViews(o.turntable, o.sensorPose), folder);
+  const auto message = [&] {
+    try {
+      (void)readSession(folder);
+    } catch (const sartor::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(), "accepted");
+  // Nothing is overwritten: a second capture into the same folder is refused.
+  EXPECT_THROW(SessionWriter(folder, {"synth://x", "x", source.intrinsics()}), sartor::FileError);
+
+  const fs::path json = folder / "session.json";
+  nlohmann::json good;
+  std::ifstream(json) >> good;
+  const auto write = [&](const nlohmann::json& j) { std::ofstream(json) << j.dump(); };
+
+  nlohmann::json noIntrinsics = good;
+  noIntrinsics.erase("intrinsics");
+  write(noIntrinsics);
+  EXPECT_NE(message().find("has no \"intrinsics\""), std::string::npos) << message();
+
+  nlohmann::json badPose = good;
+  badPose["views"][0]["camera_to_subject"][0] = 2.0;
+  write(badPose);
+  EXPECT_NE(message().find("not a rotation"), std::string::npos) << message();
+
+  write(good);
+  fs::remove(folder / good["views"][0]["frames"][0]["depth"].get<std::string>());
+  EXPECT_NE(message().find("which is missing"), std::string::npos) << message();
+
+  std::ofstream(json) << "{ not json";
+  EXPECT_NE(message().find("not valid JSON"), std::string::npos) << message();
+  fs::remove(json);
+  EXPECT_THROW((void)readSession(folder), sartor::FileError);
+  fs::remove_all(folder);
+}
+
+TEST(CaptureSession, AFrameOfAnotherSizeIsRefused) {
+  const fs::path folder = freshFolder("size");
+  SessionWriter writer(folder, {"synth://x", "x", primeSenseIntrinsics()});
+  const int view = writer.addView({});
+  DepthFrame small;
+  small.intrinsics = primeSenseIntrinsics();
+  small.intrinsics.width = 320, small.intrinsics.height = 240;
+  small.depth = DepthImage::filled(320, 240, 1000);
+  EXPECT_THROW(writer.addFrame(view, small), sartor::InvalidInput);
+  EXPECT_THROW(writer.addFrame(7, small), sartor::InvalidInput);
+  EXPECT_EQ(readSession(folder).nFrames(), 0u);
+  fs::remove_all(folder);
+}
