@@ -19,6 +19,9 @@ void addCurveCommand(CLI::App& app, const Output& output, Action& action);
 void addMannequinCommand(CLI::App& app, const Output& output, Action& action);
 void addCalibrateCommand(CLI::App& app, const Output& output, Action& action);
 
+/// `scan record` under the `scan` subcommand.
+void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action);
+
 /// `--version`'s text and JSON.
 void printVersion(const Output& output);
 

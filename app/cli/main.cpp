@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   addMeasureCommand(app, output, action);
   addCurveCommand(app, output, action);
   addMannequinCommand(app, output, action);
+  auto* scan = app.add_subcommand("scan", "Depth capture: record a session");
+  scan->require_subcommand(1);
+  addScanRecordCommand(*scan, output, action);
   addCalibrateCommand(app, output, action);
 
   try {
