@@ -120,6 +120,11 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   MannequinSection armpit = chest;
   armpit.height = axillaY, armpit.halfDepth *= 0.92, armpit.asymmetry = 0.05, armpit.bust *= 0.3;
   armpit.name = "armpit";
+  // The chest under the arms, where the measurement takes it (just below the armpits): a
+  // section of its own between the bust and the armpits, so that a fit can set that girth.
+  MannequinSection underArms = lerp(chest, armpit, 0.75, chestY + 0.75 * (axillaY - chestY));
+  underArms.bust = chest.bust + 0.75 * (armpit.bust - chest.bust), underArms.name = "chest";
+  t.push_back(underArms);
   t.push_back(armpit);
   // The shoulders: wide enough at the acromion that the arm's top lies inside the trunk.
   t.push_back(section(0.5 * (axillaY + acromialY), chest.halfWidth + 0.6 * (shoulder - chest.halfWidth), 0.8 * chestD, 0.0, -0.05 * chestD));

@@ -65,13 +65,14 @@ struct SectionControl {
   const char* follows = nullptr;
 };
 // Not steered yet: the underbust (scaled on its own it can fall below the waist, whose level
-// is the trunk's narrowest, and the waist's level jumps up to it) and the chest under the
-// arms (its level, where the arms leave the trunk, lies a few centimetres above the bust's on
-// the mannequin, too close to set the two apart). The thigh is steered at the gluteal fold,
-// whose level the engine reports.
+// is the trunk's narrowest, and the waist's level jumps up to it). The chest under the arms
+// has a section of its own between the bust and the armpits (steering the armpits' section
+// moved the armpits, and the chest's level with them); the thigh is steered at the gluteal
+// fold, whose level the engine reports.
 constexpr SectionControl kControls[] = {
     {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},
-    {Part::Trunk, "bust", "bust_girth"},       {Part::Trunk, "acromion", nullptr},
+    {Part::Trunk, "bust", "bust_girth"},       {Part::Trunk, "chest", "chest_girth"},   {Part::Trunk, "armpit", nullptr},
+    {Part::Trunk, "acromion", nullptr},
     {Part::Trunk, "neck_base", "neck_base_girth", "neck_girth"}, {Part::Trunk, "neck", "neck_girth"},
     {Part::Trunk, "jaw", nullptr, "neck_girth"},
     {Part::Leg, "ankle", "ankle_girth"},     {Part::Leg, "calf", "calf_girth"},       {Part::Leg, "knee", "knee_girth"},
