@@ -39,8 +39,10 @@ string(SUBSTRING "${OpenSubdiv_VERSION}" 1 -1 OpenSubdiv_VERSION)
 # OpenCV: the config exists only with libopencv-dev; name the modules used.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
-# OpenNI2: pkg-config only.
+# OpenNI2: pkg-config only; the build tree's private copy with its driver folder in
+# SartorOpenNI2.cmake (sartor::openni2).
 pkg_check_modules(OpenNI2 REQUIRED IMPORTED_TARGET libopenni2)
+include(SartorOpenNI2)
 
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -7,10 +7,13 @@ add_library(sartor_scan
   src/structured_light_model.cpp
   src/synthetic_capture.cpp
   src/synthetic_sensor.cpp
+  src/synthetic_scene.cpp
   src/synthetic_source.cpp
   src/turntable.cpp)
 add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_scan
   PUBLIC sartor::geom Eigen3::Eigen
-  PRIVATE sartor::warnings PkgConfig::OpenNI2 opencv_core opencv_calib3d)
+  PRIVATE sartor::warnings sartor::openni2 opencv_core opencv_calib3d)
+
+add_subdirectory(openni_driver)

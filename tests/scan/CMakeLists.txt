@@ -5,3 +5,6 @@ sartor_add_gtest(test_scan unit
   test_synthetic_capture.cpp
   test_synthetic_sensor.cpp)
 target_link_libraries(test_scan PRIVATE sartor::scan)
+# OpenNI2 in test_scan loads the build tree's private runtime and its drivers (see
+# cmake/SartorOpenNI2.cmake): the synthetic sensor's driver must be built first.
+add_dependencies(test_scan sartor_openni_synth)
