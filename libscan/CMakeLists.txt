@@ -4,6 +4,7 @@ add_library(sartor_scan
   src/depth_frame.cpp
   src/depth_rasteriser.cpp
   src/openni_runtime.cpp
+  src/openni_source.cpp
   src/structured_light_model.cpp
   src/synthetic_capture.cpp
   src/synthetic_sensor.cpp

@@ -260,7 +260,12 @@ class Driver final : public oni::driver::DriverBase {
   }
 
   OniStatus tryDevice(const char* uri) override {
-    return uri != nullptr && std::strcmp(uri, kUri) == 0 ? ONI_STATUS_OK : ONI_STATUS_ERROR;
+    if (uri == nullptr || std::strcmp(uri, kUri) != 0) return ONI_STATUS_ERROR;
+    if (!connected_) {  // asked for again after an injected disconnection: plugged back in
+      connected_ = true;
+      deviceConnected(&info_);
+    }
+    return ONI_STATUS_OK;
   }
 
   oni::driver::DeviceBase* deviceOpen(const char* uri, const char* /*mode*/) override {
@@ -273,10 +278,6 @@ class Driver final : public oni::driver::DriverBase {
       const std::string key = scene.mesh.string() + "|" + std::to_string(static_cast<int>(scene.meshUnits));
       std::shared_ptr<const RenderMesh>& subject = subjects_[key];
       if (!subject) subject = std::make_shared<const RenderMesh>(prepareForRendering(scene.loadSubject(), "synthetic scene subject"));
-      if (!connected_) {  // opened again after an injected disconnection: plugged back in
-        connected_ = true;
-        deviceConnected(&info_);
-      }
       return new Device(*this, std::move(scene), subject);
     } catch (const std::exception& e) {
       getServices().errorLoggerAppend("the synthetic sensor %s cannot show its scene: %s", kUri, e.what());
@@ -434,7 +435,11 @@ void Device::run() {
     const auto anyStarted = [this] { return std::any_of(streams_.begin(), streams_.end(), [](const Stream* s) { return s->started_; }); };
     wake_.wait(lock, [&] { return quit_ || (anyStarted() && !disconnected_); });
     if (quit_) break;
-    // A new run of frames: frame 0 now, frame k at k / 30 s.
+    // A new run of frames. Like a camera warming up, wait a frame period first, so that
+    // streams an application starts one after the other (depth, then colour) all get frame 0.
+    wake_.wait_for(lock, std::chrono::microseconds(1000000 / kFps), [this] { return quit_; });
+    if (quit_) break;
+    // Frame 0 now, frame k at k / 30 s.
     const Clock::time_point start = Clock::now();
     for (std::int64_t k = 0; !quit_ && anyStarted(); ++k) {
       if (scene_.disconnectAfterFrames && k >= *scene_.disconnectAfterFrames) {

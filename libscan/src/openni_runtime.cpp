@@ -1,6 +1,7 @@
 #include "sartor/scan/openni_runtime.hpp"
 
 #include <OpenNI.h>
+#include <dlfcn.h>
 
 #include <mutex>
 
@@ -33,13 +34,26 @@ OpenNIRuntime::~OpenNIRuntime() {
   if (--gRuntimeUsers == 0) openni::OpenNI::shutdown();
 }
 
-std::vector<DeviceInfo> OpenNIRuntime::enumerateDevices() const {
+bool isSyntheticUri(const std::string& uri) { return uri.rfind("synth://", 0) == 0; }
+
+std::vector<DeviceInfo> OpenNIRuntime::enumerateDevices(bool includeSynthetic) const {
   openni::Array<openni::DeviceInfo> list;
   openni::OpenNI::enumerateDevices(&list);
   std::vector<DeviceInfo> devices;
   devices.reserve(static_cast<size_t>(list.getSize()));
-  for (int i = 0; i < list.getSize(); ++i) devices.push_back(describe(list[i]));
+  for (int i = 0; i < list.getSize(); ++i) {
+    DeviceInfo d = describe(list[i]);
+    if (includeSynthetic || !isSyntheticUri(d.uri)) devices.push_back(std::move(d));
+  }
   return devices;
+}
+
+std::filesystem::path OpenNIRuntime::driverFolder() {
+  // OpenNI2 finds its own file with dladdr and looks in OpenNI2/Drivers beside it (the
+  // Repository key of /etc/openni2/OpenNI.ini would extend that; Debian's leaves it unset).
+  Dl_info where{};
+  if (dladdr(reinterpret_cast<void*>(&oniInitialize), &where) == 0 || where.dli_fname == nullptr) return {};
+  return std::filesystem::path(where.dli_fname).parent_path() / "OpenNI2" / "Drivers";
 }
 
 std::string OpenNIRuntime::version() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,14 +26,22 @@ class OpenNIRuntime {
   OpenNIRuntime(const OpenNIRuntime&) = delete;
   OpenNIRuntime& operator=(const OpenNIRuntime&) = delete;
 
-  /// The devices the loaded drivers see now; empty when no camera is plugged in.
-  [[nodiscard]] std::vector<DeviceInfo> enumerateDevices() const;
+  /// The devices the loaded drivers see now: the real ones, empty when no camera is plugged
+  /// in; with `includeSynthetic` also the synthetic sensor's driver's (synth://0).
+  [[nodiscard]] std::vector<DeviceInfo> enumerateDevices(bool includeSynthetic = false) const;
+
+  /// The folder the loaded OpenNI2 library takes its drivers from (the private runtime's
+  /// OpenNI2/Drivers in the build tree), every lib*.so.0 there being a driver.
+  [[nodiscard]] static std::filesystem::path driverFolder();
 
   /// The OpenNI2 runtime's version, e.g. "2.2.0.33".
   [[nodiscard]] static std::string version();
 };
 
-/// Opens a device by URI to check that it answers, or the first device when `uri` is empty.
+/// Whether a device URI is the synthetic sensor's (synth://...), not a camera.
+[[nodiscard]] bool isSyntheticUri(const std::string& uri);
+
+/// Opens a device by URI to check that it answers, or the first real device when `uri` is empty.
 /// Throws DeviceError with a message a technician can act on ("no depth camera is connected",
 /// OpenNI2's reason for a URI it cannot open).
 DeviceInfo openAndDescribe(const OpenNIRuntime& runtime, const std::string& uri = {});
