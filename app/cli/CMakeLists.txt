@@ -10,6 +10,10 @@ add_executable(sartor_cli
   output.cpp
   section_command.cpp
   points_csv.cpp
+  scan_command.cpp
   version_command.cpp)
 set_target_properties(sartor_cli PROPERTIES OUTPUT_NAME sartor-cli)
 target_link_libraries(sartor_cli PRIVATE sartor::warnings sartor::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# OpenNI2 loads the build tree's private runtime and its drivers (cmake/SartorOpenNI2.cmake):
+# `scan devices --synthetic` lists the synthetic sensor's driver, built first.
+add_dependencies(sartor_cli sartor_openni_synth)

@@ -17,6 +17,7 @@ void addSectionCommand(CLI::App& app, const Output& output, Action& action);
 void addMeasureCommand(CLI::App& app, const Output& output, Action& action);
 void addCurveCommand(CLI::App& app, const Output& output, Action& action);
 void addMannequinCommand(CLI::App& app, const Output& output, Action& action);
+void addScanCommand(CLI::App& app, const Output& output, Action& action);
 
 /// `--version`'s text and JSON.
 void printVersion(const Output& output);

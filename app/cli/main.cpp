@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   addMeasureCommand(app, output, action);
   addCurveCommand(app, output, action);
   addMannequinCommand(app, output, action);
+  addScanCommand(app, output, action);
 
   try {
     app.parse(argc, argv);
