@@ -44,6 +44,15 @@ function(_sartor_link_openni2_driver source name)
   file(CREATE_LINK "${source}" "${link}" SYMBOLIC)
 endfunction()
 
+# Links are made afresh at each configure: a folder taken out of SARTOR_OPENNI2_EXTRA_DRIVERS
+# leaves none behind (the synthetic driver, a built file, is no link).
+file(GLOB _old_links "${SARTOR_OPENNI2_DRIVERS_DIR}/*")
+foreach(_old IN LISTS _old_links)
+  if(IS_SYMLINK "${_old}")
+    file(REMOVE "${_old}")
+  endif()
+endforeach()
+
 foreach(_driver OniFile PS1080 PSLink)
   if(EXISTS "${SARTOR_SYSTEM_OPENNI2_DRIVERS}/lib${_driver}.so.0")
     _sartor_link_openni2_driver("${SARTOR_SYSTEM_OPENNI2_DRIVERS}/lib${_driver}.so.0" "lib${_driver}.so.0")
