@@ -4,6 +4,7 @@ sartor_add_gtest(test_scan unit
   test_openni_runtime.cpp
   test_openni_source.cpp
   test_synthetic_capture.cpp
+  test_synthetic_scene.cpp
   test_synthetic_sensor.cpp)
 target_link_libraries(test_scan PRIVATE sartor::scan)
 # OpenNI2 in test_scan loads the build tree's private runtime and its drivers (see

@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sartor/geom/mesh_io.hpp"
 #include "sartor/scan/device_error.hpp"
 #include "sartor/scan/openni_runtime.hpp"
 #include "sartor/scan/openni_source.hpp"
 #include "sartor/scan/synthetic_scene.hpp"
 #include "sartor/scan/synthetic_source.hpp"
+#include "synthetic_scenes.hpp"
 
 namespace fs = std::filesystem;
 using namespace sartor::scan;
@@ -200,6 +202,39 @@ TEST(OpenNISynthetic, TheDeviceDisappearingMidStreamIsADeviceErrorAfterTheFrames
   EXPECT_LE(kept.size(), 5u);
   for (const DepthFrame& f : kept) EXPECT_GT(nReturns(f.depth), 20000u);
   EXPECT_THROW(source.start(), DeviceError);
+}
+
+TEST(OpenNISynthetic, RendersTheSceneItsFileNamesATurningSphere) {
+  // A sphere 300 mm across beside the turntable axis, 4 steps per turn, one frame per view:
+  // frame k shows view k mod 4, the sphere on the sensor's right, then at its back, left, front.
+  const fs::path mesh = outputFolder() / "sphere.ply";
+  sartor::geom::writeMesh(mesh, sartor::scan::test::icosphere({250.0, 1000.0, 0.0}, 150.0, 3));
+  const SceneFile scene("mesh = " + mesh.string() + "\nturntable_steps = 4\nseed = 7\n");
+  OpenNISource source("synth://0");
+  Expected expected;
+  source.start();
+  const std::vector<DepthFrame> frames = readFrames(source, 6);
+  ASSERT_EQ(frames.size(), 6u);
+  for (const DepthFrame& f : frames) {
+    const DepthFrame e = expected.frame(f.index);
+    EXPECT_TRUE(f.depth.data == e.depth.data) << "depth of frame " << f.index;
+    EXPECT_TRUE(f.colour.data == e.colour.data) << "colour of frame " << f.index;
+  }
+  // The views differ: the sphere moves around the axis.
+  EXPECT_FALSE(expected.frame(0).depth.data == expected.frame(1).depth.data);
+  EXPECT_GT(nReturns(expected.frame(0).depth), 1000u);
+}
+
+TEST(OpenNISynthetic, ABadSceneFileIsTheReasonItDoesNotOpen) {
+  const SceneFile scene("turntable_steps = none\n");
+  try {
+    OpenNISource source("synth://0");
+    FAIL() << "synth://0 opened with a bad scene";
+  } catch (const DeviceError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot show its scene"), std::string::npos) << what;
+    EXPECT_NE(what.find("scene.txt:1 turntable_steps: 'none'"), std::string::npos) << what;
+  }
 }
 
 TEST(OniRecording, RecordedFromTheSyntheticDriverPlaysBackFrameIdentical) {
