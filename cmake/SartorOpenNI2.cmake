@@ -23,7 +23,7 @@
 # folders in SARTOR_OPENNI2_EXTRA_DRIVERS: each lib*.so or lib*.so.0 there is linked into the
 # private Drivers folder under a lib*.so.0 name. OpenNI2 offers no call to add a driver folder
 # at run time, so a folder chosen after the build means re-running CMake (see
-# sartor::scan::openNIDriverFolder for the folder a running program uses).
+# sartor::scan::OpenNIRuntime::driverFolder for the folder a running program uses).
 
 find_library(SARTOR_SYSTEM_OPENNI2 NAMES libOpenNI2.so.0 OpenNI2 HINTS ${OpenNI2_LIBRARY_DIRS} REQUIRED)
 get_filename_component(_oni_real "${SARTOR_SYSTEM_OPENNI2}" REALPATH)

@@ -16,6 +16,7 @@
 #include <Driver/OniDriverAPI.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -301,7 +302,7 @@ class Driver final : public oni::driver::DriverBase {
 
  private:
   OniDeviceInfo info_{};
-  bool connected_ = true;
+  std::atomic<bool> connected_{true};  // unplugged by a device's thread, plugged in again by tryDevice
   std::map<std::string, std::shared_ptr<const RenderMesh>> subjects_;
 };
 

@@ -344,8 +344,16 @@ struct OpenNISource::Impl : openni::OpenNI::DeviceDisconnectedListener {
         throw DeviceError("reading a frame of '" + uri + "' failed: " + oniError());
       }
       if (ready == 0) {
-        if (isPlayback() && f.getFrameIndex() <= lastDepthIndex && lastDepthIndex < nFrames) {
-          // The player started again before the last frame its header promises.
+        if (isPlayback() && f.getFrameIndex() <= lastDepthIndex && lastDepthIndex < nFrames && options.speed > 0.0) {
+          // In real time the player started a new pass while the last frames were not read
+          // (it drops frames that are read late): this pass is over.
+          if (!options.loop) {
+            lastDepthIndex = static_cast<int>(nFrames);
+            return pendingDepth ? FrameRead::of(*completed(true)) : FrameRead::end();
+          }
+        } else if (isPlayback() && f.getFrameIndex() <= lastDepthIndex && lastDepthIndex < nFrames) {
+          // Frame by frame nothing is dropped: the player started again before the last frame
+          // its header promises.
           running = false;
           throw DeviceError("the recording '" + uri + "' ends after frame " + std::to_string(lastDepthIndex) + " of the " +
                             std::to_string(nFrames) + " its header promises: it is truncated or corrupt (an .oni its recorder did not "

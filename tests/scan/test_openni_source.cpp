@@ -295,6 +295,20 @@ TEST(OniRecording, RecordedFromTheSyntheticDriverPlaysBackFrameIdentical) {
   EXPECT_EQ(wrapped[1].index, 0);
   EXPECT_TRUE(wrapped[1].depth.data == frames[0].depth.data);
 
+  // In real time: the 12 frames take their recorded 11 frame periods (367 ms); OpenNI2's
+  // player may drop the last one as it starts its next pass.
+  played.setLoop(false);
+  played.setSpeed(1.0);
+  played.seek(0);
+  const auto began = std::chrono::steady_clock::now();
+  const std::vector<DepthFrame> realTime = readFrames(played, 1000);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  EXPECT_GE(static_cast<std::int64_t>(realTime.size()), n - 1);
+  EXPECT_GT(seconds, 0.8 * static_cast<double>(n - 2) / 30.0);
+  EXPECT_LT(seconds, 3.0 * static_cast<double>(n) / 30.0 + 0.5);
+  std::printf("real-time playback of %zu frames: %.3f s\n", realTime.size(), seconds);
+  played.stop();
+
   // Truncated copies, and a file that is no recording at all: clear errors, no crash. Cut to
   // a fifth, OpenNI2's player refuses the file; cut in half, it still plays the depth frames
   // it has (the colour of the last ones is lost), each the recorded one.

@@ -40,8 +40,8 @@ struct OpenNISourceOptions {
   bool frameSync = true;
 
   // .oni recordings only:
-  /// Playback speed: 0 plays frame by frame, as fast as frames are read; 1 in real time
-  /// (2 twice as fast, ...).
+  /// Playback speed: 0 plays frame by frame, as fast as frames are read, none dropped; 1 in
+  /// real time (2 twice as fast, ...), where OpenNI2's player drops the frames read late.
   double speed = 0.0;
   /// Play again from the start after the last frame rather than end.
   bool loop = false;
