@@ -121,6 +121,17 @@ TEST(OpenNISynthetic, OffersItsModesRegistrationSyncAndFieldOfView) {
   EXPECT_DOUBLE_EQ(k.cx, p.cx);
   EXPECT_DOUBLE_EQ(k.cy, p.cy);
   EXPECT_THROW((void)source.nFrames(), DeviceError);  // a live device is not a recording
+  EXPECT_THROW((void)source.readFrame(10ms), DeviceError);  // not started
+
+  OpenNISourceOptions depthOnly;
+  depthOnly.colour = false;
+  OpenNISource alone("synth://0", depthOnly);
+  EXPECT_FALSE(alone.colourMode());
+  alone.start();
+  const std::vector<DepthFrame> frames = readFrames(alone, 2);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_FALSE(frames[0].hasColour());
+  EXPECT_EQ(frames[0].depth.width, 640);
 }
 
 TEST(OpenNISynthetic, ItsFramesAreTheSyntheticSensorsByteForByte) {
@@ -359,11 +370,22 @@ TEST(OniRecording, ARealKinectRecordingPlaysBackWithItsFrameCountAndResolution) 
               played.colourMode() ? toString(*played.colourMode()).c_str() : "none");
   EXPECT_EQ(played.depthMode().width, 640);
   EXPECT_EQ(played.depthMode().height, 480);
+  // The Kinect's fields of view, recorded as the OpenNI 1 xnFOV property: fx 575.8 px, the
+  // focal length OpenNI has always reported for a Kinect's depth camera.
+  const CameraIntrinsics k = played.intrinsics();
+  std::printf("intrinsics from the recorded fields of view: fx %.2f fy %.2f cx %.1f cy %.1f\n", k.fx, k.fy, k.cx, k.cy);
+  EXPECT_NEAR(k.fx, 575.8, 0.1);
+  EXPECT_NEAR(k.fy, 575.8, 0.1);
   played.start();
   const std::vector<DepthFrame> frames = readFrames(played, 1000);
   EXPECT_EQ(static_cast<std::int64_t>(frames.size()), n);
+  std::size_t withColour = 0;
   for (const DepthFrame& f : frames) {
     EXPECT_EQ(f.depth.width, 640);
+    EXPECT_EQ(f.depth.height, 480);
     EXPECT_GT(nReturns(f.depth), 1000u) << "frame " << f.index;
+    withColour += f.hasColour() ? 1 : 0;
   }
+  std::printf("%zu frames read, %zu with their colour\n", frames.size(), withColour);
+  EXPECT_EQ(played.readFrame(100ms).status, FrameRead::Status::End);
 }
