@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "sartor/geom/mesh_io.hpp"
 #include "sartor/scan/device_error.hpp"
@@ -38,7 +39,7 @@ fs::path outputFolder() {
 /// k from the turntable pose of view k, with noise of the scene's seed and frame k.
 class Expected {
  public:
-  Expected() : options_(syntheticSceneFromEnvironment().sourceOptions()), sensor_(options_.sensor) {}
+  Expected() : scene_(syntheticSceneFromEnvironment()), options_(scene_.sourceOptions()), sensor_(options_.sensor) {}
   DepthFrame frame(std::int64_t k) {
     const int view = static_cast<int>((k / options_.framesPerView) % options_.turntable.steps);
     const auto timestamp = static_cast<std::int64_t>(std::llround(1e6 * static_cast<double>(k) / 30.0));
@@ -46,10 +47,14 @@ class Expected {
   }
 
  private:
-  static const RenderMesh& subject() {
-    static const RenderMesh mesh = prepareForRendering(syntheticSceneFromEnvironment().loadSubject());
-    return mesh;
+  /// The scene's subject, built or read once per process (the standard woman takes a second).
+  const RenderMesh& subject() const {
+    static std::map<std::string, RenderMesh> subjects;
+    auto it = subjects.find(scene_.mesh.string());
+    if (it == subjects.end()) it = subjects.emplace(scene_.mesh.string(), prepareForRendering(scene_.loadSubject())).first;
+    return it->second;
   }
+  SyntheticScene scene_;
   SyntheticSourceOptions options_;
   SyntheticSensor sensor_;
 };
