@@ -10,7 +10,8 @@
 // vertical field of view from the intrinsics, the depth range (min/max value), stride; on the
 // device, depth-to-colour registration (the frames are registered already) and frame sync.
 // Fault injection: the scene key disconnect_after_frames makes the device disappear after that
-// many frames, as an unplugged camera does.
+// many frames, as an unplugged camera does; freeze_after_frames makes it stop giving frames
+// without a word.
 #define XN_NEW(type, ...) new type(__VA_ARGS__)
 #define XN_DELETE(p) delete (p)
 #include <Driver/OniDriverAPI.h>
@@ -319,8 +320,11 @@ OniStatus Stream::start() {
 }
 
 void Stream::stop() {
-  const std::lock_guard lock(device_.mutex());  // waits for a delivery in progress
-  started_ = false;
+  {
+    const std::lock_guard lock(device_.mutex());  // waits for a delivery in progress
+    started_ = false;
+  }
+  device_.wake();
 }
 
 OniVideoMode Stream::mode() const {
@@ -449,6 +453,10 @@ void Device::run() {
         lock.unlock();
         driver_.unplug();
         lock.lock();
+        break;
+      }
+      if (scene_.freezeAfterFrames && k >= *scene_.freezeAfterFrames) {  // hangs until its streams stop
+        wake_.wait(lock, [&] { return quit_ || !anyStarted(); });
         break;
       }
       std::optional<OniVideoMode> depthMode, colourMode;

@@ -85,6 +85,9 @@ struct OpenNISource::Impl : openni::OpenNI::DeviceDisconnectedListener {
   std::uint64_t latestColourTimestamp = 0;
   CameraIntrinsics intrinsics;
   std::optional<FrameRead> stashed;  // the frame a seek stopped at, for the next readFrame
+  std::chrono::steady_clock::time_point lastFrameAt;  // of the last frame of any stream, or of start
+  /// A live device that gives no frame for this long is taken for gone, told or not.
+  static constexpr std::chrono::seconds kSilenceIsLoss{5};
 
   Impl(std::string target, OpenNISourceOptions o) : options(std::move(o)), uri(std::move(target)) {}
 
@@ -334,6 +337,12 @@ struct OpenNISource::Impl : openni::OpenNI::DeviceDisconnectedListener {
           openni::OpenNI::waitForAnyStream(streams, hasColour ? 2 : 1, &ready, static_cast<int>(std::max<std::int64_t>(0, left.count())));
       if (status == openni::STATUS_TIME_OUT) {
         if (disconnected) throwDisconnected();
+        if (!isPlayback() && Clock::now() - lastFrameAt > kSilenceIsLoss) {
+          running = false;
+          throw DeviceError("the depth camera '" + uri + "' gave no frame for " + std::to_string(kSilenceIsLoss.count()) + " s after " +
+                            std::to_string(framesRead) + " frames: it is taken for disconnected; check its cable and power; the frames "
+                            "read before are kept");
+        }
         if (pendingDepth) return FrameRead::of(*completed(true));
         if (playedOut()) return FrameRead::end();
         return FrameRead::timeout();
@@ -343,6 +352,7 @@ struct OpenNISource::Impl : openni::OpenNI::DeviceDisconnectedListener {
       if (streams[ready]->readFrame(&f) != openni::STATUS_OK || !f.isValid()) {
         throw DeviceError("reading a frame of '" + uri + "' failed: " + oniError());
       }
+      lastFrameAt = Clock::now();
       if (ready == 0) {
         if (isPlayback() && f.getFrameIndex() <= lastDepthIndex && lastDepthIndex < nFrames && options.speed > 0.0) {
           // In real time the player started a new pass while the last frames were not read
@@ -400,6 +410,7 @@ void OpenNISource::start() {
     throw DeviceError("the colour stream of '" + impl_->uri + "' did not start: " + oniError());
   }
   impl_->running = true;
+  impl_->lastFrameAt = std::chrono::steady_clock::now();
 }
 
 void OpenNISource::stop() {

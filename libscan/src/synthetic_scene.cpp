@@ -95,10 +95,12 @@ SyntheticScene readSyntheticScene(const std::filesystem::path& file) {
       scene.seed = static_cast<std::uint64_t>(number(value, where + " seed", 0.0, 9.0e15));
     } else if (key == "disconnect_after_frames") {
       scene.disconnectAfterFrames = integer(value, where + " disconnect_after_frames", 0, 1000000000);
+    } else if (key == "freeze_after_frames") {
+      scene.freezeAfterFrames = integer(value, where + " freeze_after_frames", 0, 1000000000);
     } else {
       throw FileError(where + ": unknown key '" + key +
                       "' (expected mesh, mesh_units, turntable_steps, frames_per_view, distance_mm, height_mm, seed, "
-                      "disconnect_after_frames)");
+                      "disconnect_after_frames, freeze_after_frames)");
     }
   }
   return scene;

@@ -220,6 +220,29 @@ TEST(OpenNISynthetic, TheDeviceDisappearingMidStreamIsADeviceErrorAfterTheFrames
   EXPECT_THROW(source.start(), DeviceError);
 }
 
+TEST(OpenNISynthetic, ADeviceThatStopsGivingFramesIsTakenForLostAfterFiveSeconds) {
+  const SceneFile scene("freeze_after_frames = 3\n");
+  OpenNISource source("synth://0");
+  source.start();
+  int frames = 0, timeouts = 0;
+  const auto began = std::chrono::steady_clock::now();
+  try {
+    for (int i = 0; i < 100; ++i) {
+      const FrameRead r = source.readFrame(500ms);
+      (r.hasFrame() ? frames : timeouts) += 1;
+    }
+    FAIL() << "the silent device was not taken for lost";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("gave no frame for 5 s after 3 frames"), std::string::npos) << e.what();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  EXPECT_EQ(frames, 3);
+  EXPECT_GE(timeouts, 8);  // timeouts first, as for any slow frame
+  EXPECT_GT(seconds, 5.0);
+  EXPECT_LT(seconds, 7.0);
+  EXPECT_FALSE(source.isRunning());
+}
+
 TEST(OpenNISynthetic, RendersTheSceneItsFileNamesATurningSphere) {
   // A sphere 300 mm across beside the turntable axis, 4 steps per turn, one frame per view:
   // frame k shows view k mod 4, the sphere on the sensor's right, then at its back, left, front.

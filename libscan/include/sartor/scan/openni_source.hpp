@@ -75,7 +75,8 @@ class OpenNISource final : public DepthSource {
   [[nodiscard]] bool isRunning() const override;
   /// Waits at most `timeout` for the next depth frame (with its colour). End only for a
   /// recording played once past its last frame. Throws DeviceError when the device was
-  /// disconnected (OpenNI2 told so, or it stopped answering) or the recording cannot be read.
+  /// disconnected (OpenNI2 told so, or it gave no frame for 5 s) or the recording cannot be
+  /// read (frame by frame, a recording that starts again before its last frame is truncated).
   [[nodiscard]] FrameRead readFrame(std::chrono::milliseconds timeout) override;
 
   [[nodiscard]] const DeviceInfo& info() const;

@@ -25,6 +25,7 @@ namespace sartor::scan {
 ///     height_mm = 1000             # of the sensor, looking level at the axis
 ///     seed = 1                     # of the noise
 ///     disconnect_after_frames = 30 # fault injection: the device disappears after 30 frames
+///     freeze_after_frames = 30     # fault injection: it stops giving frames, saying nothing
 struct SyntheticScene {
   std::filesystem::path mesh;  ///< empty: the standard female mannequin (defaultMannequin)
   geom::LengthUnit meshUnits = geom::LengthUnit::Millimetre;
@@ -36,6 +37,9 @@ struct SyntheticScene {
   /// Fault injection: the device disappears (OpenNI2 is told it was disconnected) once this
   /// many frames were delivered since its streams started.
   std::optional<std::int64_t> disconnectAfterFrames;
+  /// Fault injection: the device stops delivering frames after this many, without OpenNI2
+  /// being told (a camera that hangs, or whose cable is pulled where the driver does not notice).
+  std::optional<std::int64_t> freezeAfterFrames;
 
   /// The sensor's pose (camera to world): at (0, height, distance) looking at (0, height, 0).
   [[nodiscard]] Eigen::Isometry3d sensorPose() const;
