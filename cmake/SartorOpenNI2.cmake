@@ -22,8 +22,9 @@
 # Vendor drivers (Orbbec's Astra ships liborbbec.so for OpenNI 2.2) are added by naming their
 # folders in SARTOR_OPENNI2_EXTRA_DRIVERS: each lib*.so or lib*.so.0 there is linked into the
 # private Drivers folder under a lib*.so.0 name. OpenNI2 offers no call to add a driver folder
-# at run time, so a folder chosen after the build means re-running CMake (see
-# sartor::scan::OpenNIRuntime::driverFolder for the folder a running program uses).
+# at run time; a program started with $SARTOR_OPENNI2_DRIVERS (folders, ':'-separated) links
+# theirs into the same private folder before OpenNI2 starts (sartor::scan::OpenNIRuntime), where
+# they stay until the next configure makes the folder's links afresh.
 
 find_library(SARTOR_SYSTEM_OPENNI2 NAMES libOpenNI2.so.0 OpenNI2 HINTS ${OpenNI2_LIBRARY_DIRS} REQUIRED)
 get_filename_component(_oni_real "${SARTOR_SYSTEM_OPENNI2}" REALPATH)

@@ -3,7 +3,11 @@
 #include <OpenNI.h>
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <mutex>
+#include <regex>
+#include <system_error>
 
 #include "sartor/scan/device_error.hpp"
 
@@ -17,11 +21,48 @@ DeviceInfo describe(const openni::DeviceInfo& info) {
   return DeviceInfo{info.getUri(), info.getVendor(), info.getName(), info.getUsbVendorId(), info.getUsbProductId()};
 }
 
+/// Links the drivers of the folders $SARTOR_OPENNI2_DRIVERS names into `drivers`, each
+/// lib*.so or lib*.so.0 under a lib*.so.0 name (the only files OpenNI2 loads), leaving alone
+/// a file there that is no link (the project's driver). Throws DeviceError naming the folder.
+void linkConfiguredDrivers(const std::filesystem::path& drivers) {
+  const char* folders = std::getenv(kOpenNIDriversVariable);
+  if (folders == nullptr || *folders == '\0' || drivers.empty()) return;
+  const std::regex name(R"(^(lib.+\.so)(\.0)?$)");
+  std::string list(folders);
+  for (std::size_t begin = 0; begin <= list.size();) {
+    const std::size_t end = std::min(list.find(':', begin), list.size());
+    const std::filesystem::path folder = list.substr(begin, end - begin);
+    begin = end + 1;
+    if (folder.empty()) continue;
+    std::error_code error;
+    std::filesystem::directory_iterator files(folder, error);
+    if (error) {
+      throw DeviceError(std::string(kOpenNIDriversVariable) + ": the OpenNI2 driver folder " + folder.string() + " cannot be read: " +
+                        error.message());
+    }
+    for (const auto& file : files) {
+      std::smatch m;
+      const std::string filename = file.path().filename().string();
+      if (!file.is_regular_file() || !std::regex_match(filename, m, name)) continue;
+      const std::filesystem::path link = drivers / (m[1].str() + ".0");
+      if (std::filesystem::exists(std::filesystem::symlink_status(link)) && !std::filesystem::is_symlink(link)) continue;
+      std::filesystem::remove(link, error);
+      std::filesystem::create_symlink(std::filesystem::absolute(file.path()), link, error);
+      if (error) {
+        throw DeviceError(std::string(kOpenNIDriversVariable) + ": the OpenNI2 driver " + file.path().string() + " cannot be linked into " +
+                          drivers.string() + " (" + error.message() + "); configure the build with -DSARTOR_OPENNI2_EXTRA_DRIVERS=" +
+                          folder.string() + " instead");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 OpenNIRuntime::OpenNIRuntime() {
   const std::lock_guard lock(gRuntimeMutex);
   if (gRuntimeUsers == 0) {
+    linkConfiguredDrivers(driverFolder());
     if (openni::OpenNI::initialize() != openni::STATUS_OK) {
       throw DeviceError(std::string("OpenNI2 could not be initialised: ") + openni::OpenNI::getExtendedError());
     }

@@ -2,6 +2,10 @@
 // plugged in, opening "the first camera" fails with a message a technician can act on.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
 #include "sartor/scan/device_error.hpp"
 #include "sartor/scan/openni_runtime.hpp"
 
@@ -40,4 +44,32 @@ TEST(OpenNIRuntime, NoCameraOrABadUriGivesAClearError) {
   } catch (const DeviceError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/recording.oni"), std::string::npos) << e.what();
   }
+}
+
+TEST(OpenNIRuntime, LinksTheDriversOfTheFoldersItsVariableNames) {
+  // A vendor's folder with a "driver" that is none: OpenNI2 skips what it cannot load.
+  namespace fs = std::filesystem;
+  const fs::path vendor = fs::path(SARTOR_TEST_OUTPUT_DIR) / "vendor-drivers";
+  fs::create_directories(vendor);
+  std::ofstream(vendor / "libSartorTestNotADriver.so") << "not a shared library";
+  std::ofstream(vendor / "README.txt") << "not a driver by its name";
+  ::setenv(kOpenNIDriversVariable, vendor.c_str(), 1);
+  const fs::path link = OpenNIRuntime::driverFolder() / "libSartorTestNotADriver.so.0";
+  {
+    const OpenNIRuntime runtime;
+    EXPECT_TRUE(fs::is_symlink(link)) << link;
+    EXPECT_EQ(fs::read_symlink(link), fs::absolute(vendor / "libSartorTestNotADriver.so"));
+    EXPECT_FALSE(fs::exists(OpenNIRuntime::driverFolder() / "README.txt.0"));
+    EXPECT_FALSE(runtime.enumerateDevices(true).empty());  // the other drivers still load
+  }
+  fs::remove(link);
+  ::setenv(kOpenNIDriversVariable, "/nonexistent/Drivers", 1);
+  try {
+    const OpenNIRuntime runtime;
+    FAIL() << "a driver folder that is not there was accepted";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("SARTOR_OPENNI2_DRIVERS: the OpenNI2 driver folder /nonexistent/Drivers cannot be read"),
+              std::string::npos) << e.what();
+  }
+  ::unsetenv(kOpenNIDriversVariable);
 }

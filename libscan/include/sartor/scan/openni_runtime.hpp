@@ -16,9 +16,19 @@ struct DeviceInfo {
   uint16_t usbProductId = 0;
 };
 
+/// The environment variable naming further OpenNI2 driver folders (':'-separated), e.g. the
+/// Drivers folder of Orbbec's OpenNI2 package.
+inline constexpr const char* kOpenNIDriversVariable = "SARTOR_OPENNI2_DRIVERS";
+
 /// Keeps OpenNI2 initialised while alive. OpenNI2 is process-wide; several instances share one
 /// initialisation, and the last one to go shuts it down.
 /// Throws sartor::scan::DeviceError with OpenNI2's own message when initialisation fails.
+///
+/// OpenNI2 loads drivers from one folder only (driverFolder()), so before the first
+/// initialisation the drivers of the folders $SARTOR_OPENNI2_DRIVERS names are linked into it
+/// (lib*.so and lib*.so.0, as lib*.so.0); the links stay until the build is configured again.
+/// Throws DeviceError naming the folder when they cannot be (an installed, read-only runtime:
+/// then configure with SARTOR_OPENNI2_EXTRA_DRIVERS, see cmake/SartorOpenNI2.cmake).
 class OpenNIRuntime {
  public:
   OpenNIRuntime();
