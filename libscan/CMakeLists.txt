@@ -19,14 +19,18 @@ add_library(sartor_scan
   src/depth_frame.cpp
   src/depth_rasteriser.cpp
   src/openni_runtime.cpp
+  src/openni_source.cpp
   src/session_recording.cpp
   src/structured_light_model.cpp
   src/synthetic_capture.cpp
   src/synthetic_sensor.cpp
+  src/synthetic_scene.cpp
   src/synthetic_source.cpp
   src/turntable.cpp)
 add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_scan
   PUBLIC sartor::geom Eigen3::Eigen
-  PRIVATE sartor::warnings nlohmann_json::nlohmann_json PkgConfig::OpenNI2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)
+  PRIVATE sartor::warnings nlohmann_json::nlohmann_json sartor::openni2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)
+
+add_subdirectory(openni_driver)

@@ -18,6 +18,8 @@ void addMeasureCommand(CLI::App& app, const Output& output, Action& action);
 void addCurveCommand(CLI::App& app, const Output& output, Action& action);
 void addMannequinCommand(CLI::App& app, const Output& output, Action& action);
 void addCalibrateCommand(CLI::App& app, const Output& output, Action& action);
+/// `scan` and its subcommands: devices, record.
+void addScanCommand(CLI::App& app, const Output& output, Action& action);
 
 /// `scan record` under the `scan` subcommand.
 void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action);

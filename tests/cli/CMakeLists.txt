@@ -3,6 +3,7 @@ sartor_add_gtest(test_cli cli
   test_cli_calibrate.cpp
   test_cli_curve.cpp
   test_cli_mannequin.cpp
+  test_cli_scan.cpp
   test_cli_scan_record.cpp)
 add_dependencies(test_cli sartor_cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json sartor::geom sartor::scan)

@@ -9,6 +9,11 @@ sartor_add_gtest(test_scan unit
   test_capture_session.cpp
   test_depth_frame.cpp
   test_openni_runtime.cpp
+  test_openni_source.cpp
   test_synthetic_capture.cpp
+  test_synthetic_scene.cpp
   test_synthetic_sensor.cpp)
 target_link_libraries(test_scan PRIVATE sartor::scan nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_aruco)
+# OpenNI2 in test_scan loads the build tree's private runtime and its drivers (see
+# cmake/SartorOpenNI2.cmake): the synthetic sensor's driver must be built first.
+add_dependencies(test_scan sartor_openni_synth)
