@@ -11,11 +11,39 @@
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/scan/device_error.hpp"
-#include "sartor/scan/openni_runtime.hpp"
+#include "sartor/scan/openni_source.hpp"
 #include "sartor/scan/session_recording.hpp"
 #include "sartor/scan/synthetic_source.hpp"
 
 namespace sartor::cli {
+namespace {
+
+scan::RecordingOptions perView(int frames) {
+  scan::RecordingOptions options;
+  options.framesPerView = frames;
+  return options;
+}
+
+// What was captured, and exit 1 when it stopped before the end (the frames taken are kept).
+int report(const Output& output, const scan::Recording& r, const std::string& folder) {
+  std::ostringstream text;
+  text << "session " << folder << ": " << r.session.views.size() << " views, " << r.session.nFrames() << " frames from " << r.session.sensor.uri
+       << " (" << r.session.sensor.intrinsics.width << "×" << r.session.sensor.intrinsics.height << ")"
+       << (r.session.oni ? ", and " + r.session.oni->string() : std::string()) << '\n';
+  if (r.stoppedEarly) text << "stopped early: " << *r.stoppedEarly << '\n';
+  nlohmann::json json{{"session", folder},
+                      {"sensor", r.session.sensor.uri},
+                      {"views", r.session.views.size()},
+                      {"frames", r.session.nFrames()},
+                      {"complete", !r.stoppedEarly}};
+  if (r.session.oni) json["oni"] = r.session.oni->string();
+  if (r.stoppedEarly) json["stopped_early"] = *r.stoppedEarly;
+  output.result(text.str(), json);
+  if (r.stoppedEarly) Output::warning(*r.stoppedEarly);
+  return r.stoppedEarly ? 1 : 0;
+}
+
+}  // namespace
 
 void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) {
   auto* command = scan.add_subcommand("record", "Capture a session: every frame written as it arrives into a session folder");
@@ -25,6 +53,7 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
     int turntable = 8;
     int frames = 1;
     double distance = 0.0;
+    bool oni = false;
     std::string output;
   };
   auto args = std::make_shared<Args>();
@@ -41,17 +70,23 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
   command->add_option("--distance", args->distance,
                       "The synthetic sensor's distance from the turntable's axis (mm); by default where the whole subject is in view")
       ->check(CLI::Range(500.0, 3500.0));
+  command->add_flag("--oni", args->oni, "With --device: record an .oni of the streams too (never the only copy)");
   command->add_option("-o,--output", args->output, "The session folder to write (must not hold a session already)")->required();
   command->callback([&output, &action, args, frame] {
     if (args->device.empty() == args->synthetic.empty()) throw CLI::ValidationError("scan record", "give --device URI or --synthetic MESH");
     action = [&output, args, frame] {
       if (!args->device.empty()) {
-        // Fails with the reason when the camera is not there (no camera is connected).
-        const scan::OpenNIRuntime runtime;
-        (void)scan::openAndDescribe(runtime, args->device);
-        throw scan::DeviceError("recording from an OpenNI2 device is not available in this version; the device " + args->device +
-                                " answers, but only --synthetic captures can be recorded");
+        // The technician turns the turntable between views; each view records its angle,
+        // and the camera's pose stays the identity until a turntable calibration gives it.
+        scan::OpenNISource source(args->device);
+        std::vector<scan::SessionView> views(static_cast<size_t>(args->turntable));
+        for (int k = 0; k < args->turntable; ++k) views[static_cast<size_t>(k)].turntableAngleDeg = 360.0 * k / args->turntable;
+        scan::RecordingOptions options;
+        options.framesPerView = args->frames;
+        if (args->oni) options.oni = "capture.oni";
+        return report(output, scan::recordSession(source, views, args->output, options, Output::progress()), args->output);
       }
+      if (args->oni) throw CLI::ValidationError("scan record", "--oni records an OpenNI2 device's streams: it needs --device");
       const geom::TriangleMesh subject = args->synthetic == "mannequin" ? geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female))
                                                                          : readBodyMesh(args->synthetic, {.frame = frame->resolve(), .groups = {}});
       // The subject stands on the turntable's axis; the sensor looks at its middle from the front.
@@ -68,21 +103,11 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
       options.framesPerView = args->frames;
       options.sensorPose = scan::lookAt({centre.x(), centre.y(), centre.z() + distance}, centre);
       scan::SyntheticDepthSource source(subject, options);
-      const scan::Recording r = scan::recordSession(source, scan::turntableViews(options.turntable, options.sensorPose), args->output,
-                                                    {.framesPerView = args->frames}, Output::progress());
-      std::ostringstream text;
-      text << "session " << args->output << ": " << r.session.views.size() << " views, " << r.session.nFrames() << " frames from "
-           << r.session.sensor.uri << " (" << r.session.sensor.intrinsics.width << "×" << r.session.sensor.intrinsics.height << ")\n";
-      if (r.stoppedEarly) text << "stopped early: " << *r.stoppedEarly << '\n';
-      nlohmann::json json{{"session", args->output},
-                          {"sensor", r.session.sensor.uri},
-                          {"views", r.session.views.size()},
-                          {"frames", r.session.nFrames()},
-                          {"complete", !r.stoppedEarly}};
-      if (r.stoppedEarly) json["stopped_early"] = *r.stoppedEarly;
-      output.result(text.str(), json);
-      if (r.stoppedEarly) Output::warning(*r.stoppedEarly);
-      return r.stoppedEarly ? 1 : 0;
+      return report(output,
+                    scan::recordSession(source, scan::turntableViews(options.turntable, options.sensorPose), args->output,
+                                        perView(args->frames),
+                                        Output::progress()),
+                    args->output);
     };
   });
 }

@@ -4,6 +4,7 @@
 
 #include "sartor/geom/error.hpp"
 #include "sartor/scan/device_error.hpp"
+#include "sartor/scan/openni_source.hpp"
 
 namespace sartor::scan {
 
@@ -22,10 +23,16 @@ Recording recordSession(DepthSource& source, const std::vector<SessionView>& vie
                         const RecordingOptions& options, const geom::Progress& progress) {
   if (views.empty()) throw InvalidInput("recording: no views to capture");
   if (options.framesPerView < 1) throw InvalidInput("recording: at least one frame per view");
+  auto* openni = dynamic_cast<OpenNISource*>(&source);
+  if (options.oni && !openni) throw InvalidInput("recording: an .oni can be recorded from an OpenNI2 device only, not from " + source.uri());
   SessionWriter writer(folder, {source.uri(), source.name(), source.intrinsics()});
   Recording recording;
-  const auto stop = [&](std::string why) {
+  const auto finish = [&] {
+    if (openni && openni->isRecording()) openni->stopRecording();
     source.stop();
+  };
+  const auto stop = [&](std::string why) {
+    finish();
     recording.session = writer.session();
     recording.stoppedEarly = std::move(why) + "; the " + std::to_string(writer.session().nFrames()) + " frames taken are kept in " +
                              folder.string();
@@ -33,6 +40,10 @@ Recording recordSession(DepthSource& source, const std::vector<SessionView>& vie
   };
   try {
     source.start();
+    if (options.oni) {
+      openni->startRecording(folder / *options.oni);
+      writer.setOni(*options.oni);
+    }
   } catch (const DeviceError& e) {
     return stop(std::string("the sensor could not start: ") + e.what());
   }
@@ -56,7 +67,7 @@ Recording recordSession(DepthSource& source, const std::vector<SessionView>& vie
       writer.addFrame(view, *read.frame);
     }
   }
-  source.stop();
+  finish();
   progress.report(1.0, "captured");
   recording.session = writer.session();
   return recording;

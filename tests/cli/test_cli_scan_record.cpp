@@ -52,3 +52,23 @@ TEST(CliScanRecord, WithoutASourceOrACameraItSaysWhy) {
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.err.find("body.obj"), std::string::npos) << missing.err;
 }
+
+TEST(CliScanRecord, AnOpenNIDeviceIsRecordedFrameByFrameWithAnOniBeside) {
+  // The synthetic sensor's OpenNI2 driver stands in for a camera.
+  const auto folder = testFolder() / "device";
+  std::filesystem::remove_all(folder);
+  const auto run = cli("scan record --device synth://0 --turntable 2 --frames 2 --oni -o " + folder.string() + " --format json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["frames"], 4);
+  EXPECT_EQ(j["oni"], "capture.oni");
+  const sartor::scan::CaptureSession s = sartor::scan::readSession(folder);
+  EXPECT_EQ(s.sensor.uri, "synth://0");
+  ASSERT_EQ(s.views.size(), 2u);
+  EXPECT_NEAR(*s.views[1].turntableAngleDeg, 180.0, 1e-9);
+  ASSERT_TRUE(s.oni);
+  EXPECT_GT(std::filesystem::file_size(folder / *s.oni), 1000000u);
+  const auto frame = sartor::scan::loadFrame(s, 1, 1);
+  EXPECT_GT(sartor::scan::nReturns(frame.depth), 20000u);
+  EXPECT_TRUE(frame.hasColour());
+}

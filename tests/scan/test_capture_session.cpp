@@ -34,13 +34,19 @@ SyntheticSourceOptions turntableOptions() {
 
 sartor::geom::TriangleMesh ball() { return sartor::scan::test::icosphere({0.0, 1000.0, 0.0}, 250.0, 4); }
 
+RecordingOptions twoPerView() {
+  RecordingOptions options;
+  options.framesPerView = 2;
+  return options;
+}
+
 }  // namespace
 
 TEST(CaptureSession, ATurntableRecordingReadsBackFrameForFrame) {
   const fs::path folder = freshFolder("turntable");
   SyntheticDepthSource source(ball(), turntableOptions());
   const auto views = turntableViews(source.options().turntable, source.options().sensorPose);
-  const Recording r = recordSession(source, views, folder, {.framesPerView = 2});
+  const Recording r = recordSession(source, views, folder, twoPerView());
   ASSERT_FALSE(r.stoppedEarly) << *r.stoppedEarly;
   EXPECT_EQ(r.session.nFrames(), 8u);
 
@@ -77,7 +83,7 @@ TEST(CaptureSession, ASensorLostMidCaptureKeepsEveryFrameTaken) {
   SyntheticSourceOptions o = turntableOptions();
   o.disconnectAfterFrames = 3;
   SyntheticDepthSource source(ball(), o);
-  const Recording r = recordSession(source, turntableViews(o.turntable, o.sensorPose), folder, {.framesPerView = 2});
+  const Recording r = recordSession(source, turntableViews(o.turntable, o.sensorPose), folder, twoPerView());
   ASSERT_TRUE(r.stoppedEarly);
   std::printf("%s\n", r.stoppedEarly->c_str());
   EXPECT_NE(r.stoppedEarly->find("disconnected"), std::string::npos) << *r.stoppedEarly;
@@ -93,7 +99,7 @@ TEST(CaptureSession, ASourceThatEndsEarlyStopsTheCaptureWithTheReason) {
   SyntheticSourceOptions o = turntableOptions();
   o.framesPerView = 1;  // 4 frames, 8 asked for
   SyntheticDepthSource source(ball(), o);
-  const Recording r = recordSession(source, turntableViews(o.turntable, o.sensorPose), folder, {.framesPerView = 2});
+  const Recording r = recordSession(source, turntableViews(o.turntable, o.sensorPose), folder, twoPerView());
   ASSERT_TRUE(r.stoppedEarly);
   EXPECT_NE(r.stoppedEarly->find("ended after 4 frames"), std::string::npos) << *r.stoppedEarly;
   EXPECT_EQ(readSession(folder).nFrames(), 4u);

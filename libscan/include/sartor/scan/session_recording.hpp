@@ -16,6 +16,9 @@ namespace sartor::scan {
 struct RecordingOptions {
   int framesPerView = 1;  ///< frames kept at each view (several for temporal averaging)
   std::chrono::milliseconds timeout{3000};  ///< with no frame for this long the capture stops
+  /// For an OpenNI2 source: also record an .oni of the streams into the session folder under
+  /// this name (never the only copy: the frames are written too).
+  std::optional<std::filesystem::path> oni;
 };
 
 /// The views of a turntable capture with a sensor standing at `sensorPose` (camera to world):
