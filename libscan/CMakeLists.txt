@@ -17,9 +17,11 @@ add_library(sartor_scan
   src/capture_session.cpp
   src/charuco_opencv.cpp
   src/depth_frame.cpp
+  src/depth_image_io.cpp
   src/depth_rasteriser.cpp
   src/openni_runtime.cpp
   src/openni_source.cpp
+  src/organised_cloud.cpp
   src/session_recording.cpp
   src/structured_light_model.cpp
   src/synthetic_capture.cpp

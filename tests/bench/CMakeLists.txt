@@ -32,3 +32,6 @@ target_link_libraries(bench_mannequin PRIVATE sartor::geom)
 
 sartor_add_benchmark(bench_synthetic_sensor bench_synthetic_sensor.cpp)
 target_link_libraries(bench_synthetic_sensor PRIVATE sartor::scan sartor::geom)
+
+sartor_add_benchmark(bench_depth_points bench_depth_points.cpp)
+target_link_libraries(bench_depth_points PRIVATE sartor::scan sartor::geom)

@@ -8,8 +8,10 @@ sartor_add_gtest(test_scan unit
   test_camera_intrinsics.cpp
   test_capture_session.cpp
   test_depth_frame.cpp
+  test_depth_image_io.cpp
   test_openni_runtime.cpp
   test_openni_source.cpp
+  test_organised_cloud.cpp
   test_synthetic_capture.cpp
   test_synthetic_scene.cpp
   test_synthetic_sensor.cpp)
