@@ -28,6 +28,7 @@ add_library(sartor_scan
   src/synthetic_sensor.cpp
   src/synthetic_scene.cpp
   src/synthetic_source.cpp
+  src/temporal_average.cpp
   src/turntable.cpp)
 add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
