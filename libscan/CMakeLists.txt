@@ -19,11 +19,13 @@ add_library(sartor_scan
   src/depth_frame.cpp
   src/depth_image_io.cpp
   src/depth_rasteriser.cpp
+  src/floor_plane.cpp
   src/openni_runtime.cpp
   src/openni_source.cpp
   src/organised_cloud.cpp
   src/session_recording.cpp
   src/structured_light_model.cpp
+  src/subject_segmentation.cpp
   src/synthetic_capture.cpp
   src/synthetic_sensor.cpp
   src/synthetic_scene.cpp

@@ -9,9 +9,11 @@ sartor_add_gtest(test_scan unit
   test_capture_session.cpp
   test_depth_frame.cpp
   test_depth_image_io.cpp
+  test_floor_plane.cpp
   test_openni_runtime.cpp
   test_openni_source.cpp
   test_organised_cloud.cpp
+  test_subject_segmentation.cpp
   test_synthetic_capture.cpp
   test_synthetic_scene.cpp
   test_synthetic_sensor.cpp

@@ -1,0 +1,94 @@
+// Subject segmentation: the mannequin cut from its floor, the choice between components, and
+// the people of PCL's real capture.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "floor_scenes.hpp"
+#include "sartor/geom/error.hpp"
+#include "sartor/scan/subject_segmentation.hpp"
+
+using namespace sartor;
+using namespace sartor::scan;
+using namespace sartor::scan::test;
+
+// The mannequin on its floor: with the floor removed, the subject is the body, every point of
+// it more than 30 mm above the floor, and nothing else.
+TEST(SubjectSegmentation, MannequinIsCutFromItsFloor) {
+  const Eigen::Isometry3d pose = floorScenePose();
+  SyntheticSensorOptions sensorOptions;
+  sensorOptions.colour = sensorOptions.infrared = false;
+  SyntheticSensor sensor(sensorOptions);
+  const DepthFrame frame = sensor.render(prepareForRendering(mannequinOnFloor()), pose);
+  CloudOptions cloudOptions;
+  cloudOptions.normals = false;
+  const OrganisedCloud cloud = organisedCloud(frame, cloudOptions);
+  const std::optional<PlaneFit> floor = findFloor(cloud);
+  ASSERT_TRUE(floor.has_value());
+  const SubjectSegmentation subject = segmentSubject(cloud, aboveFloor(cloud, floor->plane));
+  const Plane truth = worldFloorInCamera(pose);
+  std::size_t body = 0, found = 0, wrong = 0;
+  for (std::size_t i = 0; i < cloud.nPixels(); ++i) {
+    if (!cloud.valid(i)) continue;
+    const double height = truth.signedDistance(cloud.points[i].cast<double>());
+    if (height > 30.0) body += 1, found += subject.mask[i];
+    if (height < 15.0) wrong += subject.mask[i];
+  }
+  std::printf("mannequin: subject of %zu points (%zu components); %zu of %zu body points, %zu floor points\n", subject.nPoints,
+              subject.nComponents, found, body, wrong);
+  EXPECT_GT(static_cast<double>(found), 0.995 * static_cast<double>(body));
+  EXPECT_EQ(wrong, 0u);
+  // Without the floor removed, body and floor are one component.
+  const SubjectSegmentation joined = segmentSubject(cloud);
+  EXPECT_GT(joined.nPoints, subject.nPoints + 50000);
+}
+
+// Two frontal squares, a small one at the image centre and a large one off it.
+TEST(SubjectSegmentation, ChoosesTheComponentNearestTheCentreOrTheLargest) {
+  OrganisedCloud cloud;
+  cloud.width = 100;
+  cloud.height = 80;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  cloud.points.assign(static_cast<std::size_t>(cloud.width * cloud.height), Eigen::Vector3f(nan, nan, nan));
+  const auto square = [&](int u0, int v0, int size, float z) {
+    for (int v = v0; v < v0 + size; ++v) {
+      for (int u = u0; u < u0 + size; ++u) cloud.points[cloud.index(u, v)] = Eigen::Vector3f(u, v, z);
+    }
+  };
+  square(45, 35, 10, 1500.0f);  // 100 points at the centre
+  square(0, 0, 30, 1500.0f);    // 900 points in a corner
+  square(70, 50, 5, 1500.0f);   // 25 points: too small
+  SubjectOptions options;
+  options.minPoints = 50;
+  const SubjectSegmentation centre = segmentSubject(cloud, {}, options);
+  EXPECT_EQ(centre.nPoints, 100u);
+  EXPECT_EQ(centre.nComponents, 2u);
+  EXPECT_EQ(centre.mask[cloud.index(50, 40)], 1);
+  options.choice = SubjectOptions::Choice::Largest;
+  EXPECT_EQ(segmentSubject(cloud, {}, options).nPoints, 900u);
+  // A depth jump splits a component.
+  for (int v = 0; v < 30; ++v) {
+    for (int u = 15; u < 30; ++u) cloud.points[cloud.index(u, v)].z() = 2000.0f;
+  }
+  EXPECT_EQ(segmentSubject(cloud, {}, options).nPoints, 450u);
+  EXPECT_THROW((void)segmentSubject(cloud, std::vector<std::uint8_t>(3, 1)), InvalidInput);
+}
+
+// PCL's five people: above the floor, people are separate components of the capture.
+TEST(SubjectSegmentation, RealCaptureSplitsIntoComponentsAboveTheFloor) {
+  if (!std::filesystem::exists(kFivePeople)) GTEST_SKIP() << "no PCL capture at " << kFivePeople;
+  const OrganisedCloud cloud = cloudFromPcd(kFivePeople);
+  const std::optional<PlaneFit> floor = findFloor(cloud);
+  ASSERT_TRUE(floor.has_value());
+  const std::vector<std::uint8_t> kept = aboveFloor(cloud, floor->plane, 50.0);
+  const SubjectSegmentation subject = segmentSubject(cloud, kept);
+  double top = 0.0;
+  for (std::size_t i = 0; i < cloud.nPixels(); ++i) {
+    if (subject.mask[i]) top = std::max(top, floor->plane.signedDistance(cloud.points[i].cast<double>()));
+  }
+  std::printf("five people: %zu components of ≥ 500 points above the floor; the subject nearest the centre has %zu points and reaches %.0f mm "
+              "above the floor\n",
+              subject.nComponents, subject.nPoints, top);
+  EXPECT_GE(subject.nComponents, 2u);
+  EXPECT_GT(subject.nPoints, 500u);
+}
