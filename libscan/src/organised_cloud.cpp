@@ -130,13 +130,19 @@ void OrganisedCloudBuilder::finish(OrganisedCloud& cloud) {
   const float* z = z_.data();
   const float* rx = raysX_.data();
   const float* ry = raysY_.data();
+  float* x = x_.data();
+  float* y = y_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    x_[i] = z[i] * rx[i];
-    y_[i] = z[i] * ry[i];
+    x[i] = z[i] * rx[i];
+    y[i] = z[i] * ry[i];
   }
-  Eigen::Vector3f* p = cloud.points.data();
+  float* p = cloud.points.data()->data();  // Eigen::Vector3f is three packed floats
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
   for (std::size_t i = 0; i < n; ++i) {
-    p[i] = z[i] > 0.0f ? Eigen::Vector3f(x_[i], y_[i], z[i]) : Eigen::Vector3f(kNaN, kNaN, kNaN);
+    const bool valid = z[i] > 0.0f;
+    p[3 * i] = valid ? x[i] : kNaN;
+    p[3 * i + 1] = valid ? y[i] : kNaN;
+    p[3 * i + 2] = valid ? z[i] : kNaN;
   }
   if (options_.normals) {
     estimateNormals(cloud);
@@ -147,15 +153,17 @@ void OrganisedCloudBuilder::finish(OrganisedCloud& cloud) {
 
 // A gap between two neighbouring pixels breaks the surface when either has no return or their
 // depths differ by more than maxDepthChange times their mean. The horizontal pairs of a row (the
-// r points right of a column against the r left of it) are made once per row and kept in a ring
-// of 2r+1 rows whose column sums follow the rows (the row leaving subtracted, the row entering
-// added); the vertical pairs of a row (the r points below against the r above, from per-column
-// sums that slide down with the row) are summed over the columns u−r … u+r by a running sum.
-// Sliding sums are in double, so nothing drifts over a frame.
+// r points right of a column against the r left of it, from sums of r consecutive points) are
+// made once per row and kept in a ring of 2r+1 rows whose column sums follow the rows (the row
+// leaving subtracted, the row entering added); the vertical pairs of a row come from per-column
+// sums of the r rows above and below, which slide down with the row, and are summed over the
+// columns u−r … u+r by a running sum. Every buffer is a row of floats per channel (x, y, z and a
+// count), so that the loops over a row vectorise; the sliding sums' rounding stays far below
+// the sensor's resolution (under 0.01 mm on tangents of tens of millimetres).
 void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   const int width = cloud.width, height = cloud.height, r = options_.normal.radius;
   const std::size_t n = z_.size();
-  const std::size_t w = static_cast<std::size_t>(width);
+  const std::size_t w = static_cast<std::size_t>(width), ur = static_cast<std::size_t>(r);
   cloud.normals.resize(n);
   const float* x = x_.data();
   const float* y = y_.data();
@@ -164,121 +172,185 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   // Broken gaps: gh_[i] between pixel i and its right neighbour, gv_[i] between i and the one below.
   gh_.resize(n);
   gv_.resize(n);
-  const auto broken = [k](float a, float b) { return (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f; };
-  for (int v = 0; v < height; ++v) {
-    const std::size_t base = static_cast<std::size_t>(v) * w;
-    for (std::size_t u = 0; u + 1 < w; ++u) gh_[base + u] = broken(z[base + u], z[base + u + 1]);
-    gh_[base + w - 1] = 1.0f;
-    if (v + 1 < height) {
-      for (std::size_t u = 0; u < w; ++u) gv_[base + u] = broken(z[base + u], z[base + w + u]);
-    } else {
-      std::fill(gv_.begin() + static_cast<std::ptrdiff_t>(base), gv_.begin() + static_cast<std::ptrdiff_t>(base + w), 1.0f);
-    }
+  float* gh = gh_.data();
+  float* gv = gv_.data();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const float a = z[i], b = z[i + 1];
+    gh[i] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
   }
-  const float* gh = gh_.data();
-  const float* gv = gv_.data();
-  const int ringRows = 2 * r + 1;
-  const float minPairs = static_cast<float>(r + 1);
-  ring_.assign(static_cast<std::size_t>(ringRows) * w, PairSums{});
-  columns_.assign(w, PairSums{});
-  rowPairs_.resize(w);
-  above_.resize(4 * w);
-  below_.resize(4 * w);
-
-  // A pair from its two half-window sums a (first) and b and the number of broken gaps it spans.
-  const auto pairOf = [](double ax, double ay, double az, double bx, double by, double bz, double breaks) {
-    if (breaks != 0.0) return PairSums{};
-    return PairSums{static_cast<float>(bx - ax), static_cast<float>(by - ay), static_cast<float>(bz - az), 1.0f};
-  };
-  const auto horizontalRow = [&](int row, PairSums* out) {
-    std::fill(out, out + w, PairSums{});
-    if (row < 0 || row >= height || width < 2 * r + 1) return;
-    const std::size_t base = static_cast<std::size_t>(row) * w;
-    double lx = 0, ly = 0, lz = 0, rx = 0, ry = 0, rz = 0, g = 0;
-    for (int j = 0; j < r; ++j) {  // at u = r: left columns 0 … r−1, right r+1 … 2r, gaps 0 … 2r−1
-      const std::size_t a = base + static_cast<std::size_t>(j), b = base + static_cast<std::size_t>(r + 1 + j);
-      lx += x[a], ly += y[a], lz += z[a];
-      rx += x[b], ry += y[b], rz += z[b];
-      g += gh[a] + gh[a + static_cast<std::size_t>(r)];
+  for (std::size_t i = 0; i + w < n; ++i) {
+    const float a = z[i], b = z[i + w];
+    gv[i] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
+  }
+  for (std::size_t v = 0; v < static_cast<std::size_t>(height); ++v) gh[v * w + w - 1] = 1.0f;
+  std::fill(gv + (n - w), gv + n, 1.0f);
+  // Each row's first and last column with a return: the work of a row is kept to them (the
+  // sums beyond are zero, and stay zero).
+  first_.assign(static_cast<std::size_t>(height), width);
+  last_.assign(static_cast<std::size_t>(height), -1);
+  for (int v = 0; v < height; ++v) {
+    const float* row = z + static_cast<std::size_t>(v) * w;
+    int a = 0, b = width - 1;
+    while (a < width && row[a] == 0.0f) ++a;
+    while (b >= a && row[b] == 0.0f) --b;
+    if (a <= b) first_[static_cast<std::size_t>(v)] = a, last_[static_cast<std::size_t>(v)] = b;
+  }
+  // The columns with a return in rows a … b (clamped to the image): [lo, hi], empty if lo > hi.
+  const auto band = [&](int a, int b, int& lo, int& hi) {
+    lo = width, hi = -1;
+    for (int row = std::max(a, 0); row <= std::min(b, height - 1); ++row) {
+      lo = std::min(lo, first_[static_cast<std::size_t>(row)]);
+      hi = std::max(hi, last_[static_cast<std::size_t>(row)]);
     }
-    for (int u = r;; ++u) {
-      out[u] = pairOf(lx, ly, lz, rx, ry, rz, g);
-      if (u + r + 1 >= width) break;
-      const std::size_t c = base + static_cast<std::size_t>(u), ur = static_cast<std::size_t>(r);
-      lx += x[c] - x[c - ur], ly += y[c] - y[c - ur], lz += z[c] - z[c - ur];
-      rx += x[c + ur + 1] - x[c + 1], ry += y[c + ur + 1] - y[c + 1], rz += z[c + ur + 1] - z[c + 1];
-      g += gh[c + ur] - gh[c - ur];
+  };
+
+  // Scratch: the ring (2r+1 rows × 4 channels), the column sums of the ring (4), a row of
+  // vertical pairs (4), the sums above (x, y, z, gaps) and below (x, y, z), a row of r-sums (4).
+  const std::size_t ringRows = 2 * ur + 1;
+  work_.assign((ringRows * 4 + 4 + 4 + 4 + 3 + 4) * w, 0.0f);
+  float* ring = work_.data();
+  float* columns = ring + ringRows * 4 * w;
+  float* pairs = columns + 4 * w;
+  float* above = pairs + 4 * w;
+  float* below = above + 4 * w;
+  float* box = below + 3 * w;
+  const float minPairs = static_cast<float>(r + 1);
+
+  // The horizontal pairs of a row into out (4 channels of w): dx, dy, dz, counted.
+  const auto horizontalRow = [&](int row, float* out) {
+    std::fill(out, out + 4 * w, 0.0f);
+    if (row < 0 || row >= height) return;
+    // Pairs only where all of u−r … u+r have a return: u in [first + r, last − r].
+    const int uFirst = first_[static_cast<std::size_t>(row)] + r, uLast = last_[static_cast<std::size_t>(row)] - r;
+    if (uFirst > uLast) return;
+    const std::size_t base = static_cast<std::size_t>(row) * w;
+    // Sums of r values starting at j, for j = uFirst − r … uLast + 1.
+    const std::size_t j0 = static_cast<std::size_t>(uFirst) - ur, j1 = static_cast<std::size_t>(uLast) + 2;
+    const float* channels[4] = {x + base, y + base, z + base, gh + base};
+    for (int c = 0; c < 4; ++c) {
+      const float* in = channels[c];
+      float* b = box + static_cast<std::size_t>(c) * w;
+      for (std::size_t j = j0; j < j1; ++j) b[j] = in[j];
+      for (std::size_t t = 1; t < ur; ++t) {
+        for (std::size_t j = j0; j < j1; ++j) b[j] += in[j + t];
+      }
+    }
+    const float* bx = box;
+    const float* by = box + w;
+    const float* bz = box + 2 * w;
+    const float* bg = box + 3 * w;
+    float* ox = out;
+    float* oy = out + w;
+    float* oz = out + 2 * w;
+    float* on = out + 3 * w;
+    for (std::size_t u = static_cast<std::size_t>(uFirst); u <= static_cast<std::size_t>(uLast); ++u) {
+      const float ok = (bg[u - ur] + bg[u]) == 0.0f ? 1.0f : 0.0f;  // gaps u−r … u+r−1
+      ox[u] = ok * (bx[u + 1] - bx[u - ur]);
+      oy[u] = ok * (by[u + 1] - by[u - ur]);
+      oz[u] = ok * (bz[u + 1] - bz[u - ur]);
+      on[u] = ok;
     }
   };
   const auto enter = [&](int row) {
-    PairSums* slot = ring_.data() + static_cast<std::size_t>(((row % ringRows) + ringRows) % ringRows) * w;
-    for (std::size_t u = 0; u < w; ++u) columns_[u].subtract(slot[u]);
+    float* slot = ring + static_cast<std::size_t>(((row % static_cast<int>(ringRows)) + static_cast<int>(ringRows)) % static_cast<int>(ringRows)) * 4 * w;
+    for (std::size_t j = 0; j < 4 * w; ++j) columns[j] -= slot[j];
     horizontalRow(row, slot);
-    for (std::size_t u = 0; u < w; ++u) columns_[u].add(slot[u]);
+    for (std::size_t j = 0; j < 4 * w; ++j) columns[j] += slot[j];
   };
   for (int row = 0; row < r; ++row) enter(row);
 
   bool columnSumsReady = false;
-  Eigen::Vector3f* normals = cloud.normals.data();
-  const Eigen::Vector3f nan(kNaN, kNaN, kNaN);
+  float* normals = cloud.normals.data()->data();
+  std::fill(box, box + 4 * w, 0.0f);
   for (int v = 0; v < height; ++v) {
     enter(v + r);
-    const PairSums* centreRow = ring_.data() + static_cast<std::size_t>(v % ringRows) * w;
-    // The vertical pairs of this row; above_ and below_ hold per column the sums of x, y, z
-    // over the r rows above and below, and (in above_) the broken gaps from row v−r to v+r.
-    std::fill(rowPairs_.begin(), rowPairs_.end(), PairSums{});
+    const float* centreRowCount = ring + static_cast<std::size_t>(v % static_cast<int>(ringRows)) * 4 * w + 3 * w;
+    // The vertical pairs of this row.
+    std::fill(pairs, pairs + 4 * w, 0.0f);
+    // Columns where the rows v−r−1 … v+r have returns: elsewhere the column sums neither change
+    // (zero in, zero out; broken gaps in and out) nor make pairs.
+    int lo = 0, hi = -1;
+    band(v - r - 1, v + r, lo, hi);
+    const std::size_t ulo = static_cast<std::size_t>(std::max(lo, 0)), uhi = static_cast<std::size_t>(std::max(hi + 1, lo));
     if (v - r >= 0 && v + r < height) {
+      const std::size_t row = static_cast<std::size_t>(v) * w;
+      const float* channels[3] = {x, y, z};
       if (!columnSumsReady) {
-        std::fill(above_.begin(), above_.end(), 0.0);
-        std::fill(below_.begin(), below_.end(), 0.0);
-        for (int j = 1; j <= r; ++j) {
-          const std::size_t a = static_cast<std::size_t>(v - j) * w, b = static_cast<std::size_t>(v + j) * w;
-          const std::size_t ga = a, gb = static_cast<std::size_t>(v + j - 1) * w;  // gaps v−j→v−j+1 and v+j−1→v+j
-          for (std::size_t u = 0; u < w; ++u) {
-            above_[4 * u] += x[a + u], above_[4 * u + 1] += y[a + u], above_[4 * u + 2] += z[a + u];
-            above_[4 * u + 3] += gv[ga + u] + gv[gb + u];
-            below_[4 * u] += x[b + u], below_[4 * u + 1] += y[b + u], below_[4 * u + 2] += z[b + u];
+        std::fill(above, above + 4 * w, 0.0f);
+        std::fill(below, below + 3 * w, 0.0f);
+        for (std::size_t t = 1; t <= ur; ++t) {
+          for (int c = 0; c < 3; ++c) {
+            const float* in = channels[c];
+            float* a = above + static_cast<std::size_t>(c) * w;
+            float* b = below + static_cast<std::size_t>(c) * w;
+            for (std::size_t u = 0; u < w; ++u) a[u] += in[row - t * w + u], b[u] += in[row + t * w + u];
           }
+          float* g = above + 3 * w;
+          for (std::size_t u = 0; u < w; ++u) g[u] += gv[row - t * w + u] + gv[row + (t - 1) * w + u];  // gaps v−t→, v+t−1→
         }
         columnSumsReady = true;
       } else {
-        const std::size_t ur = static_cast<std::size_t>(r), row = static_cast<std::size_t>(v) * w;
-        const std::size_t enterAbove = row - w, leaveAbove = row - (ur + 1) * w;
-        const std::size_t leaveBelow = row, enterBelow = row + ur * w;
-        const std::size_t gapEnter = row + (ur - 1) * w, gapLeave = row - (ur + 1) * w;  // v+r−1→v+r in, v−r−1→v−r out
-        for (std::size_t u = 0; u < w; ++u) {
-          above_[4 * u] += x[enterAbove + u] - x[leaveAbove + u], above_[4 * u + 1] += y[enterAbove + u] - y[leaveAbove + u];
-          above_[4 * u + 2] += z[enterAbove + u] - z[leaveAbove + u], above_[4 * u + 3] += gv[gapEnter + u] - gv[gapLeave + u];
-          below_[4 * u] += x[enterBelow + u] - x[leaveBelow + u], below_[4 * u + 1] += y[enterBelow + u] - y[leaveBelow + u];
-          below_[4 * u + 2] += z[enterBelow + u] - z[leaveBelow + u];
+        for (int c = 0; c < 3; ++c) {
+          const float* in = channels[c];
+          float* a = above + static_cast<std::size_t>(c) * w;
+          float* b = below + static_cast<std::size_t>(c) * w;
+          for (std::size_t u = ulo; u < uhi; ++u) {
+            a[u] += in[row - w + u] - in[row - (ur + 1) * w + u];
+            b[u] += in[row + ur * w + u] - in[row + u];
+          }
         }
+        float* g = above + 3 * w;
+        for (std::size_t u = ulo; u < uhi; ++u) g[u] += gv[row + (ur - 1) * w + u] - gv[row - (ur + 1) * w + u];
       }
-      for (std::size_t u = 0; u < w; ++u) {
-        const double* a = above_.data() + 4 * u;
-        const double* b = below_.data() + 4 * u;
-        rowPairs_[u] = pairOf(a[0], a[1], a[2], b[0], b[1], b[2], a[3]);
+      const float* g = above + 3 * w;
+      for (std::size_t u = ulo; u < uhi; ++u) {
+        const float ok = g[u] == 0.0f ? 1.0f : 0.0f;
+        pairs[u] = ok * (below[u] - above[u]);
+        pairs[w + u] = ok * (below[w + u] - above[w + u]);
+        pairs[2 * w + u] = ok * (below[2 * w + u] - above[2 * w + u]);
+        pairs[3 * w + u] = ok;
       }
     }
-    PairSums vertical;
-    for (int u = 0; u < std::min(r, width); ++u) vertical.add(rowPairs_[static_cast<std::size_t>(u)]);
+    // The vertical tangents: running sums of the pairs over u−r … u+r, one row of sums in box.
+    const int uFirst = first_[static_cast<std::size_t>(v)], uLast = last_[static_cast<std::size_t>(v)];
+    const float nan = kNaN;
+    float* rowNormals = cloud.normals.data()->data() + 3 * static_cast<std::size_t>(v) * w;
+    std::fill(rowNormals, rowNormals + 3 * w, nan);
+    if (uFirst > uLast) continue;
+    {
+      // Over the row's own returns only; pairs are zero outside [ulo, uhi).
+      const std::size_t s0 = static_cast<std::size_t>(uFirst), s1 = static_cast<std::size_t>(uLast) + 1;
+      float sx = 0, sy = 0, sz = 0, sn = 0;
+      for (std::size_t u = s0 >= ur ? s0 - ur : 0; u < std::min(s0 + ur, w); ++u) sx += pairs[u], sy += pairs[w + u], sz += pairs[2 * w + u], sn += pairs[3 * w + u];
+      for (std::size_t u = s0; u < s1; ++u) {
+        if (u + ur < w) sx += pairs[u + ur], sy += pairs[w + u + ur], sz += pairs[2 * w + u + ur], sn += pairs[3 * w + u + ur];
+        if (u >= ur + 1 && u > s0) {
+          const std::size_t o = u - ur - 1;
+          sx -= pairs[o], sy -= pairs[w + o], sz -= pairs[2 * w + o], sn -= pairs[3 * w + o];
+        }
+        box[u] = sx, box[w + u] = sy, box[2 * w + u] = sz, box[3 * w + u] = sn;
+      }
+    }
     const std::size_t base = static_cast<std::size_t>(v) * w;
-    for (int u = 0; u < width; ++u) {
-      if (u + r < width) vertical.add(rowPairs_[static_cast<std::size_t>(u + r)]);
-      if (u - r - 1 >= 0) vertical.subtract(rowPairs_[static_cast<std::size_t>(u - r - 1)]);
-      const std::size_t i = base + static_cast<std::size_t>(u);
-      const PairSums& h = columns_[static_cast<std::size_t>(u)];
-      normals[i] = nan;
-      // The cross through the pixel unbroken, enough pairs each way.
-      if (centreRow[u].n == 0.0f || rowPairs_[static_cast<std::size_t>(u)].n == 0.0f || h.n < minPairs || vertical.n < minPairs) continue;
+    const float* hx = columns;
+    const float* hy = columns + w;
+    const float* hz = columns + 2 * w;
+    const float* hn = columns + 3 * w;
+    for (std::size_t u = static_cast<std::size_t>(uFirst); u <= static_cast<std::size_t>(uLast); ++u) {
+      const std::size_t i = base + u;
       // tv × th: towards −Z for a frontal surface, i.e. towards the sensor.
-      const float cx = vertical.dy * h.dz - vertical.dz * h.dy;
-      const float cy = vertical.dz * h.dx - vertical.dx * h.dz;
-      const float cz = vertical.dx * h.dy - vertical.dy * h.dx;
+      const float vx = box[u], vy = box[w + u], vz = box[2 * w + u], vn = box[3 * w + u];
+      const float cx = vy * hz[u] - vz * hy[u];
+      const float cy = vz * hx[u] - vx * hz[u];
+      const float cz = vx * hy[u] - vy * hx[u];
       const float length2 = cx * cx + cy * cy + cz * cz;
-      if (!(length2 > 0.0f)) continue;
-      float scale = 1.0f / std::sqrt(length2);
-      if (cx * x[i] + cy * y[i] + cz * z[i] > 0.0f) scale = -scale;
-      normals[i] = Eigen::Vector3f(cx * scale, cy * scale, cz * scale);
+      // The cross through the pixel unbroken, enough pairs each way.
+      const bool ok = centreRowCount[u] != 0.0f && pairs[3 * w + u] != 0.0f && hn[u] >= minPairs && vn >= minPairs && length2 > 0.0f;
+      const float toSensor = cx * x[i] + cy * y[i] + cz * z[i] > 0.0f ? -1.0f : 1.0f;
+      const float scale = ok ? toSensor / std::sqrt(length2) : kNaN;
+      normals[3 * i] = cx * scale;
+      normals[3 * i + 1] = cy * scale;
+      normals[3 * i + 2] = cz * scale;
     }
   }
 }

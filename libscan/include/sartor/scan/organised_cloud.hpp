@@ -109,17 +109,8 @@ class OrganisedCloudBuilder {
   std::vector<float> raysX_, raysY_;
   std::vector<float> x_, y_, z_;  // the points (mm), 0 where no return in range
   std::vector<float> gh_, gv_;    // 1 where the gap to the right / lower neighbour breaks the surface
-  // The sums of a set of point pairs of the normal estimation: the coordinate differences and
-  // the number of pairs.
-  struct PairSums {
-    float dx = 0, dy = 0, dz = 0, n = 0;
-    void add(const PairSums& o) { dx += o.dx, dy += o.dy, dz += o.dz, n += o.n; }
-    void subtract(const PairSums& o) { dx -= o.dx, dy -= o.dy, dz -= o.dz, n -= o.n; }
-  };
-  // Scratch, kept between frames: a ring of 2r+1 rows of horizontal pairs, their column sums,
-  // a row of vertical pairs.
-  std::vector<PairSums> ring_, columns_, rowPairs_;
-  std::vector<double> above_, below_;  // per column sums of x, y, z over the r rows above / below, broken gaps
+  std::vector<float> work_;       // the normal estimation's rows of sums (see estimateNormals)
+  std::vector<int> first_, last_;  // per row, the first and last column with a return
 };
 
 /// The cloud of one frame with the given options: an OrganisedCloudBuilder used once.
