@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "sartor/geom/error.hpp"
 
@@ -50,6 +51,7 @@ void OrganisedCloudBuilder::prepareRays(const CameraIntrinsics& c) {
   raysX_.resize(n);
   raysY_.resize(n);
   const bool distorted = std::any_of(c.distortion.begin(), c.distortion.end(), [](double k) { return k != 0.0; });
+  separable_ = !distorted;
   if (!distorted) {
     for (int v = 0; v < c.height; ++v) {
       const float y = static_cast<float>((v - c.cy) / c.fy);
@@ -124,25 +126,38 @@ void OrganisedCloudBuilder::build(const FloatDepthImage& depth, const CameraIntr
 
 void OrganisedCloudBuilder::finish(OrganisedCloud& cloud) {
   const std::size_t n = z_.size();
+  const std::size_t w = static_cast<std::size_t>(cloud.width);
+  const int width = cloud.width;
   cloud.points.resize(n);
   x_.resize(n);
   y_.resize(n);
-  const float* z = z_.data();
-  const float* rx = raysX_.data();
-  const float* ry = raysY_.data();
-  float* x = x_.data();
-  float* y = y_.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = z[i] * rx[i];
-    y[i] = z[i] * ry[i];
-  }
-  float* p = cloud.points.data()->data();  // Eigen::Vector3f is three packed floats
+  first_.assign(static_cast<std::size_t>(cloud.height), width);
+  last_.assign(static_cast<std::size_t>(cloud.height), -1);
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool valid = z[i] > 0.0f;
-    p[3 * i] = valid ? x[i] : kNaN;
-    p[3 * i + 1] = valid ? y[i] : kNaN;
-    p[3 * i + 2] = valid ? z[i] : kNaN;
+  for (std::size_t v = 0; v < static_cast<std::size_t>(cloud.height); ++v) {
+    const float* z = z_.data() + v * w;
+    float* x = x_.data() + v * w;
+    float* y = y_.data() + v * w;
+    float* p = cloud.points.data()->data() + 3 * v * w;  // Eigen::Vector3f is three packed floats
+    // Without distortion a ray's x/z depends on the column only and y/z on the row only.
+    const float* rx = separable_ ? raysX_.data() : raysX_.data() + v * w;
+    if (separable_) {
+      const float ry = raysY_[v * w];
+      for (std::size_t u = 0; u < w; ++u) x[u] = z[u] * rx[u], y[u] = z[u] * ry;
+    } else {
+      const float* ry = raysY_.data() + v * w;
+      for (std::size_t u = 0; u < w; ++u) x[u] = z[u] * rx[u], y[u] = z[u] * ry[u];
+    }
+    for (std::size_t u = 0; u < w; ++u) {
+      const bool valid = z[u] > 0.0f;
+      p[3 * u] = valid ? x[u] : kNaN;
+      p[3 * u + 1] = valid ? y[u] : kNaN;
+      p[3 * u + 2] = valid ? z[u] : kNaN;
+    }
+    int a = 0, b = width - 1;
+    while (a < width && z[a] == 0.0f) ++a;
+    while (b >= a && z[b] == 0.0f) --b;
+    if (a <= b) first_[v] = a, last_[v] = b;
   }
   if (options_.normals) {
     estimateNormals(cloud);
@@ -169,31 +184,28 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   const float* y = y_.data();
   const float* z = z_.data();
   const float k = static_cast<float>(options_.normal.maxDepthChange / 2.0);
-  // Broken gaps: gh_[i] between pixel i and its right neighbour, gv_[i] between i and the one below.
-  gh_.resize(n);
-  gv_.resize(n);
+  // Broken gaps: gh_[i] between pixel i and its right neighbour, gv_[i] between i and the one
+  // below; computed only between returns (each row's first to last), broken elsewhere.
+  gh_.assign(n, 1.0f);
+  gv_.assign(n, 1.0f);
   float* gh = gh_.data();
   float* gv = gv_.data();
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const float a = z[i], b = z[i + 1];
-    gh[i] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
-  }
-  for (std::size_t i = 0; i + w < n; ++i) {
-    const float a = z[i], b = z[i + w];
-    gv[i] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
-  }
-  for (std::size_t v = 0; v < static_cast<std::size_t>(height); ++v) gh[v * w + w - 1] = 1.0f;
-  std::fill(gv + (n - w), gv + n, 1.0f);
-  // Each row's first and last column with a return: the work of a row is kept to them (the
-  // sums beyond are zero, and stay zero).
-  first_.assign(static_cast<std::size_t>(height), width);
-  last_.assign(static_cast<std::size_t>(height), -1);
   for (int v = 0; v < height; ++v) {
-    const float* row = z + static_cast<std::size_t>(v) * w;
-    int a = 0, b = width - 1;
-    while (a < width && row[a] == 0.0f) ++a;
-    while (b >= a && row[b] == 0.0f) --b;
-    if (a <= b) first_[static_cast<std::size_t>(v)] = a, last_[static_cast<std::size_t>(v)] = b;
+    const std::size_t vv = static_cast<std::size_t>(v), base = vv * w;
+    if (first_[vv] > last_[vv]) continue;
+    const std::size_t a0 = static_cast<std::size_t>(first_[vv]), a1 = static_cast<std::size_t>(last_[vv]);
+    for (std::size_t u = a0; u < a1; ++u) {
+      const float a = z[base + u], b = z[base + u + 1];
+      gh[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
+    }
+    if (v + 1 < height && first_[vv + 1] <= last_[vv + 1]) {
+      const std::size_t b0 = static_cast<std::size_t>(std::max(first_[vv], first_[vv + 1]));
+      const std::size_t b1 = static_cast<std::size_t>(std::min(last_[vv], last_[vv + 1]));
+      for (std::size_t u = b0; u <= b1 && b0 <= b1; ++u) {
+        const float a = z[base + u], b = z[base + w + u];
+        gv[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
+      }
+    }
   }
   // The columns with a return in rows a … b (clamped to the image): [lo, hi], empty if lo > hi.
   const auto band = [&](int a, int b, int& lo, int& hi) {
@@ -216,13 +228,13 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   float* box = below + 3 * w;
   const float minPairs = static_cast<float>(r + 1);
 
-  // The horizontal pairs of a row into out (4 channels of w): dx, dy, dz, counted.
-  const auto horizontalRow = [&](int row, float* out) {
-    std::fill(out, out + 4 * w, 0.0f);
-    if (row < 0 || row >= height) return;
+  // The horizontal pairs of a row into out (4 channels of w, zero on entry): dx, dy, dz,
+  // counted; returns the columns [lo, hi) they may be non-zero in.
+  const auto horizontalRow = [&](int row, float* out) -> std::pair<int, int> {
+    if (row < 0 || row >= height) return {0, 0};
     // Pairs only where all of u−r … u+r have a return: u in [first + r, last − r].
     const int uFirst = first_[static_cast<std::size_t>(row)] + r, uLast = last_[static_cast<std::size_t>(row)] - r;
-    if (uFirst > uLast) return;
+    if (uFirst > uLast) return {0, 0};
     const std::size_t base = static_cast<std::size_t>(row) * w;
     // Sums of r values starting at j, for j = uFirst − r … uLast + 1.
     const std::size_t j0 = static_cast<std::size_t>(uFirst) - ur, j1 = static_cast<std::size_t>(uLast) + 2;
@@ -250,12 +262,24 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
       oz[u] = ok * (bz[u + 1] - bz[u - ur]);
       on[u] = ok;
     }
+    return {uFirst, uLast + 1};
   };
+  std::vector<std::pair<int, int>> slotRange(ringRows, {0, 0});  // where each slot may be non-zero
   const auto enter = [&](int row) {
-    float* slot = ring + static_cast<std::size_t>(((row % static_cast<int>(ringRows)) + static_cast<int>(ringRows)) % static_cast<int>(ringRows)) * 4 * w;
-    for (std::size_t j = 0; j < 4 * w; ++j) columns[j] -= slot[j];
-    horizontalRow(row, slot);
-    for (std::size_t j = 0; j < 4 * w; ++j) columns[j] += slot[j];
+    const std::size_t s = static_cast<std::size_t>(((row % static_cast<int>(ringRows)) + static_cast<int>(ringRows)) % static_cast<int>(ringRows));
+    float* slot = ring + s * 4 * w;
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (std::size_t u = static_cast<std::size_t>(slotRange[s].first); u < static_cast<std::size_t>(slotRange[s].second); ++u) {
+        columns[c * w + u] -= slot[c * w + u];
+        slot[c * w + u] = 0.0f;
+      }
+    }
+    slotRange[s] = horizontalRow(row, slot);
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (std::size_t u = static_cast<std::size_t>(slotRange[s].first); u < static_cast<std::size_t>(slotRange[s].second); ++u) {
+        columns[c * w + u] += slot[c * w + u];
+      }
+    }
   };
   for (int row = 0; row < r; ++row) enter(row);
 

@@ -106,6 +106,7 @@ class OrganisedCloudBuilder {
   CloudOptions options_;
   CameraIntrinsics rayIntrinsics_;  // the intrinsics the rays were made for
   bool haveRays_ = false;
+  bool separable_ = false;  // no distortion: x/z by column, y/z by row
   std::vector<float> raysX_, raysY_;
   std::vector<float> x_, y_, z_;  // the points (mm), 0 where no return in range
   std::vector<float> gh_, gv_;    // 1 where the gap to the right / lower neighbour breaks the surface
