@@ -1,7 +1,8 @@
 // Depth to points (issue target: a 640×480 depth frame to an organised point cloud with normals
 // in under 2 ms). The standard woman seen by the synthetic sensor from 1.5 m at waist height,
 // its frame turned into a cloud with normals by one builder reused frame after frame, one
-// thread. ms is per frame of the benchmark thread's CPU time.
+// thread; then the same without normals, and a frame with a return at every pixel (a wall).
+// ms is per frame of the benchmark thread's CPU time.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -35,8 +36,23 @@ const DepthFrame& bodyFrame() {
   return frame;
 }
 
-void cloudOf(benchmark::State& state, bool normals) {
-  const DepthFrame& frame = bodyFrame();
+// A wall 1.5 m away filling the whole view, every pixel a return: the most work a frame can ask.
+const DepthFrame& wallFrame() {
+  static const DepthFrame frame = [] {
+    geom::TriangleMesh wall;
+    wall.vertices.resize(4, 3);
+    wall.vertices << -4000, -3000, 0, 4000, -3000, 0, 4000, 3000, 0, -4000, 3000, 0;
+    wall.faces.resize(2, 3);
+    wall.faces << 0, 1, 2, 0, 2, 3;
+    SyntheticSensorOptions options;
+    options.colour = options.infrared = false;
+    SyntheticSensor sensor(options);
+    return sensor.render(prepareForRendering(wall), lookAt({300.0, 200.0, 1500.0}, {0.0, 0.0, 0.0}));
+  }();
+  return frame;
+}
+
+void cloudOf(benchmark::State& state, const DepthFrame& frame, bool normals) {
   CloudOptions options;
   options.normals = normals;
   OrganisedCloudBuilder builder(options);
@@ -58,11 +74,14 @@ void cloudOf(benchmark::State& state, bool normals) {
   state.counters["target_ms"] = 2.0;
 }
 
-void BM_DepthToCloudWithNormals640x480(benchmark::State& state) { cloudOf(state, true); }
+void BM_DepthToCloudWithNormals640x480(benchmark::State& state) { cloudOf(state, bodyFrame(), true); }
 BENCHMARK(BM_DepthToCloudWithNormals640x480)->Unit(benchmark::kMillisecond);
 
-void BM_DepthToCloud640x480(benchmark::State& state) { cloudOf(state, false); }
+void BM_DepthToCloud640x480(benchmark::State& state) { cloudOf(state, bodyFrame(), false); }
 BENCHMARK(BM_DepthToCloud640x480)->Unit(benchmark::kMillisecond);
+
+void BM_FullFrameToCloudWithNormals640x480(benchmark::State& state) { cloudOf(state, wallFrame(), true); }
+BENCHMARK(BM_FullFrameToCloudWithNormals640x480)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
