@@ -186,24 +186,24 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   const float k = static_cast<float>(options_.normal.maxDepthChange / 2.0);
   // Broken gaps: gh_[i] between pixel i and its right neighbour, gv_[i] between i and the one
   // below; computed only between returns (each row's first to last), broken elsewhere.
-  gh_.assign(n, 1.0f);
-  gv_.assign(n, 1.0f);
-  float* gh = gh_.data();
-  float* gv = gv_.data();
+  gh_.assign(n, 1);
+  gv_.assign(n, 1);
+  std::uint8_t* gh = gh_.data();
+  std::uint8_t* gv = gv_.data();
   for (int v = 0; v < height; ++v) {
     const std::size_t vv = static_cast<std::size_t>(v), base = vv * w;
     if (first_[vv] > last_[vv]) continue;
     const std::size_t a0 = static_cast<std::size_t>(first_[vv]), a1 = static_cast<std::size_t>(last_[vv]);
     for (std::size_t u = a0; u < a1; ++u) {
       const float a = z[base + u], b = z[base + u + 1];
-      gh[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
+      gh[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0 : 1;
     }
     if (v + 1 < height && first_[vv + 1] <= last_[vv + 1]) {
       const std::size_t b0 = static_cast<std::size_t>(std::max(first_[vv], first_[vv + 1]));
       const std::size_t b1 = static_cast<std::size_t>(std::min(last_[vv], last_[vv + 1]));
       for (std::size_t u = b0; u <= b1 && b0 <= b1; ++u) {
         const float a = z[base + u], b = z[base + w + u];
-        gv[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0.0f : 1.0f;
+        gv[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0 : 1;
       }
     }
   }
@@ -238,10 +238,18 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
     const std::size_t base = static_cast<std::size_t>(row) * w;
     // Sums of r values starting at j, for j = uFirst − r … uLast + 1.
     const std::size_t j0 = static_cast<std::size_t>(uFirst) - ur, j1 = static_cast<std::size_t>(uLast) + 2;
-    const float* channels[4] = {x + base, y + base, z + base, gh + base};
-    for (int c = 0; c < 4; ++c) {
+    const float* channels[3] = {x + base, y + base, z + base};
+    for (int c = 0; c < 3; ++c) {
       const float* in = channels[c];
       float* b = box + static_cast<std::size_t>(c) * w;
+      for (std::size_t j = j0; j < j1; ++j) b[j] = in[j];
+      for (std::size_t t = 1; t < ur; ++t) {
+        for (std::size_t j = j0; j < j1; ++j) b[j] += in[j + t];
+      }
+    }
+    {
+      const std::uint8_t* in = gh + base;
+      float* b = box + 3 * w;
       for (std::size_t j = j0; j < j1; ++j) b[j] = in[j];
       for (std::size_t t = 1; t < ur; ++t) {
         for (std::size_t j = j0; j < j1; ++j) b[j] += in[j + t];
@@ -310,7 +318,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
             for (std::size_t u = 0; u < w; ++u) a[u] += in[row - t * w + u], b[u] += in[row + t * w + u];
           }
           float* g = above + 3 * w;
-          for (std::size_t u = 0; u < w; ++u) g[u] += gv[row - t * w + u] + gv[row + (t - 1) * w + u];  // gaps v−t→, v+t−1→
+          for (std::size_t u = 0; u < w; ++u) g[u] += static_cast<float>(gv[row - t * w + u] + gv[row + (t - 1) * w + u]);  // gaps v−t→, v+t−1→
         }
         columnSumsReady = true;
       } else {
@@ -324,7 +332,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
           }
         }
         float* g = above + 3 * w;
-        for (std::size_t u = ulo; u < uhi; ++u) g[u] += gv[row + (ur - 1) * w + u] - gv[row - (ur + 1) * w + u];
+        for (std::size_t u = ulo; u < uhi; ++u) g[u] += static_cast<float>(gv[row + (ur - 1) * w + u] - gv[row - (ur + 1) * w + u]);
       }
       const float* g = above + 3 * w;
       for (std::size_t u = ulo; u < uhi; ++u) {

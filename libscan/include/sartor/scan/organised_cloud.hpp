@@ -109,7 +109,7 @@ class OrganisedCloudBuilder {
   bool separable_ = false;  // no distortion: x/z by column, y/z by row
   std::vector<float> raysX_, raysY_;
   std::vector<float> x_, y_, z_;  // the points (mm), 0 where no return in range
-  std::vector<float> gh_, gv_;    // 1 where the gap to the right / lower neighbour breaks the surface
+  std::vector<std::uint8_t> gh_, gv_;  // 1 where the gap to the right / lower neighbour breaks the surface
   std::vector<float> work_;       // the normal estimation's rows of sums (see estimateNormals)
   std::vector<int> first_, last_;  // per row, the first and last column with a return
 };
