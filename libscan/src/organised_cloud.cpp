@@ -272,7 +272,8 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
     }
     return {uFirst, uLast + 1};
   };
-  std::vector<std::pair<int, int>> slotRange(ringRows, {0, 0});  // where each slot may be non-zero
+  slotRange_.assign(ringRows, {0, 0});  // where each slot may be non-zero
+  std::vector<std::pair<int, int>>& slotRange = slotRange_;
   const auto enter = [&](int row) {
     const std::size_t s = static_cast<std::size_t>(((row % static_cast<int>(ringRows)) + static_cast<int>(ringRows)) % static_cast<int>(ringRows));
     float* slot = ring + s * 4 * w;

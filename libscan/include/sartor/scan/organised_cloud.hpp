@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "sartor/scan/camera_intrinsics.hpp"
@@ -54,10 +55,11 @@ struct OrganisedCloud {
 /// pair does not count (so that every counted pair joins the pixel through unbroken gaps), where
 /// fewer than r + 1 pairs count in either direction, and within r pixels of the image's border.
 /// Centroids of r points average out the sensor's depth steps, which a difference of two single
-/// points (a Prewitt operator) leaves in the normal. The sums slide along rows and columns: the
-/// cost does not depend on r.
+/// points (a Prewitt operator) leaves in the normal. The column sums slide down the image, so
+/// that the cost grows only with the r-point sums along each row. Work is kept to each row's
+/// span of returns.
 struct NormalOptions {
-  int radius = 5;                ///< r (px), at least 1; 5 (13 mm at 1 m) smooths the sensor's depth steps to ~0.4°
+  int radius = 5;                ///< r (px), at least 1; 5 (±9 mm at 1 m) smooths the sensor's depth steps to ~0.4°
   double maxDepthChange = 0.03;  ///< a gap breaks beyond this fraction of the depth; 0.03 passes a surface seen at up to ~86° at 570 px focal length
 };
 
@@ -112,6 +114,7 @@ class OrganisedCloudBuilder {
   std::vector<std::uint8_t> gh_, gv_;  // 1 where the gap to the right / lower neighbour breaks the surface
   std::vector<float> work_;       // the normal estimation's rows of sums (see estimateNormals)
   std::vector<int> first_, last_;  // per row, the first and last column with a return
+  std::vector<std::pair<int, int>> slotRange_;  // per ring slot, the columns it may be non-zero in
 };
 
 /// The cloud of one frame with the given options: an OrganisedCloudBuilder used once.
