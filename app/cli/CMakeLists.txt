@@ -9,6 +9,7 @@ add_executable(sartor_cli
   measure_command.cpp
   mesh_command.cpp
   output.cpp
+  scan_cloud_command.cpp
   scan_record_command.cpp
   section_command.cpp
   points_csv.cpp

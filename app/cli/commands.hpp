@@ -21,8 +21,9 @@ void addCalibrateCommand(CLI::App& app, const Output& output, Action& action);
 /// `scan` and its subcommands: devices, record.
 void addScanCommand(CLI::App& app, const Output& output, Action& action);
 
-/// `scan record` under the `scan` subcommand.
+/// `scan record` and `scan cloud` under the `scan` subcommand.
 void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action);
+void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action);
 
 /// `--version`'s text and JSON.
 void printVersion(const Output& output);

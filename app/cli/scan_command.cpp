@@ -49,6 +49,7 @@ void addScanCommand(CLI::App& app, const Output& output, Action& action) {
     action = [&output, synthetic] { return listDevices(output, *synthetic); };
   });
   addScanRecordCommand(*scan, output, action);
+  addScanCloudCommand(*scan, output, action);
 }
 
 }  // namespace sartor::cli

@@ -1,9 +1,17 @@
-// sartor-cli scan record: a session folder from the synthetic sensor, read back by libscan.
+// sartor-cli scan record and scan cloud: a session folder from the synthetic sensor, read back by
+// libscan, and its views merged into one cloud.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+
+#include "../scan/synthetic_scenes.hpp"
 #include "cli_runner.hpp"
+#include "sartor/geom/mesh_io.hpp"
 #include "sartor/scan/capture_session.hpp"
 
 using sartor::testing::cli;
@@ -71,4 +79,86 @@ TEST(CliScanRecord, AnOpenNIDeviceIsRecordedFrameByFrameWithAnOniBeside) {
   const auto frame = sartor::scan::loadFrame(s, 1, 1);
   EXPECT_GT(sartor::scan::nReturns(frame.depth), 20000u);
   EXPECT_TRUE(frame.hasColour());
+}
+
+namespace {
+
+// A binary PLY of float x y z (and whatever follows per vertex, `stride` bytes in all).
+std::vector<Eigen::Vector3f> readPlyPoints(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  size_t n = 0, stride = 0;
+  while (std::getline(in, line) && line != "end_header") {
+    if (line.rfind("element vertex ", 0) == 0) n = std::stoul(line.substr(15));
+    if (line.rfind("property float", 0) == 0) stride += 4;
+    if (line.rfind("property uchar", 0) == 0) stride += 1;
+  }
+  std::vector<Eigen::Vector3f> points(n);
+  std::vector<char> record(stride);
+  for (size_t i = 0; i < n && in.read(record.data(), static_cast<std::streamsize>(stride)); ++i) std::memcpy(points[i].data(), record.data(), 12);
+  return points;
+}
+
+}  // namespace
+
+TEST(CliScanCloud, TheViewsOfATurntableSessionMergeOntoTheSubject) {
+  // Two balls of 150 mm off the turntable's axis: a view moved by a wrong pose would put its
+  // points off both.
+  using sartor::scan::test::icosphere;
+  const Eigen::Vector3d left(-250.0, 1000.0, 0.0), right(250.0, 1000.0, 0.0);
+  sartor::geom::TriangleMesh a = icosphere(left, 150.0, 4), b = icosphere(right, 150.0, 4);
+  sartor::geom::TriangleMesh both;
+  both.vertices.resize(a.nVertices() + b.nVertices(), 3);
+  both.vertices << a.vertices, b.vertices;
+  both.faces.resize(a.nFaces() + b.nFaces(), 3);
+  both.faces << a.faces, (b.faces.array() + static_cast<int>(a.nVertices())).matrix();
+  const auto mesh = testFolder() / "balls.ply";
+  sartor::geom::writeMesh(mesh, both);
+  const auto folder = testFolder() / "balls";
+  std::filesystem::remove_all(folder);
+  ASSERT_EQ(cli("scan record --synthetic " + mesh.string() + " --turntable 6 --frames 3 --distance 1500 -o " + folder.string()).exitCode, 0);
+
+  const auto cloudFile = testFolder() / "balls_cloud.ply";
+  const auto run = cli("scan cloud " + folder.string() + " -o " + cloudFile.string() + " --format json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["views"], 6);
+  EXPECT_TRUE(j["normals"].get<bool>());
+  const auto points = readPlyPoints(cloudFile);
+  ASSERT_EQ(points.size(), j["points"].get<size_t>());
+  std::vector<double> errors;
+  for (const auto& p : points) {
+    const Eigen::Vector3d q = p.cast<double>();
+    errors.push_back(std::abs((q - (q.x() < 0.0 ? left : right)).norm() - 150.0));
+  }
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2], p95 = errors[errors.size() * 95 / 100];
+  // σ(1.35 m) = 2.7 mm before averaging 3 frames: about 1.6 mm after.
+  std::printf("%zu points of 6 views: distance to the balls median %.2f mm, 95th percentile %.2f mm\n", points.size(), median, p95);
+  EXPECT_LT(median, 1.5);
+  EXPECT_LT(p95, 5.0);
+  // Every side of both balls is seen: points in all four quadrants round each centre.
+  for (const Eigen::Vector3d& c : {left, right}) {
+    int quadrants[4] = {0, 0, 0, 0};
+    for (const auto& p : points) {
+      const Eigen::Vector3d d = p.cast<double>() - c;
+      if (d.norm() < 160.0) ++quadrants[(d.x() > 0.0 ? 1 : 0) + (d.z() > 0.0 ? 2 : 0)];
+    }
+    for (int q : quadrants) EXPECT_GT(q, 1000);
+  }
+}
+
+TEST(CliScanCloud, AFrameOfARealOniRecordingInTheCameraFrame) {
+  const std::filesystem::path oni = std::filesystem::path(SARTOR_SHARED_DATA_DIR) / "openni-oni-3dj" / "test.oni";
+  if (!std::filesystem::exists(oni)) GTEST_SKIP() << "public test data not available at " << oni;
+  const auto cloudFile = testFolder() / "oni_cloud.ply";
+  const auto run = cli("scan cloud " + oni.string() + " --frame 5 -o " + cloudFile.string() + " --format json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["frame"], "camera");
+  const auto points = readPlyPoints(cloudFile);
+  EXPECT_GT(points.size(), 100000u);
+  // In the camera's frame every return is in front of it, within the range kept.
+  EXPECT_TRUE(std::all_of(points.begin(), points.end(), [](const Eigen::Vector3f& p) { return p.z() >= 500.0f && p.z() <= 3500.0f; }));
+  EXPECT_EQ(cli("scan cloud " + oni.string() + " --frame 999 -o " + cloudFile.string()).exitCode, 1);
 }

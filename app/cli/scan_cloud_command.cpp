@@ -1,0 +1,95 @@
+// sartor-cli scan cloud: the point cloud of a capture session (every view's frames averaged,
+// moved into the subject's frame by the view's pose, merged), or of one view, or of an .oni
+// recording's frame in the camera's frame.
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "sartor/geom/error.hpp"
+#include "sartor/scan/capture_session.hpp"
+#include "sartor/scan/device_error.hpp"
+#include "sartor/scan/openni_source.hpp"
+#include "sartor/scan/point_cloud.hpp"
+#include "sartor/scan/temporal_average.hpp"
+
+namespace sartor::cli {
+namespace {
+
+// The view's frames averaged per pixel (a still pose): less noise than any one of them.
+scan::DepthFrame viewFrame(const scan::CaptureSession& s, int view) {
+  const auto& frames = s.views[static_cast<size_t>(view)].frames;
+  if (frames.empty()) throw InvalidInput("scan cloud: view " + std::to_string(view) + " has no frames");
+  if (frames.size() == 1) return scan::loadFrame(s, view, 0);
+  std::vector<scan::DepthFrame> all;
+  for (int k = 0; k < static_cast<int>(frames.size()); ++k) all.push_back(scan::loadFrame(s, view, k));
+  return scan::averageFrames(all);
+}
+
+}  // namespace
+
+void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action) {
+  auto* command = scan.add_subcommand("cloud", "The point cloud of a capture session (merged in the subject's frame) or of an .oni recording");
+  struct Args {
+    std::string input;
+    int view = -1;
+    int frame = 0;
+    double minDepth = 500.0, maxDepth = 3500.0;
+    std::string output;
+  };
+  auto args = std::make_shared<Args>();
+  command->add_option("input", args->input, "A session folder (scan record) or an .oni recording")->required();
+  command->add_option("--view", args->view, "Only this view of a session, in the subject's frame")->check(CLI::NonNegativeNumber);
+  command->add_option("--frame", args->frame, "The frame of an .oni recording (from 0)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  command->add_option("--min-depth", args->minDepth, "Nearer returns are left out (mm)")->capture_default_str();
+  command->add_option("--max-depth", args->maxDepth, "Farther returns are left out (mm)")->capture_default_str();
+  command->add_option("-o,--output", args->output, "The cloud to write (.ply, binary, mm)")->required();
+  command->callback([&output, &action, args] {
+    action = [&output, args] {
+      scan::CloudOptions options;
+      options.minDepth = args->minDepth, options.maxDepth = args->maxDepth;
+      scan::OrganisedCloudBuilder builder(options);
+      scan::OrganisedCloud organised;
+      scan::PointCloud cloud;
+      std::string frameName;
+      int views = 0;
+      if (std::filesystem::is_directory(args->input)) {
+        const scan::CaptureSession s = scan::readSession(args->input);
+        if (args->view >= static_cast<int>(s.views.size())) {
+          throw InvalidInput("scan cloud: the session has " + std::to_string(s.views.size()) + " views, no view " + std::to_string(args->view));
+        }
+        for (int v = 0; v < static_cast<int>(s.views.size()); ++v) {
+          if (args->view >= 0 && v != args->view) continue;
+          builder.build(viewFrame(s, v), organised);
+          scan::appendValidPoints(organised, s.views[static_cast<size_t>(v)].cameraToSubject, cloud);
+          ++views;
+        }
+        frameName = "the subject's frame";
+      } else {
+        if (args->view >= 0) throw CLI::ValidationError("scan cloud", "--view is for a session folder; an .oni takes --frame");
+        scan::OpenNISourceOptions o;
+        scan::OpenNISource recording(args->input, o);
+        recording.start();
+        if (args->frame > 0) recording.seek(args->frame);
+        const scan::FrameRead read = recording.readFrame(std::chrono::milliseconds(5000));
+        if (!read.hasFrame()) throw scan::DeviceError(args->input + ": no frame " + std::to_string(args->frame) + " in the recording");
+        builder.build(*read.frame, organised);
+        scan::appendValidPoints(organised, Eigen::Isometry3d::Identity(), cloud);
+        views = 1;
+        frameName = "the camera's frame";
+      }
+      scan::writePointCloudPly(args->output, cloud);
+      std::ostringstream text;
+      text << "wrote " << args->output << ": " << cloud.size() << " points from " << views << (views == 1 ? " view" : " views") << ", in "
+           << frameName << (cloud.normals.empty() ? "" : ", with normals") << (cloud.colours.empty() ? "" : ", with colour") << '\n';
+      output.result(text.str(), {{"output", args->output},
+                                 {"points", cloud.size()},
+                                 {"views", views},
+                                 {"frame", frameName == "the camera's frame" ? "camera" : "subject"},
+                                 {"normals", !cloud.normals.empty()},
+                                 {"colour", !cloud.colours.empty()}});
+      return cloud.size() > 0 ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace sartor::cli
