@@ -21,7 +21,8 @@ function(sartor_add_gtest name label)
   target_compile_definitions(${name} PRIVATE
     SARTOR_SHARED_DATA_DIR="${SARTOR_SHARED_DATA_DIR}"
     SARTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # A test that hangs fails after 5 minutes instead of holding the whole run.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(geom)

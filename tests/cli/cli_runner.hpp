@@ -30,7 +30,8 @@ inline std::filesystem::path testFolder() {
 /// Runs sartor-cli with `args` (shell words), capturing stdout and stderr.
 inline CliRun cli(const std::string& args) {
   const std::filesystem::path errFile = testFolder() / "stderr.txt";
-  const std::string command = std::string(SARTOR_CLI) + " " + args + " 2>" + errFile.string();
+  // Killed after 4 minutes: a command that hangs fails its test and leaves nothing running.
+  const std::string command = "timeout --kill-after=5 240 " + std::string(SARTOR_CLI) + " " + args + " 2>" + errFile.string();
   CliRun run;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
