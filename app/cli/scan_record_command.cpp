@@ -11,6 +11,7 @@
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/scan/device_error.hpp"
+#include "sartor/scan/openni_runtime.hpp"
 #include "sartor/scan/openni_source.hpp"
 #include "sartor/scan/session_recording.hpp"
 #include "sartor/scan/synthetic_source.hpp"
@@ -57,7 +58,9 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
     std::string output;
   };
   auto args = std::make_shared<Args>();
-  auto* device = command->add_option("--device", args->device, "The depth camera's OpenNI2 URI (sartor-cli scan devices lists them)");
+  auto* device = command->add_option("--device", args->device,
+                                     "The depth camera's OpenNI2 URI (sartor-cli scan devices lists them); alone, the first camera connected")
+                     ->expected(0, 1);
   auto* synthetic = command->add_option("--synthetic", args->synthetic,
                                         "Capture this mesh (in mm, Y up, facing +Z) with the synthetic sensor instead; `mannequin` for the "
                                         "standard mannequin");
@@ -72,10 +75,16 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
       ->check(CLI::Range(500.0, 3500.0));
   command->add_flag("--oni", args->oni, "With --device: record an .oni of the streams too (never the only copy)");
   command->add_option("-o,--output", args->output, "The session folder to write (must not hold a session already)")->required();
-  command->callback([&output, &action, args, frame] {
-    if (args->device.empty() == args->synthetic.empty()) throw CLI::ValidationError("scan record", "give --device URI or --synthetic MESH");
-    action = [&output, args, frame] {
-      if (!args->device.empty()) {
+  command->callback([&output, &action, args, frame, command] {
+    const bool fromDevice = command->count("--device") > 0;
+    if (fromDevice == !args->synthetic.empty()) throw CLI::ValidationError("scan record", "give --device [URI] or --synthetic MESH");
+    action = [&output, args, frame, fromDevice] {
+      if (fromDevice) {
+        if (args->device.empty()) {
+          // The first real camera; none connected is said so (the synthetic one is not taken).
+          const scan::OpenNIRuntime runtime;
+          args->device = scan::openAndDescribe(runtime).uri;
+        }
         // The technician turns the turntable between views; each view records its angle,
         // and the camera's pose stays the identity until a turntable calibration gives it.
         scan::OpenNISource source(args->device);

@@ -52,7 +52,11 @@ TEST(CliScanRecord, TheMannequinOnATurntableIsCapturedIntoASession) {
 TEST(CliScanRecord, WithoutASourceOrACameraItSaysWhy) {
   const auto none = cli("scan record -o " + (testFolder() / "none").string());
   EXPECT_EQ(none.exitCode, 2);
-  EXPECT_NE(none.err.find("--device URI or --synthetic MESH"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("--device [URI] or --synthetic MESH"), std::string::npos) << none.err;
+  // The first camera connected: none is (the synthetic sensor is not a camera).
+  const auto first = cli("scan record --device -o " + (testFolder() / "first").string());
+  EXPECT_EQ(first.exitCode, 1);
+  EXPECT_NE(first.err.find("no depth camera is connected"), std::string::npos) << first.err;
   const auto absent = cli("scan record --device nosuch://0 -o " + (testFolder() / "absent").string());
   EXPECT_EQ(absent.exitCode, 1);
   EXPECT_NE(absent.err.find("could not be opened"), std::string::npos) << absent.err;
