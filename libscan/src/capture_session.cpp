@@ -12,6 +12,7 @@
 
 #include "sartor/geom/atomic_file.hpp"
 #include "sartor/geom/error.hpp"
+#include "sartor/scan/depth_image_io.hpp"
 
 namespace sartor::scan {
 namespace {
@@ -162,7 +163,7 @@ void SessionWriter::addFrame(int view, const DepthFrame& frame) {
   SessionFrame f;
   f.timestampUs = frame.timestampUs, f.index = frame.index;
   f.depth = fs::path("frames") / (name + "_depth.png");
-  writePng(session_.folder / f.depth, cv::Mat(k.height, k.width, CV_16UC1, const_cast<std::uint16_t*>(frame.depth.data.data())));
+  writeDepthPng(session_.folder / f.depth, frame.depth);
   if (frame.hasColour()) {
     cv::Mat bgr;
     cv::cvtColor(cv::Mat(frame.colour.height, frame.colour.width, CV_8UC3, const_cast<std::uint8_t*>(frame.colour.data.data())), bgr, cv::COLOR_RGB2BGR);
@@ -256,11 +257,10 @@ DepthFrame loadFrame(const CaptureSession& session, int view, int k) {
   DepthFrame frame;
   frame.intrinsics = c;
   frame.timestampUs = f.timestampUs, frame.index = f.index;
-  const cv::Mat depth = readImage(session.folder / f.depth, CV_16UC1, c);
-  frame.depth = DepthImage::filled(c.width, c.height);
-  for (int v = 0; v < c.height; ++v) {
-    const auto* row = depth.ptr<std::uint16_t>(v);
-    std::copy(row, row + c.width, frame.depth.data.begin() + static_cast<std::ptrdiff_t>(v) * c.width);
+  frame.depth = readDepthImage(session.folder / f.depth);  // mm, as written
+  if (frame.depth.width != c.width || frame.depth.height != c.height) {
+    throw FileError((session.folder / f.depth).string() + ": " + std::to_string(frame.depth.width) + "×" + std::to_string(frame.depth.height) +
+                    ", but the sensor's images are " + std::to_string(c.width) + "×" + std::to_string(c.height));
   }
   if (f.colour) {
     cv::Mat rgb;
