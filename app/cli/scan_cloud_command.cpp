@@ -50,7 +50,7 @@ void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action) {
       scan::OrganisedCloudBuilder builder(options);
       scan::OrganisedCloud organised;
       scan::PointCloud cloud;
-      std::string frameName;
+      bool cameraFrame = false;  // an .oni's points stay in the camera's frame
       int views = 0;
       if (std::filesystem::is_directory(args->input)) {
         const scan::CaptureSession s = scan::readSession(args->input);
@@ -63,7 +63,6 @@ void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action) {
           scan::appendValidPoints(organised, s.views[static_cast<size_t>(v)].cameraToSubject, cloud);
           ++views;
         }
-        frameName = "the subject's frame";
       } else {
         if (args->view >= 0) throw CLI::ValidationError("scan cloud", "--view is for a session folder; an .oni takes --frame");
         scan::OpenNISourceOptions o;
@@ -75,16 +74,16 @@ void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action) {
         builder.build(*read.frame, organised);
         scan::appendValidPoints(organised, Eigen::Isometry3d::Identity(), cloud);
         views = 1;
-        frameName = "the camera's frame";
+        cameraFrame = true;
       }
       scan::writePointCloudPly(args->output, cloud);
       std::ostringstream text;
       text << "wrote " << args->output << ": " << cloud.size() << " points from " << views << (views == 1 ? " view" : " views") << ", in "
-           << frameName << (cloud.normals.empty() ? "" : ", with normals") << (cloud.colours.empty() ? "" : ", with colour") << '\n';
+           << (cameraFrame ? "the camera's frame" : "the subject's frame") << (cloud.normals.empty() ? "" : ", with normals") << (cloud.colours.empty() ? "" : ", with colour") << '\n';
       output.result(text.str(), {{"output", args->output},
                                  {"points", cloud.size()},
                                  {"views", views},
-                                 {"frame", frameName == "the camera's frame" ? "camera" : "subject"},
+                                 {"frame", cameraFrame ? "camera" : "subject"},
                                  {"normals", !cloud.normals.empty()},
                                  {"colour", !cloud.colours.empty()}});
       return cloud.size() > 0 ? 0 : 1;

@@ -126,36 +126,38 @@ void measureUpperBody(const BodyInputs& body, BodyRecord& record) {
   // The narrowest level refined between the sweep's levels (a parabola through the
   // lengths within ±15 mm): the neck's girth is flat round its least, and noise moved the
   // narrowest sampled level by up to 10 mm.
+  struct NeckLevel {
+    double y;
+    Eigen::Vector2d centre;  // (x, z)
+    double front;            // z of the neck's front
+  };
   double narrowest = 1e300, y0 = 0.0;
-  std::vector<std::pair<double, double>> lengths, fronts;  // by level
-  std::vector<std::pair<double, Eigen::Vector2d>> centres;
+  std::vector<std::pair<double, double>> lengths;  // (y, tape length)
+  std::vector<NeckLevel> levels;
   for (const Level& level : body.sweep.levels()) {
     if (level.y < 0.80 * H || level.y > 0.90 * H) continue;
     const auto t = body.sweep.trunk(level);
     if (!t) continue;
     const double length = convexEnvelope(level.loops[*t].points).length;
-    lengths.emplace_back(level.y, length), fronts.emplace_back(level.y, level.loops[*t].max.y());
-    centres.emplace_back(level.y, level.loops[*t].centroid);
+    lengths.emplace_back(level.y, length);
+    levels.push_back({level.y, level.loops[*t].centroid, level.loops[*t].max.y()});
     if (length < narrowest) narrowest = length, y0 = level.y;
   }
-  Eigen::Vector3d neckCentre = Eigen::Vector3d::Zero();
-  double front = 0.0;
   if (narrowest < 1e299) {
     const double y = leastOfParabola(lengths, y0, 15.0);
     // The centre and front between the two levels either side of y.
     size_t k = 0;
-    while (k + 2 < centres.size() && centres[k + 1].first < y) ++k;
-    const size_t j = std::min(k + 1, centres.size() - 1);
-    const double t = centres[j].first > centres[k].first ? std::clamp((y - centres[k].first) / (centres[j].first - centres[k].first), 0.0, 1.0) : 0.0;
-    const Eigen::Vector2d c = centres[k].second + t * (centres[j].second - centres[k].second);
-    neckCentre = {c.x(), y, c.y()};
-    front = fronts[k].second + t * (fronts[j].second - fronts[k].second);
-  }
-  if (narrowest < 1e299) {
+    while (k + 2 < levels.size() && levels[k + 1].y < y) ++k;
+    const NeckLevel& a = levels[k];
+    const NeckLevel& b = levels[std::min(k + 1, levels.size() - 1)];
+    const double t = b.y > a.y ? std::clamp((y - a.y) / (b.y - a.y), 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d c = a.centre + t * (b.centre - a.centre);
+    const Eigen::Vector3d neckCentre(c.x(), y, c.y());
+    const double front = a.front + t * (b.front - a.front);
     double best = 1e300;
     for (double degrees = -15.0; degrees <= 15.0; degrees += 5.0) {
-      const double a = degrees * std::numbers::pi / 180.0;
-      const auto g = girthAround(body.sweep.slicer().sectionNear(Plane(neckCentre, {0.0, std::cos(a), std::sin(a)}), neckCentre, kLimbRadius),
+      const double tilt = degrees * std::numbers::pi / 180.0;
+      const auto g = girthAround(body.sweep.slicer().sectionNear(Plane(neckCentre, {0.0, std::cos(tilt), std::sin(tilt)}), neckCentre, kLimbRadius),
                                 neckCentre, body.girth);
       if (g) best = std::min(best, g->convexLength);
     }

@@ -108,13 +108,12 @@ Eigen::Isometry3d poseFrom(const json& j, const std::string& where) {
   return pose;
 }
 
-cv::Mat readImage(const fs::path& path, int type, const CameraIntrinsics& k) {
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw FileError(path.string() + ": cannot read the image");
-  if (image.type() != type) throw FileError(path.string() + ": not the image kind the session says (16-bit depth or infrared, 8-bit colour)");
-  if (image.cols != k.width || image.rows != k.height) {
-    throw FileError(path.string() + ": " + std::to_string(image.cols) + "×" + std::to_string(image.rows) + ", but the sensor's images are " +
-                          std::to_string(k.width) + "×" + std::to_string(k.height));
+// A 16-bit image of the sensor's size (depth or infrared, mm or the sensor's units as written).
+DepthImage readSixteenBit(const fs::path& path, const CameraIntrinsics& c) {
+  DepthImage image = readDepthImage(path);  // values as written: 1000 to the metre is no scaling
+  if (image.width != c.width || image.height != c.height) {
+    throw FileError(path.string() + ": " + std::to_string(image.width) + "×" + std::to_string(image.height) + ", but the sensor's images are " +
+                    std::to_string(c.width) + "×" + std::to_string(c.height));
   }
   return image;
 }
@@ -172,8 +171,7 @@ void SessionWriter::addFrame(int view, const DepthFrame& frame) {
   }
   if (frame.hasInfrared()) {
     f.infrared = fs::path("frames") / (name + "_ir.png");
-    writePng(session_.folder / *f.infrared,
-             cv::Mat(frame.infrared.height, frame.infrared.width, CV_16UC1, const_cast<std::uint16_t*>(frame.infrared.data.data())));
+    writeDepthPng(session_.folder / *f.infrared, frame.infrared);  // a 16-bit grey PNG, as depth
   }
   v.frames.push_back(std::move(f));
   save();
@@ -257,28 +255,23 @@ DepthFrame loadFrame(const CaptureSession& session, int view, int k) {
   DepthFrame frame;
   frame.intrinsics = c;
   frame.timestampUs = f.timestampUs, frame.index = f.index;
-  frame.depth = readDepthImage(session.folder / f.depth);  // mm, as written
-  if (frame.depth.width != c.width || frame.depth.height != c.height) {
-    throw FileError((session.folder / f.depth).string() + ": " + std::to_string(frame.depth.width) + "×" + std::to_string(frame.depth.height) +
-                    ", but the sensor's images are " + std::to_string(c.width) + "×" + std::to_string(c.height));
-  }
+  frame.depth = readSixteenBit(session.folder / f.depth, c);
   if (f.colour) {
+    const fs::path path = session.folder / *f.colour;
+    const cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (bgr.empty()) throw FileError(path.string() + ": cannot read the image");
+    if (bgr.type() != CV_8UC3 || bgr.cols != c.width || bgr.rows != c.height) {
+      throw FileError(path.string() + ": not an 8-bit colour image of the sensor's size " + std::to_string(c.width) + "×" + std::to_string(c.height));
+    }
     cv::Mat rgb;
-    cv::cvtColor(readImage(session.folder / *f.colour, CV_8UC3, c), rgb, cv::COLOR_BGR2RGB);
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     frame.colour = ColourImage::filled(c.width, c.height);
     for (int v = 0; v < c.height; ++v) {
       const auto* row = rgb.ptr<std::uint8_t>(v);
       std::copy(row, row + 3 * c.width, frame.colour.data.begin() + static_cast<std::ptrdiff_t>(v) * 3 * c.width);
     }
   }
-  if (f.infrared) {
-    const cv::Mat ir = readImage(session.folder / *f.infrared, CV_16UC1, c);
-    frame.infrared = InfraredImage::filled(c.width, c.height);
-    for (int v = 0; v < c.height; ++v) {
-      const auto* row = ir.ptr<std::uint16_t>(v);
-      std::copy(row, row + c.width, frame.infrared.data.begin() + static_cast<std::ptrdiff_t>(v) * c.width);
-    }
-  }
+  if (f.infrared) frame.infrared = readSixteenBit(session.folder / *f.infrared, c);
   return frame;
 }
 

@@ -1,5 +1,6 @@
 #include "sartor/scan/session_recording.hpp"
 
+#include <numbers>
 #include <string>
 
 #include "sartor/geom/error.hpp"
@@ -13,7 +14,7 @@ std::vector<SessionView> turntableViews(const Turntable& turntable, const Eigen:
   for (int k = 0; k < turntable.steps; ++k) {
     SessionView view;
     view.cameraToSubject = turntable.cameraPoseInSubject(k, sensorPose);
-    view.turntableAngleDeg = turntable.angle(k) * 180.0 / 3.14159265358979323846;
+    view.turntableAngleDeg = turntable.angle(k) * 180.0 / std::numbers::pi;
     views.push_back(std::move(view));
   }
   return views;

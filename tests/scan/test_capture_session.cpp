@@ -16,10 +16,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh folder under the build's test output.
+// A fresh folder under the build's test output (each test its own: CTest runs them in parallel).
 fs::path freshFolder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("sartor_session_" + name + "_" + std::to_string(::getpid()));
+  const fs::path folder = fs::path(SARTOR_TEST_OUTPUT_DIR) / ("session_" + name);
   fs::remove_all(folder);
+  fs::create_directories(folder.parent_path());
   return folder;
 }
 
