@@ -495,18 +495,23 @@ class BodyMeasurer {
     // A flat chest has no fold under it: halfway down to the natural waist (where the fold
     // is on the GarmentCode woman, 0.682 of her stature).
     if (const auto w = at("waist_side_left"); flatChest_ && w) return 0.5 * (start + w->y());
+    // The fold: going down from the bust points, where the front turns forward again by more
+    // than a ripple of the surface (a smooth loft's wiggle, or a scan's noise, is well below).
+    // It lies 0.035–0.036 of the stature below them on the GarmentCode bodies: looked for
+    // within 0.06, above the belly's own turn forward over the natural waist.
+    constexpr double kFoldRise = 1.0, kFoldBand = 0.06;  // mm, of the stature
     double previous = 1e300;
     for (auto it = sweep_.levels().rbegin(); it != sweep_.levels().rend(); ++it) {
       const Level& l = *it;
       const double y = l.y;
-      if (y >= start || y <= start - 0.1 * stature_) continue;
+      if (y >= start || y <= start - kFoldBand * stature_) continue;
       const auto t = sweep_.trunk(l);
       if (!t) return std::nullopt;
       double front = -1e300;
       for (const auto& p : l.loops[*t].points) {
         if (std::abs(std::abs(p.x()) - x) < 15.0) front = std::max(front, p.y());
       }
-      if (front > previous + 0.2) return y + options_.sectionSpacing;  // it turned forward again
+      if (front > previous + kFoldRise) return y + options_.sectionSpacing;  // it turned forward again
       previous = std::min(previous, front);
     }
     return start - 0.035 * stature_;  // no fold: the proportion below the bust

@@ -131,13 +131,16 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   t.back().squareness = 0.3;
   t.push_back(section(acromialY - 0.01 * h, shoulder + 0.003 * h, 0.55 * chestD, 0.0, -0.1 * chestD));
   t.back().squareness = 0.3, t.back().name = "acromion";
-  t.push_back(section(cervicaleY + 0.004 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD));
+  t.push_back(section(cervicaleY + 0.004 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD)), t.back().name = "neck_root";
   // Neck and head: the head proportions (breadth, length, girth) of the female medians.
   const double headHeight = 0.13 * h, chin = h - headHeight;
   const double headBreadth = m("headbreadth", 0.0904 * h), headLength = m("headlength", 0.1168 * h);
   const double headGirth = m("headcircumference", 0.3444 * h);
   t.push_back(oval(cervicaleY + 0.014 * h, m("neckcircumferencebase"), 0.9, 0.0, 0.0, -0.1 * chestD)), t.back().name = "neck_base";
-  t.push_back(oval(cervicaleY + 0.026 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.06 * chestD)), t.back().name = "neck";
+  // The neck a little forward of its base: the nape's hollow above it is then clearly the
+  // back's most forward point, under which the engine looks for the cervicale (3 mm further
+  // back and a hollow lower down competed with it, and the cervicale jumped 25 mm).
+  t.push_back(oval(cervicaleY + 0.026 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.03 * chestD)), t.back().name = "neck";
   const double jawY = std::max(chin + 0.12 * headHeight, cervicaleY + 0.04 * h);
   const double front = 0.475 * headLength, back = 0.3 * headLength;
   t.push_back(section(jawY, 0.42 * headBreadth, 0.5 * (front + back), (front - back) / (front + back), 0.0)), t.back().name = "jaw";

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include "sartor/geom/error.hpp"
 
@@ -63,14 +64,22 @@ struct SectionControl {
   // the jaw go with the neck, or a thicker neck would bulge out past them and its narrowest
   // level (where the engine takes the girth) jump off the neck's section.
   const char* follows = nullptr;
+  // Steers the section's width alone: the underbust, whose depth below the breasts makes the
+  // fold where the engine takes it (a deeper section fills the fold and the level moves).
+  bool widthOnly = false;
+  // d girth / d (relative change of the section), of the girth, on the standard bodies: 1 for
+  // a girth taken round the section itself; less where only its width changes.
+  double sensitivity = 1.0;
+  // Not asked for, the section goes with those round it (the underbust between the waist
+  // and the bust) instead of keeping its size.
+  bool freeUnlessSteered = false;
 };
-// Not steered yet: the underbust (scaled on its own it can fall below the waist, whose level
-// is the trunk's narrowest, and the waist's level jumps up to it). The chest under the arms
-// has a section of its own between the bust and the armpits (steering the armpits' section
-// moved the armpits, and the chest's level with them); the thigh is steered at the gluteal
-// fold, whose level the engine reports.
+// The chest under the arms has a section of its own between the bust and the armpits
+// (steering the armpits' section moved the armpits, and the chest's level with them); the
+// thigh is steered at the gluteal fold, whose level the engine reports.
 constexpr SectionControl kControls[] = {
     {Part::Trunk, "hip", "hip_girth"},       {Part::Trunk, "waist", "waist_girth"},
+    {Part::Trunk, "underbust", "underbust_girth", nullptr, true, 0.55, true},
     {Part::Trunk, "bust", "bust_girth"},       {Part::Trunk, "chest", "chest_girth"},   {Part::Trunk, "armpit", nullptr},
     {Part::Trunk, "acromion", nullptr},
     {Part::Trunk, "neck_base", "neck_base_girth", "neck_girth"}, {Part::Trunk, "neck", "neck_girth"},
@@ -83,6 +92,15 @@ constexpr SectionControl kControls[] = {
 
 // The heights the fit moves: key and the landmark whose y the engine reports for it.
 constexpr const char* kSteeredHeights[] = {"crotch_height", "hip_height", "waist_height", "cervicale_height"};
+// The lengths that the shape sets (adjustShapes), and those that a level sets where the
+// level's own height is not asked for (key, the height that takes its place).
+constexpr const char* kSteeredLengths[] = {"bust_point_to_bust_point", "shoulder_length"};
+constexpr std::pair<const char*, const char*> kLevelLengths[] = {{"outside_leg_length", "waist_height"}, {"back_neck_to_waist", "cervicale_height"}};
+
+// A man's bust points are the peaks of flat pectorals, which move by steps as the chest
+// changes, and his underbust level with them (0.035 of the stature below): for him these
+// two are reported, not steered.
+bool steeredFor(Sex sex, std::string_view key) { return !(sex == Sex::Male && (key == "bust_point_to_bust_point" || key == "underbust_girth")); }
 
 double tolerance(const std::string& key, const MannequinFitOptions& o) { return isGirth(key) ? o.girthTolerance : o.lengthTolerance; }
 
@@ -117,6 +135,7 @@ class Fitter {
     learnGains(m);
     for (Part part : {Part::Trunk, Part::Leg, Part::Arm}) scaleSections(p, m, part);
     adjustLengths(p, m);
+    adjustShapes(p, m);
     moveHeights(p, m);
     keepArmsApart(p);
   }
@@ -158,6 +177,7 @@ class Fitter {
     if (key == "hip_girth") return y("hip_back") ? std::optional(y("hip_back")->y()) : std::nullopt;
     if (key == "waist_girth") return y("waist_side_left") ? std::optional(y("waist_side_left")->y()) : std::nullopt;
     if (key == "bust_girth" && y("bust_point_left") && y("bust_point_right")) return 0.5 * (y("bust_point_left")->y() + y("bust_point_right")->y());
+    if (key == "underbust_girth" && y("underbust_front")) return y("underbust_front")->y();
     if (key == "chest_girth" && y("armpit_left") && y("armpit_right")) return 0.5 * (y("armpit_left")->y() + y("armpit_right")->y()) - 15.0;
     if (key == "knee_girth" && y("knee_right")) return y("knee_right")->y();
     if (key == "thigh_girth" && y("gluteal_fold_right")) return y("gluteal_fold_right")->y();
@@ -177,13 +197,17 @@ class Fitter {
     std::vector<double> nodes;          // levels of the named sections, increasing
     std::vector<std::string> nodeKeys;  // the key each steers, empty where it stays
     std::vector<std::string> follows;   // the key whose change it takes, where it does not steer
-    const auto steers = [&](const char* key) { return key && requested(key) && m.measurements.valueMm(key); };
+    std::vector<const SectionControl*> controls;
+    const auto steers = [&](const char* key) {
+      return key && steeredFor(p.sex, key) && requested(key) && m.measurements.valueMm(key);
+    };
     for (const SectionControl& c : kControls) {
       if (c.part != part) continue;
       const auto s = std::find_if(sections.begin(), sections.end(), [&](const MannequinSection& x) { return x.name == c.section; });
-      if (s == sections.end()) continue;
+      if (s == sections.end() || (c.freeUnlessSteered && !steers(c.key))) continue;
       nodes.push_back(s->height), nodeKeys.push_back(steers(c.key) ? c.key : "");
       follows.push_back(!steers(c.key) && steers(c.follows) ? c.follows : "");
+      controls.push_back(&c);
     }
     std::vector<size_t> unknowns;
     for (size_t j = 0; j < nodes.size(); ++j) {
@@ -207,7 +231,7 @@ class Fitter {
       const double measured = *m.measurements.valueMm(key);
       const double level = levelOf(key, m, p).value_or(nodes[unknowns[i]]);
       for (size_t j = 0; j < nodes.size(); ++j) {
-        if (owner[j]) J(i, *owner[j]) += gain(key) * measured * hat(nodes, j, level);
+        if (owner[j]) J(i, *owner[j]) += gain(key) * controls[unknowns[i]]->sensitivity * measured * hat(nodes, j, level);
       }
       r(i) = *requested(key) - measured;
     }
@@ -225,9 +249,11 @@ class Fitter {
     for (size_t j = 0; j < nodes.size(); ++j) {
       if (owner[j]) nodeDelta[j] = delta(*owner[j]);
     }
-    const auto factor = [&](double y) {
+    const auto factor = [&](double y, bool depth = false) {
       double f = 1.0;
-      for (size_t j = 0; j < nodes.size(); ++j) f += nodeDelta[j] * hat(nodes, j, y);
+      for (size_t j = 0; j < nodes.size(); ++j) {
+        if (!(depth && controls[j]->widthOnly)) f += nodeDelta[j] * hat(nodes, j, y);
+      }
       return f;
     };
     if (part == Part::Trunk) {
@@ -239,9 +265,9 @@ class Fitter {
       for (MannequinSection& s : p.leg.sections) s.centreX *= hipFactor;
     }
     for (MannequinSection& s : sections) {
-      const double f = factor(s.height);
-      s.halfWidth *= f, s.halfDepth *= f, s.bust *= f;
-      if (part == Part::Trunk) s.centreZ *= f;
+      const double f = factor(s.height), fd = factor(s.height, true);
+      s.halfWidth *= f, s.halfDepth *= fd, s.bust *= fd;
+      if (part == Part::Trunk) s.centreZ *= fd;
     }
     if (part == Part::Leg) {
       // The thighs must stay apart, or the crotch is not where the legs join.
@@ -250,8 +276,8 @@ class Fitter {
     }
   }
 
-  static const MannequinSection& sectionNamed(const std::vector<MannequinSection>& sections, const char* name) {
-    for (const MannequinSection& s : sections) {
+  static MannequinSection& sectionNamed(std::vector<MannequinSection>& sections, const char* name) {
+    for (MannequinSection& s : sections) {
       if (s.name == name) return s;
     }
     throw InvalidInput(std::string("mannequin fit: the body has no section named ") + name);
@@ -286,24 +312,74 @@ class Fitter {
     }
   }
 
+  // The shapes that no girth sets, each by one relative change of a few sections: the
+  // breasts' prominence (the bust-point breadth) and the width of the neck's root (the
+  // shoulder length, from the side neck point in the fillet above it). Each slope, d key /
+  // d change of the key, was measured on the standard bodies; it is learnt as a girth's gain
+  // is. (The across widths by the depth under the arms, the armscye by the arm's top and the
+  // crotch length by the depth below the hip were tried the same way: the armpit fold points
+  // and the hip level they move jump between bends, and the fits did not converge.)
+  void adjustShapes(MannequinParameters& p, const BodyMeasurement& m) {
+    const auto shape = [&](const char* key, double slope, const auto& apply) {
+      const auto target = requested(key), measured = m.measurements.valueMm(key);
+      if (!target || !measured) return;
+      const double d = slope * gain(key) * *measured;
+      const double change = std::clamp((*target - *measured) / d, -kLargestStep, kLargestStep);
+      pending_[key] = {*measured, d * change};
+      apply(change);
+    };
+    const auto named = [&](const char* name) -> MannequinSection& { return sectionNamed(p.trunk, name); };
+    if (steeredFor(p.sex, "bust_point_to_bust_point")) shape("bust_point_to_bust_point", 0.75, [&](double c) {
+      for (const char* name : {"bust", "chest"}) named(name).bust *= 1.0 + c;
+    });
+    shape("shoulder_length", -0.54, [&](double c) {
+      // Between the neck's base and the shoulder: the side neck point must stay on a fillet.
+      MannequinSection& root = named("neck_root");
+      root.halfWidth = std::clamp(root.halfWidth * (1.0 + c), 1.2 * named("neck_base").halfWidth, 0.8 * named("acromion").halfWidth);
+    });
+  }
+
   // The heights: a piecewise-linear map of y through (measured, requested) at each steered
   // level, from the floor to the crown, moves every horizontal section and the arms.
   // A level moves by less than the map where the shape round it changes too (the hip, the
   // greatest protrusion, moves with the girths round it): each level's shift is divided by
-  // its gain, learnt as a girth's is.
+  // its gain, learnt as a girth's is. A length that runs from a level moves that level where
+  // the level's own height is not asked for (the outside leg the waist, the back length the
+  // cervicale).
   void moveHeights(MannequinParameters& p, const BodyMeasurement& m) {
     std::vector<std::pair<double, double>> points{{0.0, 0.0}};
-    const auto add = [&](const std::string& key, std::optional<double> target) {
-      const auto measured = m.measurements.valueMm(key);
-      if (!measured || !target) return;
-      // At most 40 mm a step: a landmark that jumps to another bend must not throw the
-      // body out of shape.
-      const double shift = std::clamp((*target - *measured) / gain(key), -kLargestShift, kLargestShift);
-      points.emplace_back(*measured, *measured + shift);
-      pending_[key] = {*measured, shift * gain(key)};
+    // The level at `measured` moves by `shift` for `key` (a height, or a length it sets),
+    // which changes by its gain for each mm; at most 40 mm a step: a landmark that jumps to
+    // another bend must not throw the body out of shape.
+    const auto move = [&](const std::string& key, double measured, double shift) {
+      shift = std::clamp(shift, -kLargestShift, kLargestShift);
+      points.emplace_back(measured, measured + shift);
+      if (const auto value = m.measurements.valueMm(key)) pending_[key] = {*value, shift * gain(key)};
+      return shift;
     };
-    add("crotch_height", requested("crotch_height") ? requested("crotch_height") : requested("inside_leg_length"));
-    for (const char* key : {"hip_height", "waist_height", "cervicale_height"}) add(key, requested(key));
+    const auto residual = [&](const std::string& key, std::optional<double> target) -> std::optional<double> {
+      const auto measured = m.measurements.valueMm(key);
+      if (!measured || !target) return std::nullopt;
+      return *target - *measured;
+    };
+    const auto height = [&](const std::string& key) { return m.measurements.valueMm(key); };
+    for (const auto& [key, target] : {std::pair{"crotch_height", requested("crotch_height") ? requested("crotch_height") : requested("inside_leg_length")},
+                                      std::pair{"hip_height", requested("hip_height")}}) {
+      if (const auto r = residual(key, target)) move(key, *height(key), *r / gain(key));
+    }
+    double waistShift = 0.0;
+    if (const auto r = residual("waist_height", requested("waist_height"))) {
+      waistShift = move("waist_height", *height("waist_height"), *r / gain("waist_height"));
+    } else if (const auto l = residual("outside_leg_length", requested("outside_leg_length")); l && height("waist_height")) {
+      waistShift = move("outside_leg_length", *height("waist_height"), *l / gain("outside_leg_length"));
+    }
+    // A length down to the waist changes with its top less the waist's shift.
+    if (const auto r = residual("cervicale_height", requested("cervicale_height"))) {
+      move("cervicale_height", *height("cervicale_height"), *r / gain("cervicale_height"));
+    } else if (const auto l = residual("back_neck_to_waist", requested("back_neck_to_waist")); l && height("cervicale_height")) {
+      move("back_neck_to_waist", *height("cervicale_height"), *l / gain("back_neck_to_waist") + waistShift);
+      pending_["back_neck_to_waist"].second -= waistShift * gain("back_neck_to_waist");
+    }
     const double crown = m.measurements.valueMm("stature").value_or(p.stature);
     points.emplace_back(crown, requested("stature").value_or(p.stature));
     std::sort(points.begin(), points.end());
@@ -350,6 +426,8 @@ const std::vector<std::string>& steeredMeasurementKeys() {
   static const std::vector<std::string> keys = [] {
     std::vector<std::string> k{"stature", "inside_leg_length", "shoulder_width", "arm_length"};
     k.insert(k.end(), std::begin(kSteeredHeights), std::end(kSteeredHeights));
+    k.insert(k.end(), std::begin(kSteeredLengths), std::end(kSteeredLengths));
+    for (const auto& [length, height] : kLevelLengths) k.emplace_back(length);
     for (const SectionControl& c : kControls) {
       if (c.key) k.emplace_back(c.key);
     }
@@ -419,7 +497,13 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   if (options.maxBuilds < 1) throw InvalidInput("mannequin fit: at least one build is needed");
   const std::map<std::string, double> table = completedSurveyTable(sex, measurements, options.resourcesDir);
   const std::vector<std::string>& steeredKeys = steeredMeasurementKeys();
-  const auto steered = [&](const std::string& key) { return std::find(steeredKeys.begin(), steeredKeys.end(), key) != steeredKeys.end(); };
+  const auto steered = [&](const std::string& key) {
+    for (const auto& [length, height] : kLevelLengths) {
+      if (key == length && measurements.count(height)) return false;  // the height sets the level
+    }
+    if (!steeredFor(sex, key)) return false;
+    return std::find(steeredKeys.begin(), steeredKeys.end(), key) != steeredKeys.end();
+  };
   MannequinFit fit;
   fit.parameters = mannequinFromSurveyTable(sex, table);
   Fitter fitter(measurements);

@@ -61,7 +61,8 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
         if (!v || key == "inside_leg_length") continue;
         const MeasurementDefinition* d = findMeasurement(key);
         const bool girth = d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth;
-        double k = girth ? g : s;
+        // Breadths across the trunk go with its girths, lengths along the body with the stature.
+        double k = girth || key == "bust_point_to_bust_point" ? g : s;
         // Shape: a fuller or slimmer waist and hip for the same size.
         if (key == "waist_girth") k *= 1.0 + 0.03 * std::sin(1.7 * i);
         if (key == "hip_girth") k *= 1.0 - 0.03 * std::cos(1.3 * i);
@@ -88,6 +89,12 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
         const bool girth = d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth;
         const double limit = girth ? 2.0 : 3.0;
         const bool known = knownGaps.count({sex, i, key}) > 0;
+        if (!fit.measurements.at(key).steered) {
+          // Asked with what sets it (the outside leg with the waist's height) or not steered
+          // for this sex: reported only.
+          std::printf("%-7s %3d %-18s %9.1f %9.1f %+7.2f  (reported)\n", "", i, key.c_str(), value, got, got - value);
+          continue;
+        }
         (girth ? worstGirth : worstLength) = std::max(girth ? worstGirth : worstLength, std::abs(got - value));
         const bool ok = std::abs(got - value) <= limit;
         failures += !ok;
@@ -99,6 +106,32 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
     }
   }
   std::printf("worst girth error %.2f mm (limit 2), worst length error %.2f mm (limit 3), %d over\n", worstGirth, worstLength, failures);
+}
+
+// A pattern maker's set: lengths along the body in place of the levels they run from. The
+// outside leg sets the waist's level and the back length the cervicale's.
+TEST(MannequinFit, LengthsInPlaceOfHeightsSetTheirLevels) {
+  for (const Sex sex : {Sex::Female, Sex::Male}) {
+    const MannequinFit base = fitMannequin(sex, {});
+    for (const auto& [s, g] : {std::pair{0.95, 1.06}, std::pair{1.05, 0.94}}) {
+      std::map<std::string, double> request;
+      for (const char* key : {"stature", "inside_leg_length", "outside_leg_length", "back_neck_to_waist"}) {
+        request[key] = s * base.measurement.measurements.valueMm(key).value();
+      }
+      // A longer back than the stature alone gives, and a shorter outside leg.
+      request["back_neck_to_waist"] += 12.0, request["outside_leg_length"] -= 10.0;
+      for (const char* key : {"bust_girth", "waist_girth", "hip_girth"}) request[key] = g * base.measurement.measurements.valueMm(key).value();
+      const auto start = std::chrono::steady_clock::now();
+      const MannequinFit fit = fitMannequin(sex, request);
+      printFit(sex == Sex::Female ? "female" : "male", fit, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      for (const auto& [key, value] : request) {
+        EXPECT_TRUE(fit.measurements.at(key).steered) << key;
+        const MeasurementDefinition* d = findMeasurement(key);
+        const bool girth = d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth;
+        EXPECT_NEAR(fit.measurements.at(key).achievedMm.value_or(NAN), value, girth ? 2.0 : 3.0) << key;
+      }
+    }
+  }
 }
 
 // The rest of a partial measurement set from the survey table: lengths with the stature,

@@ -41,7 +41,9 @@ struct MannequinFit {
 };
 
 /// The measurement keys that fitMannequin steers towards a request; any other given key is
-/// reported next to what the body gives.
+/// reported next to what the body gives. outside_leg_length and back_neck_to_waist are
+/// steered through the level they run from (the waist, the cervicale) where that level's
+/// height (waist_height, cervicale_height) is not given too; given with it, they are reported.
 [[nodiscard]] const std::vector<std::string>& steeredMeasurementKeys();
 
 /// The survey table of a sex completed from a partial measurement set (our keys, mm): the
