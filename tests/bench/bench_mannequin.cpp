@@ -47,14 +47,17 @@ void BM_FitMannequinFourMeasurements(benchmark::State& state) {
 }
 BENCHMARK(BM_FitMannequinFourMeasurements)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Every steered key at once: heights, trunk, leg and arm girths (a larger woman's).
+// Every steered key at once: heights, trunk, leg and arm girths, the bust-point breadth and
+// the shoulder length (a larger woman's).
 void BM_FitMannequinEverySteeredKey(benchmark::State& state) {
   const MannequinFit base = fitMannequin(Sex::Female, {});
   std::map<std::string, double> request;
   for (const std::string& key : steeredMeasurementKeys()) {
     if (const auto v = base.measurement.measurements.valueMm(key); v && key != "inside_leg_length") {
       const MeasurementDefinition* d = findMeasurement(key);
-      request[key] = *v * (d->method == MeasurementMethod::Girth ? 1.06 : 1.02);
+      // Girths and the breadth across the bust 6 % larger, lengths 2 %.
+      const bool across = d->method == MeasurementMethod::Girth || key == "bust_point_to_bust_point";
+      request[key] = *v * (across ? 1.06 : 1.02);
     }
   }
   state.counters["keys"] = static_cast<double>(request.size());
