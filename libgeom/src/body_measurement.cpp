@@ -128,7 +128,9 @@ class BodyMeasurer {
         // fit gap² linearly over the last levels with two whole legs and solve gap = 0.
         if (const auto estimate = extrapolatedCrotch(k)) yc = *estimate, confidence = 0.6;
       }
-      const Level l = sweep_.levelAt(yc);
+      // In depth, the middle of the trunk's loop 10 mm up, where it is whole (just above the
+      // join it may be a sliver between the thighs, and under noise another one).
+      const Level l = sweep_.levelAt(yc + 10.0);
       const auto t = sweep_.trunk(l);
       found("crotch", {0.0, yc, t ? l.loops[*t].centroid.y() : 0.0}, confidence);
       return;
@@ -310,11 +312,18 @@ class BodyMeasurer {
       if (level.y <= crotch->y() || level.y >= waist->y()) continue;
       const auto t = sweep_.trunk(level);
       if (!t) continue;
-      std::optional<Eigen::Vector3d> best;
+      // The most rearward z, across at the middle of the points within 2 mm of it: on a flat
+      // seat the single most rearward point wanders from side to side under noise.
+      double rear = 1e300;
       for (const auto& p : level.loops[*t].points) {
-        if (std::abs(p.x()) < 0.06 * stature_ && (!best || p.y() < best->z())) best = Eigen::Vector3d(p.x(), level.y, p.y());
+        if (std::abs(p.x()) < 0.06 * stature_) rear = std::min(rear, p.y());
       }
-      if (best) back.push_back(*best);
+      double sumX = 0.0;
+      int n = 0;
+      for (const auto& p : level.loops[*t].points) {
+        if (std::abs(p.x()) < 0.06 * stature_ && p.y() < rear + 2.0) sumX += p.x(), ++n;
+      }
+      if (n > 0) back.emplace_back(sumX / n, level.y, rear);
     }
     if (back.empty()) {
       missing("hip_back", "no trunk between the crotch and the waist");

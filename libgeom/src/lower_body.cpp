@@ -205,11 +205,13 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
   // round the right half of the merged loop (the tape passes between the thighs).
   std::vector<double> ys, gs;
   std::vector<Eigen::Vector2d> backs;  // the back of the right thigh at each level (x, z)
+  std::vector<bool> apart;             // the right leg's own loop at that level (not merged)
   for (const Level& level : body.sweep.levels()) {
     if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.02 * body.stature) continue;
     // (A loop closed only by bridging a hole is not a tape's girth: left out.)
     std::vector<Eigen::Vector2d> points;
-    if (const auto leg = body.sweep.leg(level, kRight)) {
+    const auto leg = body.sweep.leg(level, kRight);
+    if (leg) {
       if (!level.loops[*leg].bridged) points = level.loops[*leg].points;
     } else if (const auto t = body.sweep.trunk(level); t && !level.loops[*t].bridged) {
       for (const auto& p : level.loops[*t].points) {
@@ -223,6 +225,7 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero(), back = points.front();
     for (const auto& p : points) centre += p / static_cast<double>(points.size()), back = p.y() < back.y() ? p : back;
     backs.emplace_back(centre.x(), back.y());
+    apart.push_back(leg.has_value());
   }
   const double spacing = body.sweep.levels().size() > 1 ? body.sweep.levels()[1].y - body.sweep.levels()[0].y : 5.0;
   // The growth over two level spacings (noise in one level's girth moves it little). Going
@@ -242,8 +245,16 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
       // thighs), the growth there is not known: the last whole level's girth.
       const bool hidden = i + 2 < ys.size() && ys[i + 2] - ys[i + 1] > 1.5 * spacing;
       const double t = hidden ? 0.0 : s;
-      // The fold's level, on the back of the thigh.
-      const Eigen::Vector2d b = backs[i + 1] + t * (backs[i] - backs[i + 1]);
+      // The fold's level, on the back of the thigh; across, at the middle of the thigh's own
+      // loop at the nearest level below where it is apart (the right half of a merged loop
+      // has its middle towards the body's midline, and noise merges thighs near each other).
+      Eigen::Vector2d b = backs[i + 1] + t * (backs[i] - backs[i + 1]);
+      for (size_t j = i + 1; j-- > 0;) {
+        if (apart[j]) {
+          b.x() = backs[j].x();
+          break;
+        }
+      }
       record.found("gluteal_fold_right", {b.x(), ys[i + 1] + t * (ys[i] - ys[i + 1]), b.y()}, 0.5);
       record.put("thigh_girth", gs[i + 1] + t * (gs[i] - gs[i + 1]), {"crotch", "gluteal_fold_right"});
       return;
