@@ -169,8 +169,12 @@ class BodyMeasurer {
         const double y = levels[k].y;
         if (y > 0.86 * stature_) continue;
         if (y < 0.60 * stature_) break;
-        if (!sweep_.trunk(levels[k]) || !sweep_.arm(levels[k], s) || sweep_.arm(levels[k + 1 < levels.size() ? k + 1 : k], s)) continue;
-        const double ya = bisect(levels[k + 1].y, y, [&](double h) { return sweep_.arm(sweep_.levelAt(h), s).has_value(); });
+        // The arm beside a trunk here, and not above: a hole at the armpit leaves the trunk's
+        // section above open (no loop) while the arm's already is one, and the arm is then
+        // beside the trunk for the first time here.
+        const auto beside = [&](const Level& l) { return sweep_.trunk(l) && sweep_.arm(l, s); };
+        if (!beside(levels[k]) || beside(levels[k + 1 < levels.size() ? k + 1 : k])) continue;
+        const double ya = bisect(levels[k + 1].y, y, [&](double h) { return beside(sweep_.levelAt(h)); });
         if (const auto above = armpitAboveHole(sweep_, k, s)) {  // a hole in the armpit
           found("armpit_" + side(s), *above, 0.6);
           done = true;
