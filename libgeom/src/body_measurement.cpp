@@ -126,7 +126,11 @@ class BodyMeasurer {
         // A hole at the crotch (a depth camera does not see it) joins the legs too early.
         // The inner thighs meet like an arch, the gap between them closing as √(y_c − y):
         // fit gap² linearly over the last levels with two whole legs and solve gap = 0.
-        if (const auto estimate = extrapolatedCrotch(k)) yc = *estimate, confidence = 0.6;
+        if (const auto estimate = extrapolatedCrotch(k)) {
+          yc = *estimate, confidence = 0.6;
+        } else if (const auto inside = insideTheCrotchHole(k, yc)) {
+          yc = *inside, confidence = 0.4;
+        }
       }
       // In depth, the middle of the trunk's loop 10 mm up, where it is whole (just above the
       // join it may be a sliver between the thighs, and under noise another one).
@@ -136,6 +140,27 @@ class BodyMeasurer {
       return;
     }
     missing("crotch", "no level between 0.30 and 0.62 of the height where two legs join one trunk (legs together, a seated pose, or not a body)");
+  }
+
+  // Where the legs stay well apart up to a hole at the crotch (a mannequin's thighs, lofted
+  // apart and joined by the trunk's bowl), their gap does not close towards a point below
+  // it: they join somewhere inside the hole, taken at its middle, between `mergeY` (where the
+  // bridged loops first join) and the first level above whose trunk loop is whole. None where
+  // the thighs nearly touch below the hole (within 8 mm: they merge where it begins) or no
+  // whole trunk comes within 0.05 of the stature.
+  std::optional<double> insideTheCrotchHole(size_t mergeLevel, double mergeY) const {
+    const auto& levels = sweep_.levels();
+    for (size_t k = mergeLevel; k-- > 0;) {
+      const auto l = sweep_.leg(levels[k], kLeft), r = sweep_.leg(levels[k], kRight);
+      if (!l || !r || levels[k].loops[*l].bridged || levels[k].loops[*r].bridged) continue;
+      if (levels[k].loops[*l].min.x() - levels[k].loops[*r].max.x() < 8.0) return std::nullopt;
+      break;
+    }
+    for (size_t k = mergeLevel; k < levels.size() && levels[k].y < levels[mergeLevel].y + 0.05 * stature_; ++k) {
+      const auto t = sweep_.trunk(levels[k]);
+      if (t && !levels[k].loops[*t].bridged) return 0.5 * (mergeY + levels[k].y);
+    }
+    return std::nullopt;
   }
 
   std::optional<double> extrapolatedCrotch(size_t mergeLevel) const {
