@@ -11,6 +11,7 @@
 #include <string>
 
 #include "armpit_hole.hpp"
+#include "back_midline.hpp"
 #include "body_record.hpp"
 #include "body_sweep.hpp"
 #include "chest_peak.hpp"
@@ -343,7 +344,7 @@ class BodyMeasurer {
 
   // Cervicale: on the back midline, the sharpest bend between the neck and the back.
   void findCervicale() {
-    // The back midline profile z(y) of the sagittal section (x = 0), every 2 mm.
+    // The sagittal section (x = 0) and its back, the most rearward crossing at y.
     const Section sagittal = sweep_.slicer().section(Plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()));
     const auto backAt = [&](double y) {
       double back = 1e300;
@@ -357,19 +358,23 @@ class BodyMeasurer {
       }
       return back;
     };
+    // The profile fitted to the vertices round the midline (backMidline): read off the cut
+    // alone, 1 mm of vertex noise moved cervicale by up to 9 mm.
+    constexpr double kWindow = 20.0;  // mm either side: the slope over a vertebra or two
+    const BackMidline midline = backMidline(mesh_, sagittal, 0.80 * stature_ - kWindow, 0.92 * stature_);
+    const auto profileAt = [&](double y) { return midline.at(y); };
     // Going up the back, the profile leans forward until the nape's hollow under the skull
     // (its most forward point, 0.84–0.92 H); cervicale is below it, at the sharpest bend from
     // the sloping upper back into the upright neck (not the most rearward point).
     double nape = 0.0, napeZ = -1e300;
     for (double y = 0.84 * stature_; y <= 0.92 * stature_; y += 2.0) {
-      const double z = backAt(y);
+      const double z = profileAt(y);
       if (z < 1e299 && z > napeZ) napeZ = z, nape = y;
     }
-    constexpr double kWindow = 20.0;  // mm either side: the slope over a vertebra or two
     std::vector<std::pair<double, double>> bends;  // (y, change of slope)
     double bestBend = -1e300;
     for (double y = 0.80 * stature_; y + kWindow <= nape; y += 2.0) {
-      const double below = backAt(y - kWindow), here = backAt(y), above = backAt(y + kWindow);
+      const double below = profileAt(y - kWindow), here = profileAt(y), above = profileAt(y + kWindow);
       if (below > 1e299 || here > 1e299 || above > 1e299) continue;
       bends.emplace_back(y, (here - below) / kWindow - (above - here) / kWindow);
       bestBend = std::max(bestBend, bends.back().second);
@@ -384,12 +389,12 @@ class BodyMeasurer {
       if (bend >= 0.8 * bestBend) sumY += y * bend, sumW += bend;
     }
     const double best = sumY / sumW;
-    found("cervicale", {0.0, best, backAt(best)}, 0.6);
+    found("cervicale", {0.0, best, profileAt(best)}, 0.6);
     // Down the spine to the waist: the outer hull arc of the midline section, bridging the
     // hollow of the lower back as a tape does.
     const auto waist = at("waist_side_left");
     if (!waist) return cannot("back_neck_to_waist", "no waist level");
-    const Eigen::Vector3d from(0.0, best, backAt(best)), to(0.0, waist->y(), backAt(waist->y()));
+    const Eigen::Vector3d from(0.0, best, profileAt(best)), to(0.0, waist->y(), backAt(waist->y()));
     const auto loop = loopNear(sagittal, from);
     const double arc = loop && to.z() < 1e299 ? sectionArcLength(sagittal.contours[*loop], sagittal.plane, from, to, true).length : 0.0;
     // An arc shorter than its chord ran on another piece of the section (holes split it).
