@@ -6,6 +6,7 @@ add_library(sartor_geom
   src/back_midline.cpp
   src/body_measurement.cpp
   src/body_sweep.cpp
+  src/bust_apex.cpp
   src/chest_peak.cpp
   src/convex_envelope.cpp
   src/convex_hull_2d.cpp

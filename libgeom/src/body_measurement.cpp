@@ -14,6 +14,7 @@
 #include "back_midline.hpp"
 #include "body_record.hpp"
 #include "body_sweep.hpp"
+#include "bust_apex.hpp"
 #include "chest_peak.hpp"
 #include "lower_body.hpp"
 #include "shoulder_neck.hpp"
@@ -212,7 +213,8 @@ class BodyMeasurer {
         missing("bust_point_" + side(s), "no trunk section below the armpits");
         continue;
       }
-      const Eigen::Vector3d peak = peakCentre(front, +1);
+      // Across the front at that level, the apex of the breast (bustApex).
+      const Eigen::Vector3d peak = bustApex(sweep_, peakCentre(front, +1), s);
       if (std::abs(peak.x()) >= 0.03 * stature_) {
         found("bust_point_" + side(s), peak, 0.7);
         continue;
@@ -222,7 +224,7 @@ class BodyMeasurer {
       // the stature) and the most forward point on this side there.
       flatChest_ = true;
       if (const auto p = pectoralPeak(sweep_, top, bottom, s)) {
-        found("bust_point_" + side(s), *p, 0.4);
+        found("bust_point_" + side(s), bustApex(sweep_, *p, s), 0.4);
         continue;
       }
       // (Never above the band: a short arm pit must not put the bust among the arms.)
@@ -500,19 +502,29 @@ class BodyMeasurer {
     // A flat chest has no fold under it: halfway down to the natural waist (where the fold
     // is on the GarmentCode woman, 0.682 of her stature).
     if (const auto w = at("waist_side_left"); flatChest_ && w) return 0.5 * (start + w->y());
-    double previous = 1e300;
+    // The front at each level going down, (y, z).
+    std::vector<std::pair<double, double>> fronts;
     for (auto it = sweep_.levels().rbegin(); it != sweep_.levels().rend(); ++it) {
       const Level& l = *it;
-      const double y = l.y;
-      if (y >= start || y <= start - 0.1 * stature_) continue;
+      if (l.y >= start || l.y <= start - 0.1 * stature_) continue;
       const auto t = sweep_.trunk(l);
       if (!t) return std::nullopt;
       double front = -1e300;
       for (const auto& p : l.loops[*t].points) {
         if (std::abs(std::abs(p.x()) - x) < 15.0) front = std::max(front, p.y());
       }
-      if (front > previous + 0.2) return y + options_.sectionSpacing;  // it turned forward again
-      previous = std::min(previous, front);
+      if (front > -1e299) fronts.emplace_back(l.y, front);
+    }
+    // The fold: the level of the least front once the front comes forward again by kTurn,
+    // counted only below the breast's flat top (kBelow under the first level: there a scan's
+    // noise turns the front forward and stopped the descent one level below the bust), then
+    // between the levels the vertex of the parabola through the fronts within ±10 mm (the
+    // fold's level in the sweep's 5 mm steps moved the girth by up to 8 mm under noise).
+    constexpr double kTurn = 0.2, kBelow = 5.0;  // mm
+    double least = 1e300, leastY = 0.0;
+    for (const auto& [y, front] : fronts) {  // (not entered without fronts)
+      if (front > least + kTurn && least < fronts.front().second - kBelow) return leastOfParabola(fronts, leastY, 10.0);
+      if (front < least) least = front, leastY = y;
     }
     return start - 0.035 * stature_;  // no fold: the proportion below the bust
   }

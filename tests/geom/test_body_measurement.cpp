@@ -157,8 +157,8 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
     const Eigen::Vector3d d = h ? Eigen::Vector3d(h->position - l.position) : Eigen::Vector3d::Constant(NAN);
     std::printf("%-24s %9.2f %9.2f %9.2f   holes: (%+.1f, %+.1f, %+.1f)\n", name.c_str(), moved(a), moved(b), moved(c), d.x(), d.y(), d.z());
     // Reported only: the vertex (on a flat crown noise moves it sideways; its height, the
-    // stature, is asserted below) and the bust points (a flat-fronted band, as below).
-    if (name == "vertex" || name.rfind("bust_point", 0) == 0) continue;
+    // stature, is asserted below).
+    if (name == "vertex") continue;
     EXPECT_LE(moved(a), 10.0) << "noise: " << name;
     EXPECT_LE(moved(b), 10.0) << "holes: " << name;
     EXPECT_LE(moved(c), 0.01) << "z-up: " << name;
@@ -169,12 +169,9 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
     // (NaN in the table: not taken on that mesh.)
     std::printf("%-18s %9.1f %+9.2f %+9.2f %+9.2f %5.0f\n", key.c_str(), m.valueMm, value(a) - m.valueMm, value(b) - m.valueMm,
                 value(c) - m.valueMm, allowable(key));
-    // Reported only, known gaps: the bust-point breadth (a flat-fronted band moves the points),
-    // and the spine length with holes, which needs a closed midline section (the crown hole
-    // opens it).
-    if (key == "bust_point_to_bust_point") continue;
-    // Also reported under noise only, known gaps of this version: the armscye girth (+10 mm:
-    // its plane hangs on the acromion, which the noise moves by about 7 mm, inside the
+    // Reported only, known gaps of this version: the spine length with holes, which needs a
+    // closed midline section (the crown hole opens it); and under noise the armscye girth
+    // (+10 mm: its plane hangs on the acromion, which the noise moves by about 7 mm, inside the
     // landmarks' 10 mm but enough to move the plane over the shoulder), the arm length (+8 mm
     // on both bodies: the tape's plane, set by the acromion, elbow and wrist, turns as they
     // move 3–4 mm; smoothing the tape does not change it) and the neck base girth (+6 to
