@@ -392,19 +392,28 @@ class BodyMeasurer {
     }
     const double best = sumY / sumW;
     found("cervicale", {0.0, best, profileAt(best)}, 0.6);
-    // Down the spine to the waist: the outer hull arc of the midline section, bridging the
-    // hollow of the lower back as a tape does.
+    // Down the spine to the waist: the hull of the back midline profile (the cut's most
+    // rearward crossing every 2 mm), bridging the hollow of the lower back as a tape does.
+    // (Read off the crossings rather than one loop of the section: a hole at the crown or the
+    // crotch opens the loop.)
     const auto waist = at("waist_side_left");
     if (!waist) return cannot("back_neck_to_waist", "no waist level");
-    const Eigen::Vector3d from(0.0, best, profileAt(best)), to(0.0, waist->y(), backAt(waist->y()));
-    const auto loop = loopNear(sagittal, from);
-    const double arc = loop && to.z() < 1e299 ? sectionArcLength(sagittal.contours[*loop], sagittal.plane, from, to, true).length : 0.0;
-    // An arc shorter than its chord ran on another piece of the section (holes split it).
-    if (arc >= (to - from).norm() - 1.0 && arc > 0.0) {
-      put("back_neck_to_waist", arc, {"cervicale", "waist_side_left"});
-    } else {
-      cannot("back_neck_to_waist", "the midline section is not a closed loop (a hole at the crown or the crotch)");
+    const Eigen::Vector2d from(best, profileAt(best)), to(waist->y(), backAt(waist->y()));  // (y, z)
+    std::vector<Eigen::Vector2d> profile{to};
+    for (double y = waist->y() + 2.0; y < best; y += 2.0) {
+      const double z = backAt(y);
+      if (z > 1e299) return cannot("back_neck_to_waist", "the back midline has a gap between the waist and cervicale");
+      profile.emplace_back(y, z);
     }
+    profile.push_back(from);
+    if (to.y() > 1e299 || profile.size() < 3) return cannot("back_neck_to_waist", "no back midline between the waist and cervicale");
+    // In (s, t): s up the chord, t out of the back (−z).
+    const Eigen::Vector2d e = (from - to).normalized();
+    Eigen::Vector2d n(-e.y(), e.x());
+    if (n.y() > 0.0) n = -n;
+    std::vector<Eigen::Vector2d> st;
+    for (const auto& p : profile) st.emplace_back(e.dot(p - to), n.dot(p - to));
+    put("back_neck_to_waist", tapeOverProfile(st), {"cervicale", "waist_side_left"});
   }
 
   void put(const std::string& key, double value, std::vector<std::string> landmarks) { record_.put(key, value, std::move(landmarks)); }

@@ -169,23 +169,15 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
     // (NaN in the table: not taken on that mesh.)
     std::printf("%-18s %9.1f %+9.2f %+9.2f %+9.2f %5.0f\n", key.c_str(), m.valueMm, value(a) - m.valueMm, value(b) - m.valueMm,
                 value(c) - m.valueMm, allowable(key));
-    // Reported only, known gaps of this version: the spine length with holes, which needs a
-    // closed midline section (the crown hole opens it); and under noise the armscye girth
+    // Reported under noise only, known gaps of this version: the armscye girth
     // (+10 mm: its plane hangs on the acromion, which the noise moves by about 7 mm, inside the
     // landmarks' 10 mm but enough to move the plane over the shoulder), the arm length (+8 mm
     // on both bodies: the tape's plane, set by the acromion, elbow and wrist, turns as they
     // move 3–4 mm; smoothing the tape does not change it) and the neck base girth (+6 to
     // +9 mm: its plane grazes the shoulders and the top of the chest, where noise moves the
     // loop's points across the plane by several millimetres, and it hangs on cervicale).
-    const bool noiseGap = key == "arm_length" || key == "armscye_girth" || key == "neck_base_girth";
-    const bool holesGap = key == "back_neck_to_waist";
-    if (noiseGap || holesGap) {
-      if (!holesGap) {
-        EXPECT_NEAR(value(b), m.valueMm, allowable(key)) << "holes: " << key;
-      }
-      if (!noiseGap) {
-        EXPECT_NEAR(value(a), m.valueMm, allowable(key)) << "noise: " << key;
-      }
+    if (key == "arm_length" || key == "armscye_girth" || key == "neck_base_girth") {
+      EXPECT_NEAR(value(b), m.valueMm, allowable(key)) << "holes: " << key;
       EXPECT_NEAR(value(c), m.valueMm, 0.01) << "z-up: " << key;
       continue;
     }
