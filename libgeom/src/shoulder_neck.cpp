@@ -765,8 +765,12 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
     const Eigen::Vector3d f = *record.at("front_neck_point");
     const double waist = record.at("waist_side_left")->y();
     std::vector<Eigen::Vector2d> profile;  // (y, z)
+    // From the level below the waist, so that the tape can start at the waist itself (from
+    // the first level above it, it moved by a level's 5 mm when noise moved the waist by 1).
+    const Level* below = nearestLevel(body.sweep, waist);
+    if (below && below->y > waist && below != &body.sweep.levels().front()) --below;
     for (const Level& level : body.sweep.levels()) {
-      if (level.y < waist || level.y >= f.y()) continue;
+      if (level.y < (below ? below->y : waist) || level.y >= f.y()) continue;
       const auto t = body.sweep.trunk(level);
       if (!t) continue;
       const ConvexEnvelope hull = convexEnvelope(level.loops[*t].points);
@@ -779,10 +783,17 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
       }
       if (z > -1e299) profile.emplace_back(level.y, z);
     }
+    // The first point at the waist, between the two levels round it.
+    if (profile.size() >= 2 && profile[0].x() < waist && profile[1].x() >= waist) {
+      const double u = (waist - profile[0].x()) / (profile[1].x() - profile[0].x());
+      profile[0] = Eigen::Vector2d(waist, profile[0].y() + u * (profile[1].y() - profile[0].y()));
+    } else if (!profile.empty() && profile[0].x() < waist) {
+      profile.erase(profile.begin());
+    }
     if (profile.size() < 3) {
       record.cannot("front_neck_to_waist", "no trunk sections between the waist and the front neck point");
     } else {
-      // The profile's first point is at the waist; the tape ends at the front neck point.
+      // The tape ends at the front neck point.
       profile.emplace_back(f.y(), f.z());
       // In (s, t) = (y, z) the chord runs up the front; the hull is on the +z side.
       const Eigen::Vector2d a = profile.front(), e = (profile.back() - a).normalized();
