@@ -118,13 +118,17 @@ Girth measureGirth2d(const std::vector<Eigen::Vector2d>& q, const GirthOptions& 
   const Eigen::MatrixXd typeValues = resampleLoop(q, start, options.typeValuePoints);
   girth.curve = nurbs::interpolateClosed(typeValues, 3, nurbs::Parameterization::Centripetal).curve;
   girth.fitRms = rmsDistance(q, start, girth.curve);
-  if (girth.fitRms > options.noiseThreshold && static_cast<int>(q.size()) > options.approximationControlPoints + 3) {
+  // At least four of the loop's points to a control point: with 30 control points on a
+  // limb's loop of 60 points (a wrist, the armscye) the least-squares curve still followed a
+  // scan's noise from point to point, and its envelope rode the noise's peaks (+4 mm).
+  const int nControl = std::min(options.approximationControlPoints, std::max(8, static_cast<int>(q.size()) / 4));
+  if (girth.fitRms > options.noiseThreshold && static_cast<int>(q.size()) > nControl + 3) {
     // A noisy section: a periodic least-squares curve of the whole dense loop smooths it.
     Eigen::MatrixXd dense(static_cast<Eigen::Index>(q.size()), 2);
     for (size_t k = 0; k < q.size(); ++k) dense.row(static_cast<Eigen::Index>(k)) = q[(start + k) % q.size()].transpose();
     nurbs::ApproximationOptions approx;
     approx.closed = true;
-    approx.nControlPoints = options.approximationControlPoints;
+    approx.nControlPoints = nControl;
     girth.curve = nurbs::approximate(dense, approx).curve;
     girth.fit = GirthFit::Approximation;
     girth.fitRms = rmsDistance(q, start, girth.curve);

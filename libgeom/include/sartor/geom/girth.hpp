@@ -23,7 +23,8 @@ struct GirthOptions {
   /// RMS distance (mm) of the dense loop from the interpolated curve above which the section
   /// counts as noisy and the least-squares approximation is used instead.
   double noiseThreshold = 0.4;
-  /// Control points of that approximation (the distinct ones of the periodic curve).
+  /// Control points of that approximation (the distinct ones of the periodic curve); at most
+  /// a quarter of the loop's points, and at least 8.
   int approximationControlPoints = 30;
   /// Samples of the fitted curve that its convex envelope is taken over.
   int envelopeSamples = 2048;
