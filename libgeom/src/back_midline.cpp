@@ -14,6 +14,7 @@ constexpr double kWindow = 15.0;     // mm either side in height
 constexpr double kMaxWindow = 40.0;
 constexpr int kEnoughVertices = 40;
 constexpr int kEachSide = 5;
+constexpr int kMostVertices = 160;
 constexpr double kMaxOff = 3.0;  // mm
 
 // The most rearward crossing of the section at each whole millimetre from `lo`, in one pass
@@ -85,9 +86,12 @@ BackMidline backMidline(const TriangleMesh& mesh, const Section& sagittal, doubl
       out.z.push_back(cut);
       continue;
     }
+    // On a dense mesh every k-th vertex by height, at most about kMostVertices of them: the
+    // fit needs no more, and the cost stays that of a coarse mesh's.
+    const auto stride = std::max<std::ptrdiff_t>(1, (last - first) / kMostVertices);
     Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
     Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
-    for (auto p = first; p != last; ++p) {
+    for (auto p = first; p < last; p += std::min(stride, last - p)) {
       const double t = p->x() - y, u = 1.0 - (t / h) * (t / h), w = u * u;
       const Eigen::Vector4d row(1.0, t, t * t, p->y() * p->y());
       normal += w * row * row.transpose(), rhs += w * p->z() * row;
