@@ -169,13 +169,13 @@ TEST_P(NoiseHolesAndZUp, StayWithinTheAllowableDifferences) {
     // (NaN in the table: not taken on that mesh.)
     std::printf("%-18s %9.1f %+9.2f %+9.2f %+9.2f %5.0f\n", key.c_str(), m.valueMm, value(a) - m.valueMm, value(b) - m.valueMm,
                 value(c) - m.valueMm, allowable(key));
-    // Reported under noise only, known gaps of this version: the armscye girth
-    // (+10 mm: its plane hangs on the acromion, which the noise moves by about 7 mm, inside the
-    // landmarks' 10 mm but enough to move the plane over the shoulder), the arm length (+8 mm
-    // on both bodies: the tape's plane, set by the acromion, elbow and wrist, turns as they
-    // move 3–4 mm; smoothing the tape does not change it) and the neck base girth (+6 to
-    // +9 mm: its plane grazes the shoulders and the top of the chest, where noise moves the
-    // loop's points across the plane by several millimetres, and it hangs on cervicale).
+    // Reported under noise only, known gaps of this version (this seed; the seeds of
+    // OtherNoiseSeeds keep them inside the allowance): the armscye girth (+7 mm on both
+    // bodies) and the arm length (+8 and +7 mm), which both start at the right acromion, and
+    // this seed moves it 3-4 mm in and up on both bodies (the shoulder's top profile, one or two
+    // mesh edges deep, tilts by 2-3 mm over 40 mm); and the neck base girth (+6 and +10 mm at
+    // the lowest lift, 3 mm: its plane grazes the shoulders and the top of the chest, where
+    // 1 mm of noise moves the loop by several millimetres in the plane).
     if (key == "arm_length" || key == "armscye_girth" || key == "neck_base_girth") {
       EXPECT_NEAR(value(b), m.valueMm, allowable(key)) << "holes: " << key;
       EXPECT_NEAR(value(c), m.valueMm, 0.01) << "z-up: " << key;
@@ -421,3 +421,29 @@ TEST(BodyMeasurement, LowerBodyLengthsOfTheGarmentCodeBodiesAgainstTheSurvey) {
     }
   }
 }
+
+// The same noise with other seeds: a measurement that passes with one seed only is not robust.
+// Every key is asserted, the noise gaps above too (inside the allowance with these seeds).
+class OtherNoiseSeeds : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OtherNoiseSeeds, StayWithinTheAllowableDifferences) {
+  SKIP_WITHOUT_DATA(kData / "garmentcode" / "bodies" / (GetParam() + ".obj"));
+  const TriangleMesh clean = garmentCodeBody(GetParam());
+  const BodyMeasurement reference = measureBody(clean);
+  const std::vector<unsigned> seeds{1, 2, 3};
+  std::vector<BodyMeasurement> noisy;
+  for (unsigned seed : seeds) noisy.push_back(measureBody(withNoise(clean, seed)));
+  std::printf("%s\n%-26s %9s", GetParam().c_str(), "key", "clean");
+  for (unsigned seed : seeds) std::printf("  seed %-3u", seed);
+  std::printf(" %5s\n", "E");
+  for (const auto& [key, m] : reference.measurements.values) {
+    std::vector<double> d;
+    for (const BodyMeasurement& x : noisy) d.push_back(x.measurements.valueMm(key).value_or(NAN) - m.valueMm);
+    std::printf("%-26s %9.1f", key.c_str(), m.valueMm);
+    for (double x : d) std::printf(" %+9.2f", x);
+    std::printf(" %5.0f\n", allowable(key));
+    for (size_t i = 0; i < seeds.size(); ++i) EXPECT_NEAR(d[i], 0.0, allowable(key)) << "seed " << seeds[i] << ": " << key;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BodyMeasurement, OtherNoiseSeeds, ::testing::Values("mean_female", "mean_male"));
