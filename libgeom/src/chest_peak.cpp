@@ -9,18 +9,23 @@ namespace sartor::geom {
 
 std::optional<Eigen::Vector3d> pectoralPeak(const BodySweep& sweep, double top, double bottom, int side) {
   const double H = sweep.stature();
-  std::vector<Eigen::Vector3d> front;  // from the top down: the band's most forward point
+  // From the top down: the band's most forward point on this side, and its z averaged with
+  // the other side's (one bust level for both: on its own, one side's profile took a bump
+  // 17 mm higher for its peak under a scan's noise).
+  std::vector<Eigen::Vector3d> front;
+  std::vector<double> both;
   const auto& levels = sweep.levels();
   for (auto it = levels.rbegin(); it != levels.rend(); ++it) {
     if (it->y > top || it->y < bottom) continue;
     const auto t = sweep.trunk(*it);
     if (!t) continue;
-    std::optional<Eigen::Vector3d> best;
+    std::optional<Eigen::Vector3d> best, other;
     for (const auto& p : it->loops[*t].points) {
       const double out = p.x() * side;
       if (out >= 0.02 * H && out <= 0.06 * H && (!best || p.y() > best->z())) best = Eigen::Vector3d(p.x(), it->y, p.y());
+      if (-out >= 0.02 * H && -out <= 0.06 * H && (!other || p.y() > other->z())) other = Eigen::Vector3d(p.x(), it->y, p.y());
     }
-    if (best) front.push_back(*best);
+    if (best) front.push_back(*best), both.push_back(other ? 0.5 * (best->z() + other->z()) : best->z());
   }
   const int n = static_cast<int>(front.size());
   if (n < 9) return std::nullopt;
@@ -30,7 +35,7 @@ std::optional<Eigen::Vector3d> pectoralPeak(const BodySweep& sweep, double top, 
   for (int k = 0; k < n; ++k) {
     double sum = 0.0;
     int m = 0;
-    for (int j = std::max(0, k - 2); j <= std::min(n - 1, k + 2); ++j) sum += front[j].z(), ++m;
+    for (int j = std::max(0, k - 2); j <= std::min(n - 1, k + 2); ++j) sum += both[j], ++m;
     z[k] = sum / m;
   }
   constexpr int kReach = 3;           // a local maximum over ±3 levels
