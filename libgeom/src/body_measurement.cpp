@@ -301,6 +301,38 @@ class BodyMeasurer {
     found("waist_side_right", {loop.min.x(), y, loop.centroid.y()}, 0.7);
   }
 
+  // The rear of a level's buttocks: on each side of the cleft, the vertex of the parabola
+  // z(x) through the points within 30 mm of that side's most rearward one, the two averaged.
+  std::optional<double> buttocksRear(const std::vector<Eigen::Vector2d>& points) const {
+    double sum = 0.0;
+    int sides = 0;
+    for (int s : {kLeft, kRight}) {
+      std::optional<Eigen::Vector2d> least;
+      for (const auto& p : points) {
+        if (p.x() * s > 0.0 && std::abs(p.x()) < 0.06 * stature_ && (!least || p.y() < least->y())) least = p;
+      }
+      if (!least) continue;
+      Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (const auto& p : points) {
+        const double u = p.x() - least->x();
+        if (p.x() * s <= 0.0 || std::abs(u) > 30.0 || p.y() > least->y() + 20.0) continue;
+        const Eigen::Vector3d row(1.0, u, u * u);
+        normal += row * row.transpose(), rhs += p.y() * row, ++n;
+      }
+      double z = least->y();
+      if (n >= 5) {
+        const Eigen::Vector3d c = normal.ldlt().solve(rhs);
+        const double u = c(2) > 0.0 ? -c(1) / (2.0 * c(2)) : 1e300;
+        if (std::abs(u) < 30.0) z = c(0) + c(1) * u + c(2) * u * u;
+      }
+      sum += z, ++sides;
+    }
+    if (sides == 0) return std::nullopt;
+    return sum / sides;
+  }
+
   // The hip level: the most rearward trunk point between the crotch and the waist.
   void findHip() {
     const auto crotch = at("crotch"), waist = at("waist_side_left");
@@ -317,7 +349,12 @@ class BodyMeasurer {
       for (const auto& p : level.loops[*t].points) {
         if (std::abs(p.x()) < 0.06 * stature_ && (!best || p.y() < best->z())) best = Eigen::Vector3d(p.x(), level.y, p.y());
       }
-      if (best) back.push_back(*best);
+      if (!best) continue;
+      // Its depth from both buttocks' fitted rears: the single most rearward point is one
+      // vertex deep, and under a scan's noise the profile of those points tilted by 1-2 mm
+      // over 50 mm round its flat maximum, which moved the hip level by up to 6 mm.
+      if (const auto rear = buttocksRear(level.loops[*t].points)) best->z() = *rear;
+      back.push_back(*best);
     }
     if (back.empty()) {
       missing("hip_back", "no trunk between the crotch and the waist");
