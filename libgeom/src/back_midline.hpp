@@ -25,7 +25,8 @@ struct BackMidline {
 /// bodies) 1 mm of vertex noise bends it by as much as the back bends into the neck. On a
 /// clean mesh the fit stays within a few tenths of a millimetre of the cut. Where fewer than
 /// 5 vertices lie on either side of y, or the fit is more than 3 mm off the cut, the cut's
-/// own back. O(#V) plus the samples.
+/// own back. On a dense mesh only every k-th vertex by height is used, at most about 160 in
+/// a window. O(#V) plus the samples.
 [[nodiscard]] BackMidline backMidline(const TriangleMesh& mesh, const Section& sagittal, double from, double to);
 
 }  // namespace sartor::geom

@@ -400,7 +400,8 @@ class BodyMeasurer {
     // The profile fitted to the vertices round the midline (backMidline): read off the cut
     // alone, 1 mm of vertex noise moved cervicale by up to 9 mm.
     constexpr double kWindow = 20.0;  // mm either side: the slope over a vertebra or two
-    const BackMidline midline = backMidline(mesh_, sagittal, 0.80 * stature_ - kWindow, 0.92 * stature_);
+    // (1 mm past the nape's range: the profile is known only between its samples.)
+    const BackMidline midline = backMidline(mesh_, sagittal, 0.80 * stature_ - kWindow, 0.92 * stature_ + 1.0);
     const auto profileAt = [&](double y) { return midline.at(y); };
     // Going up the back, the profile leans forward until the nape's hollow under the skull
     // (its most forward point, 0.84–0.92 H); cervicale is below it, at the sharpest bend from
