@@ -3,8 +3,10 @@
 add_library(sartor_geom
   src/armpit_hole.cpp
   src/atomic_file.cpp
+  src/back_midline.cpp
   src/body_measurement.cpp
   src/body_sweep.cpp
+  src/bust_apex.cpp
   src/chest_peak.cpp
   src/convex_envelope.cpp
   src/convex_hull_2d.cpp

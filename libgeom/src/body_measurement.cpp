@@ -11,8 +11,10 @@
 #include <string>
 
 #include "armpit_hole.hpp"
+#include "back_midline.hpp"
 #include "body_record.hpp"
 #include "body_sweep.hpp"
+#include "bust_apex.hpp"
 #include "chest_peak.hpp"
 #include "lower_body.hpp"
 #include "shoulder_neck.hpp"
@@ -242,7 +244,8 @@ class BodyMeasurer {
         missing("bust_point_" + side(s), "no trunk section below the armpits");
         continue;
       }
-      const Eigen::Vector3d peak = peakCentre(front, +1);
+      // Across the front at that level, the apex of the breast (bustApex).
+      const Eigen::Vector3d peak = bustApex(sweep_, peakCentre(front, +1), s);
       if (std::abs(peak.x()) >= 0.03 * stature_) {
         found("bust_point_" + side(s), peak, 0.7);
         continue;
@@ -252,7 +255,7 @@ class BodyMeasurer {
       // the stature) and the most forward point on this side there.
       flatChest_ = true;
       if (const auto p = pectoralPeak(sweep_, top, bottom, s)) {
-        found("bust_point_" + side(s), *p, 0.4);
+        found("bust_point_" + side(s), bustApex(sweep_, *p, s), 0.4);
         continue;
       }
       // (Never above the band: a short arm pit must not put the bust among the arms.)
@@ -329,6 +332,38 @@ class BodyMeasurer {
     found("waist_side_right", {loop.min.x(), y, loop.centroid.y()}, 0.7);
   }
 
+  // The rear of a level's buttocks: on each side of the cleft, the vertex of the parabola
+  // z(x) through the points within 30 mm of that side's most rearward one, the two averaged.
+  std::optional<double> buttocksRear(const std::vector<Eigen::Vector2d>& points) const {
+    double sum = 0.0;
+    int sides = 0;
+    for (int s : {kLeft, kRight}) {
+      std::optional<Eigen::Vector2d> least;
+      for (const auto& p : points) {
+        if (p.x() * s > 0.0 && std::abs(p.x()) < 0.06 * stature_ && (!least || p.y() < least->y())) least = p;
+      }
+      if (!least) continue;
+      Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (const auto& p : points) {
+        const double u = p.x() - least->x();
+        if (p.x() * s <= 0.0 || std::abs(u) > 30.0 || p.y() > least->y() + 20.0) continue;
+        const Eigen::Vector3d row(1.0, u, u * u);
+        normal += row * row.transpose(), rhs += p.y() * row, ++n;
+      }
+      double z = least->y();
+      if (n >= 5) {
+        const Eigen::Vector3d c = normal.ldlt().solve(rhs);
+        const double u = c(2) > 0.0 ? -c(1) / (2.0 * c(2)) : 1e300;
+        if (std::abs(u) < 30.0) z = c(0) + c(1) * u + c(2) * u * u;
+      }
+      sum += z, ++sides;
+    }
+    if (sides == 0) return std::nullopt;
+    return sum / sides;
+  }
+
   // The hip level: the most rearward trunk point between the crotch and the waist.
   void findHip() {
     const auto crotch = at("crotch"), waist = at("waist_side_left");
@@ -352,7 +387,13 @@ class BodyMeasurer {
       for (const auto& p : level.loops[*t].points) {
         if (std::abs(p.x()) < 0.06 * stature_ && p.y() < rear + 2.0) sumX += p.x(), ++n;
       }
-      if (n > 0) back.emplace_back(sumX / n, level.y, rear);
+      if (n == 0) continue;
+      Eigen::Vector3d best(sumX / n, level.y, rear);
+      // Its depth from both buttocks' fitted rears: the single most rearward point is one
+      // vertex deep, and under a scan's noise the profile of those points tilted by 1-2 mm
+      // over 50 mm round its flat maximum, which moved the hip level by up to 6 mm.
+      if (const auto fitted = buttocksRear(level.loops[*t].points)) best.z() = *fitted;
+      back.push_back(best);
     }
     if (back.empty()) {
       missing("hip_back", "no trunk between the crotch and the waist");
@@ -381,7 +422,7 @@ class BodyMeasurer {
 
   // Cervicale: on the back midline, the sharpest bend between the neck and the back.
   void findCervicale() {
-    // The back midline profile z(y) of the sagittal section (x = 0), every 2 mm.
+    // The sagittal section (x = 0) and its back, the most rearward crossing at y.
     const Section sagittal = sweep_.slicer().section(Plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()));
     const auto backAt = [&](double y) {
       double back = 1e300;
@@ -395,19 +436,24 @@ class BodyMeasurer {
       }
       return back;
     };
+    // The profile fitted to the vertices round the midline (backMidline): read off the cut
+    // alone, 1 mm of vertex noise moved cervicale by up to 9 mm.
+    constexpr double kWindow = 20.0;  // mm either side: the slope over a vertebra or two
+    // (1 mm past the nape's range: the profile is known only between its samples.)
+    const BackMidline midline = backMidline(mesh_, sagittal, 0.80 * stature_ - kWindow, 0.92 * stature_ + 1.0);
+    const auto profileAt = [&](double y) { return midline.at(y); };
     // Going up the back, the profile leans forward until the nape's hollow under the skull
     // (its most forward point, 0.84–0.92 H); cervicale is below it, at the sharpest bend from
     // the sloping upper back into the upright neck (not the most rearward point).
     double nape = 0.0, napeZ = -1e300;
     for (double y = 0.84 * stature_; y <= 0.92 * stature_; y += 2.0) {
-      const double z = backAt(y);
+      const double z = profileAt(y);
       if (z < 1e299 && z > napeZ) napeZ = z, nape = y;
     }
-    constexpr double kWindow = 20.0;  // mm either side: the slope over a vertebra or two
     std::vector<std::pair<double, double>> bends;  // (y, change of slope)
     double bestBend = -1e300;
     for (double y = 0.80 * stature_; y + kWindow <= nape; y += 2.0) {
-      const double below = backAt(y - kWindow), here = backAt(y), above = backAt(y + kWindow);
+      const double below = profileAt(y - kWindow), here = profileAt(y), above = profileAt(y + kWindow);
       if (below > 1e299 || here > 1e299 || above > 1e299) continue;
       bends.emplace_back(y, (here - below) / kWindow - (above - here) / kWindow);
       bestBend = std::max(bestBend, bends.back().second);
@@ -422,20 +468,29 @@ class BodyMeasurer {
       if (bend >= 0.8 * bestBend) sumY += y * bend, sumW += bend;
     }
     const double best = sumY / sumW;
-    found("cervicale", {0.0, best, backAt(best)}, 0.6);
-    // Down the spine to the waist: the outer hull arc of the midline section, bridging the
-    // hollow of the lower back as a tape does.
+    found("cervicale", {0.0, best, profileAt(best)}, 0.6);
+    // Down the spine to the waist: the hull of the back midline profile (the cut's most
+    // rearward crossing every 2 mm), bridging the hollow of the lower back as a tape does.
+    // (Read off the crossings rather than one loop of the section: a hole at the crown or the
+    // crotch opens the loop.)
     const auto waist = at("waist_side_left");
     if (!waist) return cannot("back_neck_to_waist", "no waist level");
-    const Eigen::Vector3d from(0.0, best, backAt(best)), to(0.0, waist->y(), backAt(waist->y()));
-    const auto loop = loopNear(sagittal, from);
-    const double arc = loop && to.z() < 1e299 ? sectionArcLength(sagittal.contours[*loop], sagittal.plane, from, to, true).length : 0.0;
-    // An arc shorter than its chord ran on another piece of the section (holes split it).
-    if (arc >= (to - from).norm() - 1.0 && arc > 0.0) {
-      put("back_neck_to_waist", arc, {"cervicale", "waist_side_left"});
-    } else {
-      cannot("back_neck_to_waist", "the midline section is not a closed loop (a hole at the crown or the crotch)");
+    const Eigen::Vector2d from(best, profileAt(best)), to(waist->y(), backAt(waist->y()));  // (y, z)
+    std::vector<Eigen::Vector2d> profile{to};
+    for (double y = waist->y() + 2.0; y < best; y += 2.0) {
+      const double z = backAt(y);
+      if (z > 1e299) return cannot("back_neck_to_waist", "the back midline has a gap between the waist and cervicale");
+      profile.emplace_back(y, z);
     }
+    profile.push_back(from);
+    if (to.y() > 1e299 || profile.size() < 3) return cannot("back_neck_to_waist", "no back midline between the waist and cervicale");
+    // In (s, t): s up the chord, t out of the back (−z).
+    const Eigen::Vector2d e = (from - to).normalized();
+    Eigen::Vector2d n(-e.y(), e.x());
+    if (n.y() > 0.0) n = -n;
+    std::vector<Eigen::Vector2d> st;
+    for (const auto& p : profile) st.emplace_back(e.dot(p - to), n.dot(p - to));
+    put("back_neck_to_waist", tapeOverProfile(st), {"cervicale", "waist_side_left"});
   }
 
   void put(const std::string& key, double value, std::vector<std::string> landmarks) { record_.put(key, value, std::move(landmarks)); }
@@ -533,24 +588,33 @@ class BodyMeasurer {
     // A flat chest has no fold under it: halfway down to the natural waist (where the fold
     // is on the GarmentCode woman, 0.682 of her stature).
     if (const auto w = at("waist_side_left"); flatChest_ && w) return 0.5 * (start + w->y());
-    // The fold: going down from the bust points, where the front turns forward again by more
-    // than a ripple of the surface (a smooth loft's wiggle, or a scan's noise, is well below).
-    // It lies 0.035–0.036 of the stature below them on the GarmentCode bodies: looked for
-    // within 0.06, above the belly's own turn forward over the natural waist.
-    constexpr double kFoldRise = 1.0, kFoldBand = 0.06;  // mm, of the stature
-    double previous = 1e300;
+    // The front at each level going down, (y, z), within 0.06 of the stature below the bust
+    // points (the fold lies 0.035-0.036 below them on the GarmentCode bodies; further down,
+    // the belly's own turn forward over the natural waist).
+    constexpr double kFoldBand = 0.06;
+    std::vector<std::pair<double, double>> fronts;
     for (auto it = sweep_.levels().rbegin(); it != sweep_.levels().rend(); ++it) {
       const Level& l = *it;
-      const double y = l.y;
-      if (y >= start || y <= start - kFoldBand * stature_) continue;
+      if (l.y >= start || l.y <= start - kFoldBand * stature_) continue;
       const auto t = sweep_.trunk(l);
       if (!t) return std::nullopt;
       double front = -1e300;
       for (const auto& p : l.loops[*t].points) {
         if (std::abs(std::abs(p.x()) - x) < 15.0) front = std::max(front, p.y());
       }
-      if (front > previous + kFoldRise) return y + options_.sectionSpacing;  // it turned forward again
-      previous = std::min(previous, front);
+      if (front > -1e299) fronts.emplace_back(l.y, front);
+    }
+    // The fold: the level of the least front once the front comes forward again by kTurn
+    // (more than a smooth loft's ripple), counted only below the breast's flat top (kBelow
+    // under the first level: there a scan's noise turns the front forward and stopped the
+    // descent one level below the bust), then between the levels the vertex of the parabola
+    // through the fronts within ±10 mm (the fold's level in the sweep's 5 mm steps moved the
+    // girth by up to 8 mm under noise).
+    constexpr double kTurn = 1.0, kBelow = 5.0;  // mm
+    double least = 1e300, leastY = 0.0;
+    for (const auto& [y, front] : fronts) {  // (not entered without fronts)
+      if (front > least + kTurn && least < fronts.front().second - kBelow) return leastOfParabola(fronts, leastY, 10.0);
+      if (front < least) least = front, leastY = y;
     }
     return start - 0.035 * stature_;  // no fold: the proportion below the bust
   }
