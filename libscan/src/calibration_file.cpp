@@ -74,6 +74,27 @@ CameraIntrinsics cameraFrom(const std::filesystem::path& path, const cv::Mat& k,
   return c;
 }
 
+cv::Mat column(const Eigen::Vector3d& v) { return (cv::Mat_<double>(3, 1) << v.x(), v.y(), v.z()); }
+
+Eigen::Vector3d requiredVector(const cv::FileStorage& fs, const std::filesystem::path& path, const char* key) {
+  const cv::Mat m = requiredMatrix(fs, path, key);
+  if (m.total() != 3) throw FileError(path.string() + ": '" + key + "' must have 3 values, has " + std::to_string(m.total()));
+  const Eigen::Vector3d v(m.at<double>(0), m.at<double>(1), m.at<double>(2));
+  if (!v.allFinite()) throw FileError(path.string() + ": '" + key + "' must be finite");
+  return v;
+}
+
+std::vector<double> optionalValues(const cv::FileStorage& fs, const char* key) {
+  cv::Mat m;
+  if (!fs[key].empty()) fs[key] >> m;
+  m.convertTo(m, CV_64F);
+  std::vector<double> values;
+  for (int i = 0; i < static_cast<int>(m.total()); ++i) values.push_back(m.at<double>(i));
+  return values;
+}
+
+cv::Mat values(const std::vector<double>& v) { return cv::Mat(v, true); }
+
 }  // namespace
 
 std::string calibrationTimeNow() {
@@ -203,6 +224,68 @@ StereoCalibration loadStereoCalibration(const std::filesystem::path& path) {
   if (fs["avg_reprojection_error"].isReal()) s.rms = static_cast<double>(fs["avg_reprojection_error"]);
   if (fs["npairs"].isInt()) s.nPairs = static_cast<int>(fs["npairs"]);
   return s;
+}
+
+void saveTurntableCalibration(const std::filesystem::path& path, const TurntableCalibration& c) {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  fs << "calibration_time" << (c.calibrationTime.empty() ? calibrationTimeNow() : c.calibrationTime);
+  fs << "sensor_uri" << c.sensorUri << "sensor_name" << c.sensorName;
+  fs.writeComment("The turntable's axis in the camera's frame (OpenCV's axes: X right, Y down, Z forward; mm).");
+  fs.writeComment("The turntable turns positively (right-handed) about axis_direction from one view to the next.");
+  fs << "axis_direction" << column(c.axis.direction.normalized());
+  fs << "axis_point_mm" << column(c.axis.point);
+  fs << "axis_rms_mm" << c.axis.rmsMm;
+  fs << "nviews" << static_cast<int>(c.axis.anglesDeg.size());
+  fs << "view_names" << "[";
+  for (const std::string& name : c.viewNames) fs << name;
+  fs << "]";
+  if (!c.axis.anglesDeg.empty()) fs << "view_angles_deg" << values(c.axis.anglesDeg);
+  if (!c.axis.viewRmsMm.empty()) fs << "view_rms_mm" << values(c.axis.viewRmsMm);
+  fs << "image_width" << c.camera.width << "image_height" << c.camera.height;
+  fs << "camera_matrix" << detail::cameraMatrix(c.camera);
+  fs << "distortion_coefficients" << detail::distortionCoefficients(c.camera);
+  fs << "board" << boardSpec(c.board);
+  fs << "board_width" << c.board.columns << "board_height" << c.board.rows;
+  fs << "square_size" << c.board.squareMm / 1000.0;
+  if (c.board.kind == BoardKind::Charuco) fs << "marker_size" << c.board.markerMm / 1000.0 << "dictionary" << c.board.dictionary;
+  writeText(path, fs.releaseAndGetString());
+}
+
+TurntableCalibration loadTurntableCalibration(const std::filesystem::path& path) {
+  cv::FileStorage fs = openForReading(path);
+  TurntableCalibration c;
+  const Eigen::Vector3d direction = requiredVector(fs, path, "axis_direction");
+  if (direction.norm() < 1e-9) throw FileError(path.string() + ": 'axis_direction' must not be zero");
+  c.axis.direction = direction.normalized();
+  c.axis.point = requiredVector(fs, path, "axis_point_mm");
+  if (fs["axis_rms_mm"].isReal()) c.axis.rmsMm = static_cast<double>(fs["axis_rms_mm"]);
+  c.axis.anglesDeg = optionalValues(fs, "view_angles_deg");
+  c.axis.viewRmsMm = optionalValues(fs, "view_rms_mm");
+  const cv::FileNode names = fs["view_names"];
+  if (names.isSeq()) {
+    for (const cv::FileNode& name : names) {
+      if (name.isString()) c.viewNames.push_back(static_cast<std::string>(name));
+    }
+  }
+  if (!fs["camera_matrix"].empty()) {
+    c.camera = cameraFrom(path, requiredMatrix(fs, path, "camera_matrix"), "camera_matrix", requiredMatrix(fs, path, "distortion_coefficients"),
+                          "distortion_coefficients");
+  }
+  if (fs["image_width"].isInt() && fs["image_height"].isInt()) {
+    c.camera.width = static_cast<int>(fs["image_width"]), c.camera.height = static_cast<int>(fs["image_height"]);
+  }
+  if (fs["board_width"].isInt() && fs["board_height"].isInt() && fs["square_size"].isReal()) {
+    c.board.kind = optionalString(fs, "board").starts_with("charuco:") ? BoardKind::Charuco : BoardKind::Chessboard;
+    c.board.columns = static_cast<int>(fs["board_width"]);
+    c.board.rows = static_cast<int>(fs["board_height"]);
+    c.board.squareMm = 1000.0 * static_cast<double>(fs["square_size"]);
+    if (c.board.kind == BoardKind::Charuco && fs["marker_size"].isReal()) c.board.markerMm = 1000.0 * static_cast<double>(fs["marker_size"]);
+    if (c.board.kind == BoardKind::Charuco) c.board.dictionary = optionalString(fs, "dictionary");
+  }
+  c.calibrationTime = optionalString(fs, "calibration_time");
+  c.sensorUri = optionalString(fs, "sensor_uri");
+  c.sensorName = optionalString(fs, "sensor_name");
+  return c;
 }
 
 }  // namespace sartor::scan

@@ -20,6 +20,18 @@ std::vector<SessionView> turntableViews(const Turntable& turntable, const Eigen:
   return views;
 }
 
+std::vector<SessionView> turntableViews(const TurntableAxis& axis, int steps) {
+  if (steps < 1) throw InvalidInput("turntable: " + std::to_string(steps) + " steps, expected at least 1");
+  std::vector<SessionView> views;
+  for (int k = 0; k < steps; ++k) {
+    SessionView view;
+    view.turntableAngleDeg = 360.0 * k / steps;
+    view.cameraToSubject = cameraPoseOnTurntable(axis, *view.turntableAngleDeg);
+    views.push_back(std::move(view));
+  }
+  return views;
+}
+
 Recording recordSession(DepthSource& source, const std::vector<SessionView>& views, const std::filesystem::path& folder,
                         const RecordingOptions& options, const geom::Progress& progress) {
   if (views.empty()) throw InvalidInput("recording: no views to capture");

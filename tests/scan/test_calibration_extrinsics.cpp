@@ -12,6 +12,9 @@
 #include "sartor/scan/calibration_rig.hpp"
 #include "sartor/scan/calibration_stereo.hpp"
 #include "sartor/scan/calibration_turntable.hpp"
+#include "sartor/scan/session_recording.hpp"
+#include "sartor/scan/turntable.hpp"
+#include "turntable_board_views.hpp"
 
 using namespace sartor::scan;
 using sartor::testing::boardPose;
@@ -153,4 +156,81 @@ TEST(CalibrationExtrinsics, TurntableAxisFromABoardSeenAtSeveralAngles) {
   EXPECT_THROW((void)fitTurntableAxis(std::span(poses).first(1)), sartor::InvalidInput);
   const std::vector<Eigen::Isometry3d> still(3, atZero);
   EXPECT_THROW((void)fitTurntableAxis(still), sartor::InvalidInput);
+}
+
+TEST(CalibrationExtrinsics, TurntableCalibratedFromRenderedImagesOfTheSyntheticScenesTurntable) {
+  const sartor::testing::TurntableBoardViews truth = sartor::testing::renderTurntableBoard({-40, -30, -20, -10, 0, 10, 20, 30, 40});
+  std::vector<BoardImage> images = truth.images;
+  images.insert(images.begin() + 3, BoardImage{"floor.png", 640, 480, std::vector<uint8_t>(640 * 480, 90)});
+  images.push_back(BoardImage{"small.png", 320, 240, std::vector<uint8_t>(320 * 240, 90)});
+  const TurntableCalibration c = calibrateTurntable(truth.board, images, truth.camera);
+  ASSERT_EQ(c.rejected.size(), 2u);
+  EXPECT_EQ(c.rejected[0].imageName, "floor.png");
+  EXPECT_EQ(c.rejected[0].reason, "no chessboard:9x6 found");
+  EXPECT_NE(c.rejected[1].reason.find("320x240"), std::string::npos) << c.rejected[1].reason;
+  ASSERT_EQ(c.viewNames.size(), 9u);
+  EXPECT_EQ(c.viewNames[0], "angle-40.png");
+  const double directionError = sartor::testing::angleBetweenDeg(c.axis.direction, truth.direction);
+  const double pointError = sartor::testing::distanceFromLine(c.axis.point, truth.point, truth.direction);
+  double worstAngle = 0.0;
+  for (size_t k = 0; k < truth.anglesDeg.size(); ++k) worstAngle = std::max(worstAngle, std::abs(c.axis.anglesDeg[k] - (truth.anglesDeg[k] + 40.0)));
+  std::printf("[turntable calibration, 1.25 m] direction off by %.4f deg, point %.3f mm from the true axis, angles off by %.4f deg at worst, rms %.3f mm\n",
+              directionError, pointError, worstAngle, c.axis.rmsMm);
+  EXPECT_LT(directionError, 0.5);
+  EXPECT_LT(pointError, 3.0);
+  EXPECT_LT(worstAngle, 0.3);
+  ASSERT_EQ(c.axis.viewRmsMm.size(), 9u);
+  EXPECT_EQ(c.axis.viewRmsMm[0], 0.0);
+  EXPECT_LT(c.axis.rmsMm, 2.0);
+}
+
+TEST(CalibrationExtrinsics, PosesOnACalibratedTurntableAreTheSyntheticTurntablesOwn) {
+  // With the true axis the poses are those the synthetic turntable renders its views from, in
+  // the turntable's frame: the world's, its origin raised to the axis point's height.
+  const SyntheticScene scene;  // 1.5 m from the axis, 1 m up
+  const Eigen::Isometry3d sensor = scene.sensorPose();
+  const Eigen::Isometry3d worldToCamera = sensor.inverse(Eigen::Isometry);
+  TurntableAxis axis;
+  axis.direction = worldToCamera.linear() * Eigen::Vector3d::UnitY();
+  axis.point = worldToCamera * Eigen::Vector3d(0.0, 1000.0, 0.0);
+  const Turntable turntable{Eigen::Vector3d::Zero(), 6};
+  const Eigen::Isometry3d raised(Eigen::Translation3d(0.0, -1000.0, 0.0));
+  const std::vector<SessionView> views = turntableViews(axis, 6);
+  ASSERT_EQ(views.size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    const Eigen::Isometry3d expected = raised * turntable.cameraPoseInSubject(k, sensor);
+    EXPECT_TRUE(views[static_cast<size_t>(k)].cameraToSubject.isApprox(expected, 1e-9)) << "view " << k << "\n"
+                                                                                        << views[static_cast<size_t>(k)].cameraToSubject.matrix() << "\n"
+                                                                                        << expected.matrix();
+    EXPECT_NEAR(*views[static_cast<size_t>(k)].turntableAngleDeg, 60.0 * k, 1e-12);
+  }
+  // The frame is the project's whichever way the axis was found: Y up, the camera towards +Z.
+  TurntableAxis downwards = axis;
+  downwards.direction = -axis.direction;
+  EXPECT_TRUE(cameraToTurntable(downwards).isApprox(cameraToTurntable(axis), 1e-12));
+  EXPECT_NEAR((cameraToTurntable(axis) * Eigen::Vector3d::Zero()).z(), 1500.0, 1e-9);
+  TurntableAxis throughCamera = axis;
+  throughCamera.point = Eigen::Vector3d(0.0, 0.0, 0.0);
+  EXPECT_THROW((void)cameraToTurntable(throughCamera), sartor::InvalidInput);
+  EXPECT_THROW((void)turntableViews(axis, 0), sartor::InvalidInput);
+}
+
+TEST(CalibrationExtrinsics, TurntableAxisOrientedAndItsAnglesUnwrappedRoundAFullTurn) {
+  // Views at 0°, 100°, 200°, 300° (no single board sees them all, but poses can): the last view
+  // is 60° short of the first the other way round, which must not flip the axis.
+  const Eigen::Vector3d direction = Eigen::Vector3d(0.05, -1.0, 0.02).normalized();
+  const Eigen::Vector3d point(30.0, 100.0, 1500.0);
+  const Eigen::Isometry3d atZero = boardPose(kChessboard, 0, 0, 0, {0, 0, 1250});
+  std::vector<Eigen::Isometry3d> poses;
+  for (double angle : {0.0, 100.0, 200.0, 300.0}) {
+    Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+    turn.linear() = Eigen::AngleAxisd(radians(angle), direction).toRotationMatrix();
+    turn.translation() = point - turn.linear() * point;
+    poses.push_back(turn * atZero);
+  }
+  const TurntableAxis axis = fitTurntableAxis(poses, boardCorners(kChessboard));
+  EXPECT_GT(axis.direction.dot(direction), 1.0 - 1e-9);
+  ASSERT_EQ(axis.anglesDeg.size(), 4u);
+  for (size_t k = 0; k < 4; ++k) EXPECT_NEAR(axis.anglesDeg[k], 100.0 * static_cast<double>(k), 1e-6);
+  EXPECT_LT(axis.rmsMm, 1e-6);
 }

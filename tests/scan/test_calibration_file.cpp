@@ -157,3 +157,78 @@ TEST(CalibrationFile, StereoCalibrationRoundTripsWithOpenCVsStereoKeys) {
     EXPECT_NE(std::string(e.what()).find("'T'"), std::string::npos) << e.what();
   }
 }
+
+TEST(CalibrationFile, TurntableCalibrationRoundTripsWithReadableKeys) {
+  const fs::path path = outputFolder() / "turntable.yml";
+  TurntableCalibration t;
+  t.axis.direction = Eigen::Vector3d(0.01, -0.998, 0.06).normalized();
+  t.axis.point = Eigen::Vector3d(25.5, 10.25, 1450.0);
+  t.axis.anglesDeg = {0.0, 10.02, 19.97};
+  t.axis.viewRmsMm = {0.0, 0.12, 0.21};
+  t.axis.rmsMm = 0.17;
+  t.viewNames = {"t0.png", "t1.png", "t2.png"};
+  t.camera = {640, 480, 570.3, 570.3, 319.5, 239.5, {0.01, 0.0, 0.0, 0.0, 0.0}};
+  t.board = {BoardKind::Chessboard, 9, 6, 60.0};
+  t.sensorUri = "synth://0";
+  t.sensorName = "bench";
+  saveTurntableCalibration(path, t);
+  const std::string text = slurp(path);
+  for (const char* key : {"axis_direction:", "axis_point_mm:", "axis_rms_mm:", "view_angles_deg:", "view_names:", "view_rms_mm:", "camera_matrix:",
+                          "image_width:", "sensor_uri:", "sensor_name:", "calibration_time:", "board: \"chessboard:9x6\"", "square_size:"}) {
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+  }
+  const TurntableCalibration back = loadTurntableCalibration(path);
+  EXPECT_TRUE(back.axis.direction.isApprox(t.axis.direction, 1e-12));
+  EXPECT_TRUE(back.axis.point.isApprox(t.axis.point, 1e-12));
+  EXPECT_EQ(back.axis.anglesDeg, t.axis.anglesDeg);
+  EXPECT_EQ(back.axis.viewRmsMm, t.axis.viewRmsMm);
+  EXPECT_DOUBLE_EQ(back.axis.rmsMm, 0.17);
+  EXPECT_EQ(back.viewNames, t.viewNames);
+  EXPECT_EQ(back.camera.width, 640);
+  EXPECT_DOUBLE_EQ(back.camera.fx, 570.3);
+  EXPECT_DOUBLE_EQ(back.camera.distortion[0], 0.01);
+  EXPECT_EQ(back.board.columns, 9);
+  EXPECT_DOUBLE_EQ(back.board.squareMm, 60.0);
+  EXPECT_EQ(back.sensorUri, "synth://0");
+  EXPECT_EQ(back.sensorName, "bench");
+  EXPECT_FALSE(back.calibrationTime.empty());
+}
+
+TEST(CalibrationFile, ATurntableCalibrationWithoutItsAxisIsRefusedNamingTheField) {
+  for (const std::string missing : {"axis_direction", "axis_point_mm"}) {
+    const fs::path path = outputFolder() / ("without_" + missing + ".yml");
+    {
+      cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+      fs << "calibration_time" << "Sun Dec 13 09:10:51 2026";
+      if (missing != "axis_direction") fs << "axis_direction" << cv::Mat(cv::Vec3d(0, -1, 0));
+      if (missing != "axis_point_mm") fs << "axis_point_mm" << cv::Mat(cv::Vec3d(0, 0, 1500));
+    }
+    try {
+      (void)loadTurntableCalibration(path);
+      ADD_FAILURE() << "loaded without " << missing;
+    } catch (const sartor::FileError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + missing + "'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path.filename().string()), std::string::npos) << e.what();
+    }
+  }
+  // Malformed: a zero direction, a point of 2 values; and a camera file is not a turntable's.
+  const fs::path path = outputFolder() / "bad.yml";
+  {
+    cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+    fs << "axis_direction" << cv::Mat(cv::Vec3d(0, 0, 0)) << "axis_point_mm" << cv::Mat(cv::Vec3d(0, 0, 1500));
+  }
+  EXPECT_THROW((void)loadTurntableCalibration(path), sartor::FileError);
+  {
+    cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+    fs << "axis_direction" << cv::Mat(cv::Vec3d(0, -1, 0)) << "axis_point_mm" << cv::Mat(cv::Vec2d(0, 1500));
+  }
+  try {
+    (void)loadTurntableCalibration(path);
+    FAIL() << "loaded a 2-value point";
+  } catch (const sartor::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("'axis_point_mm' must have 3 values"), std::string::npos) << e.what();
+  }
+  const fs::path camera = outputFolder() / "camera.yml";
+  saveCalibration(camera, sample());
+  EXPECT_THROW((void)loadTurntableCalibration(camera), sartor::FileError);
+}

@@ -5,6 +5,7 @@
 
 #include "sartor/scan/calibration_result.hpp"
 #include "sartor/scan/calibration_stereo.hpp"
+#include "sartor/scan/calibration_turntable.hpp"
 
 namespace sartor::scan {
 
@@ -36,6 +37,20 @@ void saveStereoCalibration(const std::filesystem::path& path, const StereoCalibr
 /// Reads what saveStereoCalibration writes; `M1`, `D1`, `M2`, `D2`, `R` and `T` are required.
 /// Throws sartor::FileError naming the file and the missing or malformed field.
 [[nodiscard]] StereoCalibration loadStereoCalibration(const std::filesystem::path& path);
+
+/// Writes a turntable calibration as OpenCV FileStorage YAML, atomically: `axis_direction`
+/// (3×1, unit, in the camera's frame; the turntable turns positively about it),
+/// `axis_point_mm` (3×1, a point of the axis level with the board), `axis_rms_mm`, `nviews`,
+/// `view_names`, `view_angles_deg`, `view_rms_mm`, the camera as the camera file has it
+/// (`image_width`, `image_height`, `camera_matrix`, `distortion_coefficients`), the board
+/// (`board`, `board_width`, `board_height`, `square_size` in metres), `calibration_time`
+/// (now when empty), `sensor_uri` and `sensor_name`. Throws sartor::FileError naming the file.
+void saveTurntableCalibration(const std::filesystem::path& path, const TurntableCalibration& calibration);
+
+/// Reads what saveTurntableCalibration writes; `axis_direction` (3 values, not zero: it is
+/// normalised) and `axis_point_mm` (3 values) are required, the rest read when present.
+/// Throws sartor::FileError naming the file and the missing or malformed field.
+[[nodiscard]] TurntableCalibration loadTurntableCalibration(const std::filesystem::path& path);
 
 /// The time now as OpenCV's calibration sample writes it (strftime "%c", local time).
 [[nodiscard]] std::string calibrationTimeNow();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sartor/geom/progress.hpp"
+#include "sartor/scan/calibration_turntable.hpp"
 #include "sartor/scan/capture_session.hpp"
 #include "sartor/scan/depth_source.hpp"
 #include "sartor/scan/turntable.hpp"
@@ -24,6 +25,12 @@ struct RecordingOptions {
 /// The views of a turntable capture with a sensor standing at `sensorPose` (camera to world):
 /// view k at the turntable's angle k, its camera pose in the subject's frame.
 [[nodiscard]] std::vector<SessionView> turntableViews(const Turntable& turntable, const Eigen::Isometry3d& sensorPose);
+
+/// The views of a turntable capture with a still camera whose turntable axis was calibrated
+/// (its frame: the depth frames'): view k at angle 360°·k / steps about the axis, its camera
+/// pose in the turntable's frame (cameraPoseOnTurntable), so that every view's points land on
+/// the subject as it stood at the first view. Throws sartor::InvalidInput when steps < 1.
+[[nodiscard]] std::vector<SessionView> turntableViews(const TurntableAxis& axis, int steps);
 
 /// How a recording ended.
 struct Recording {
