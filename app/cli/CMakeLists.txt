@@ -2,6 +2,9 @@
 add_executable(sartor_cli
   main.cpp
   calibrate_command.cpp
+  calibrate_stereo_command.cpp
+  calibrate_turntable_command.cpp
+  calibration_board_option.cpp
   curve_command.cpp
   demo_command.cpp
   input_frame_options.cpp

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "calibration_board_option.hpp"
 #include "commands.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/scan/board_pdf.hpp"
@@ -16,30 +17,13 @@ namespace {
 
 struct CalibrateArgs {
   std::vector<std::string> images;
-  std::string board;
+  BoardOptions board;
   std::string printBoard;
-  std::string square;
-  std::string marker;
-  std::string dictionary = "6x6_250";
   std::string corners = "sector";
   bool fixAspectRatio = false;
   std::string sensorUri, sensorName;
   std::string output;
 };
-
-/// The board the arguments describe; bad usage (exit 2) when they cannot.
-scan::CalibrationBoard boardFrom(const std::string& spec, const std::string& option, const CalibrateArgs& args) {
-  try {
-    const bool charuco = spec.rfind("charuco:", 0) == 0;
-    const double square = args.square.empty() ? (charuco ? 40.0 : 25.0) : scan::parseLengthMm(args.square);
-    const double marker = args.marker.empty() ? (charuco ? 0.5 * square : 0.0) : scan::parseLengthMm(args.marker);
-    return scan::parseBoard(spec, square, marker, args.dictionary);
-  } catch (const sartor::InvalidInput& e) {
-    throw CLI::ValidationError(option, e.what());
-  }
-}
-
-std::string fixed(double v, int digits) { return (std::ostringstream() << std::fixed << std::setprecision(digits) << v).str(); }
 
 int printBoard(const Output& output, const CalibrateArgs& args, const scan::CalibrationBoard& board) {
   const scan::BoardPage page = scan::boardPage(board);
@@ -120,32 +104,36 @@ int calibrate(const Output& output, const CalibrateArgs& args, const scan::Calib
 }  // namespace
 
 void addCalibrateCommand(CLI::App& app, const Output& output, Action& action) {
-  auto* command = app.add_subcommand("calibrate", "Calibrate a camera from images of a board, or print a board");
+  auto* command = app.add_subcommand("calibrate",
+                                     "Calibrate a camera from images of a board, or print a board; `calibrate turntable` and `calibrate stereo` "
+                                     "for extrinsics");
   auto args = std::make_shared<CalibrateArgs>();
   command->add_option("images", args->images, "Images of the board (PNG, JPEG, ...), one camera, one size")->check(CLI::ExistingFile);
-  command->add_option("--board", args->board, "chessboard:COLSxROWS (inner corners, e.g. chessboard:9x6) or charuco:COLSxROWS (squares)");
+  addBoardOptions(*command, args->board);
   command->add_option("--print-board", args->printBoard, "Write this board (same syntax as --board) as a PDF to print at 1:1, instead of calibrating");
-  command->add_option("--square", args->square, "Side of a square, e.g. 25mm (required to calibrate; to print: 25mm for a chessboard, 40mm for ChArUco)");
-  command->add_option("--marker", args->marker, "ChArUco: side of a marker, e.g. 20mm (default: half the square)");
-  command->add_option("--dict", args->dictionary, "ChArUco: OpenCV's dictionary of the markers")->capture_default_str();
   command->add_option("--corners", args->corners, "Chessboard corners: sector (findChessboardCornersSB) or subpixel (as OpenCV's sample)")
       ->check(CLI::IsMember({"sector", "subpixel"}))
       ->capture_default_str();
   command->add_flag("--fix-aspect-ratio", args->fixAspectRatio, "Estimate fx = fy (CALIB_FIX_ASPECT_RATIO)");
   command->add_option("--sensor-uri", args->sensorUri, "The sensor's identity written with the calibration, e.g. its OpenNI2 URI");
   command->add_option("--sensor-name", args->sensorName, "The sensor's name written with the calibration");
-  command->add_option("-o,--output", args->output, "The calibration (.yml) or, with --print-board, the PDF")->required();
-  command->callback([&output, &action, args] {
+  // Not required() here: `calibrate turntable ... -o` gives the subcommand's own.
+  command->add_option("-o,--output", args->output, "The calibration (.yml) or, with --print-board, the PDF");
+  addCalibrateTurntableCommand(*command, output, action);
+  addCalibrateStereoCommand(*command, output, action);
+  command->callback([&output, &action, args, command] {
+    if (!command->get_subcommands().empty()) return;  // a subcommand ran
+    if (args->output.empty()) throw CLI::RequiredError("--output");
     if (!args->printBoard.empty()) {
-      if (!args->images.empty() || !args->board.empty()) throw CLI::ValidationError("--print-board", "prints a board: give no images and no --board");
-      const scan::CalibrationBoard board = boardFrom(args->printBoard, "--print-board", *args);
+      if (!args->images.empty() || !args->board.board.empty()) throw CLI::ValidationError("--print-board", "prints a board: give no images and no --board");
+      const scan::CalibrationBoard board = boardFrom(args->printBoard, "--print-board", args->board);
       action = [&output, args, board] { return printBoard(output, *args, board); };
       return;
     }
-    if (args->board.empty()) throw CLI::RequiredError("--board");
-    if (args->square.empty()) throw CLI::RequiredError("--square");
+    if (args->board.board.empty()) throw CLI::RequiredError("--board");
+    if (args->board.square.empty()) throw CLI::RequiredError("--square");
     if (args->images.empty()) throw CLI::RequiredError("images");
-    const scan::CalibrationBoard board = boardFrom(args->board, "--board", *args);
+    const scan::CalibrationBoard board = boardFrom(args->board.board, "--board", args->board);
     action = [&output, args, board] { return calibrate(output, *args, board); };
   });
 }

@@ -10,6 +10,7 @@
 #include "input_frame_options.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
+#include "sartor/scan/calibration_file.hpp"
 #include "sartor/scan/device_error.hpp"
 #include "sartor/scan/openni_runtime.hpp"
 #include "sartor/scan/openni_source.hpp"
@@ -55,6 +56,7 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
     int frames = 1;
     double distance = 0.0;
     bool oni = false;
+    std::string turntableCalibration;
     std::string output;
   };
   auto args = std::make_shared<Args>();
@@ -73,11 +75,20 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
   command->add_option("--distance", args->distance,
                       "The synthetic sensor's distance from the turntable's axis (mm); by default where the whole subject is in view")
       ->check(CLI::Range(500.0, 3500.0));
+  command->add_option("--turntable-calibration", args->turntableCalibration,
+                      "With --device: the turntable's axis in the depth camera's frame (sartor-cli calibrate turntable); each view's pose "
+                      "then turns about it, and scan cloud merges the views")
+      ->check(CLI::ExistingFile);
   command->add_flag("--oni", args->oni, "With --device: record an .oni of the streams too (never the only copy)");
   command->add_option("-o,--output", args->output, "The session folder to write (must not hold a session already)")->required();
   command->callback([&output, &action, args, frame, command] {
     const bool fromDevice = command->count("--device") > 0;
     if (fromDevice == !args->synthetic.empty()) throw CLI::ValidationError("scan record", "give --device [URI] or --synthetic MESH");
+    // Checked here, while parsing, so that they are bad usage (exit 2).
+    if (!fromDevice && args->oni) throw CLI::ValidationError("scan record", "--oni records an OpenNI2 device's streams: it needs --device");
+    if (!fromDevice && !args->turntableCalibration.empty()) {
+      throw CLI::ValidationError("scan record", "--turntable-calibration is for a device; the synthetic sensor's turntable is known exactly");
+    }
     action = [&output, args, frame, fromDevice] {
       if (fromDevice) {
         if (args->device.empty()) {
@@ -85,17 +96,30 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
           const scan::OpenNIRuntime runtime;
           args->device = scan::openAndDescribe(runtime).uri;
         }
-        // The technician turns the turntable between views; each view records its angle,
-        // and the camera's pose stays the identity until a turntable calibration gives it.
+        // The technician turns the turntable between views, the way it turned for its
+        // calibration; each view records its angle, and its pose turns about the calibrated
+        // axis (without a calibration the pose stays the identity).
         scan::OpenNISource source(args->device);
         std::vector<scan::SessionView> views(static_cast<size_t>(args->turntable));
         for (int k = 0; k < args->turntable; ++k) views[static_cast<size_t>(k)].turntableAngleDeg = 360.0 * k / args->turntable;
+        if (!args->turntableCalibration.empty()) {
+          const scan::TurntableCalibration turntable = scan::loadTurntableCalibration(args->turntableCalibration);
+          views = scan::turntableViews(turntable.axis, args->turntable);
+          const scan::CameraIntrinsics& depth = source.intrinsics();
+          if (turntable.camera.width > 0 && (turntable.camera.width != depth.width || turntable.camera.height != depth.height)) {
+            Output::warning(args->turntableCalibration + " was calibrated with " + std::to_string(turntable.camera.width) + "x" +
+                            std::to_string(turntable.camera.height) + " images, the depth frames are " + std::to_string(depth.width) + "x" +
+                            std::to_string(depth.height) + ": its axis must be in the depth camera's frame");
+          }
+          if (!turntable.sensorUri.empty() && turntable.sensorUri != source.uri()) {
+            Output::warning(args->turntableCalibration + " is of " + turntable.sensorUri + ", not of " + source.uri());
+          }
+        }
         scan::RecordingOptions options;
         options.framesPerView = args->frames;
         if (args->oni) options.oni = "capture.oni";
         return report(output, scan::recordSession(source, views, args->output, options, Output::progress()), args->output);
       }
-      if (args->oni) throw CLI::ValidationError("scan record", "--oni records an OpenNI2 device's streams: it needs --device");
       const geom::TriangleMesh subject = args->synthetic == "mannequin" ? geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female))
                                                                          : readBodyMesh(args->synthetic, {.frame = frame->resolve(), .groups = {}});
       // The subject stands on the turntable's axis; the sensor looks at its middle from the front.

@@ -1,6 +1,7 @@
 sartor_add_gtest(test_cli cli
   test_cli.cpp
   test_cli_calibrate.cpp
+  test_cli_calibrate_extrinsics.cpp
   test_cli_curve.cpp
   test_cli_mannequin.cpp
   test_cli_scan.cpp

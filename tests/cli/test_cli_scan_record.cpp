@@ -11,10 +11,12 @@
 
 #include "../scan/synthetic_scenes.hpp"
 #include "cli_runner.hpp"
+#include "ply_points.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "sartor/scan/capture_session.hpp"
 
 using sartor::testing::cli;
+using sartor::testing::readPlyPoints;
 using sartor::testing::testFolder;
 
 TEST(CliScanRecord, TheMannequinOnATurntableIsCapturedIntoASession) {
@@ -84,26 +86,6 @@ TEST(CliScanRecord, AnOpenNIDeviceIsRecordedFrameByFrameWithAnOniBeside) {
   EXPECT_GT(sartor::scan::nReturns(frame.depth), 20000u);
   EXPECT_TRUE(frame.hasColour());
 }
-
-namespace {
-
-// A binary PLY of float x y z (and whatever follows per vertex, `stride` bytes in all).
-std::vector<Eigen::Vector3f> readPlyPoints(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string line;
-  size_t n = 0, stride = 0;
-  while (std::getline(in, line) && line != "end_header") {
-    if (line.rfind("element vertex ", 0) == 0) n = std::stoul(line.substr(15));
-    if (line.rfind("property float", 0) == 0) stride += 4;
-    if (line.rfind("property uchar", 0) == 0) stride += 1;
-  }
-  std::vector<Eigen::Vector3f> points(n);
-  std::vector<char> record(stride);
-  for (size_t i = 0; i < n && in.read(record.data(), static_cast<std::streamsize>(stride)); ++i) std::memcpy(points[i].data(), record.data(), 12);
-  return points;
-}
-
-}  // namespace
 
 TEST(CliScanCloud, TheViewsOfATurntableSessionMergeOntoTheSubject) {
   // Two balls of 150 mm off the turntable's axis: a view moved by a wrong pose would put its
