@@ -39,6 +39,7 @@ target_link_libraries(sartor_scan
   PUBLIC sartor::geom Eigen3::Eigen
   PRIVATE sartor::warnings nlohmann_json::nlohmann_json sartor::openni2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)
 
-# Depth to points: its row loops are written to vectorise, which -O2's cheap cost model leaves undone.
-set_source_files_properties(src/organised_cloud.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+# Depth to points: its row loops are written to vectorise, which -O2's cheap cost model leaves undone;
+# -fno-math-errno lets the normals' square roots vectorise (they never take a negative).
+set_source_files_properties(src/organised_cloud.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 add_subdirectory(openni_driver)

@@ -26,6 +26,87 @@ void checkIntrinsics(const CameraIntrinsics& c, std::string_view what) {
   }
 }
 
+// The row loops below are small functions of __restrict rows, with selects between constants
+// and `&` rather than `&&`, so that GCC vectorises them (it if-converts neither a select of a
+// load nor a short-circuit, and assumes rows of one buffer may overlap).
+
+/// out[u] = 1 where the gap between depths a[u] and b[u] breaks the surface (either has no
+/// return, or |a − b| > k (a + b)), else 0; for u in [u0, u1).
+void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8_t* __restrict out, float k, std::size_t u0, std::size_t u1) {
+  for (std::size_t u = u0; u < u1; ++u) {
+    const float p = a[u], q = b[u];
+    out[u] = ((p > 0.0f) & (q > 0.0f) & (std::abs(p - q) <= k * (p + q))) ? 0 : 1;
+  }
+}
+
+/// The horizontal pairs of a row at u in [u0, u1) from its r-sums (`sums`: x, y, z and broken
+/// gaps, rows of w; sums[j] over j … j+r−1) into `out` (dx, dy, dz, counted; rows of w).
+void horizontalPairs(const float* __restrict sums, float* __restrict out, std::size_t w, std::size_t u0, std::size_t u1, std::size_t ur) {
+  for (std::size_t u = u0; u < u1; ++u) {
+    const float ok = (sums[3 * w + u - ur] + sums[3 * w + u]) == 0.0f ? 1.0f : 0.0f;  // gaps u−r … u+r−1
+    out[u] = ok * (sums[u + 1] - sums[u - ur]);
+    out[w + u] = ok * (sums[w + u + 1] - sums[w + u - ur]);
+    out[2 * w + u] = ok * (sums[2 * w + u + 1] - sums[2 * w + u - ur]);
+    out[3 * w + u] = ok;
+  }
+}
+
+/// out[c][u] = Σ in[c][u−r … u+r] for the 4 channels c (rows of w) and u in [u0, u1), with
+/// r ≤ u0 and u1 + r ≤ w; `scratch` (4 rows) holds the r-sums the windows are made of.
+void windowSums(const float* __restrict in, float* __restrict scratch, float* __restrict out, std::size_t w, std::size_t u0, std::size_t u1,
+                std::size_t ur) {
+  for (std::size_t c = 0; c < 4; ++c) {
+    const float* i = in + c * w;
+    float* sum = scratch + c * w;
+    float* o = out + c * w;
+    const std::size_t j0 = u0 - ur, j1 = u1 + 1;
+    for (std::size_t j = j0; j < j1; ++j) sum[j] = i[j];
+    for (std::size_t t = 1; t < ur; ++t) {
+      for (std::size_t j = j0; j < j1; ++j) sum[j] += i[j + t];
+    }
+    for (std::size_t u = u0; u < u1; ++u) o[u] = sum[u - ur] + i[u] + sum[u + 1];
+  }
+}
+
+/// The inputs of a row's normals, rows of w indexed by column.
+struct NormalRow {
+  const float* vertical;    // the vertical tangents: x, y, z and the pairs counted (4 rows)
+  const float* horizontal;  // the horizontal tangents, the same
+  const float* centreRow;   // 1 where the pixel's own row pair counts
+  const float* centreColumn;  // 1 where its own column pair counts
+  const float* x;
+  const float* y;
+  const float* z;
+};
+
+/// Unit normals tv × th towards the sensor, NaN where undefined, at u in [u0, u1) into `out`
+/// (x, y, z rows of w).
+void rowNormals(const NormalRow& in, float* __restrict out, std::size_t w, float minPairs, std::size_t u0, std::size_t u1) {
+  const float* __restrict tv = in.vertical;
+  const float* __restrict th = in.horizontal;
+  const float* __restrict centreRow = in.centreRow;
+  const float* __restrict centreColumn = in.centreColumn;
+  const float* __restrict x = in.x;
+  const float* __restrict y = in.y;
+  const float* __restrict z = in.z;
+  for (std::size_t u = u0; u < u1; ++u) {
+    // tv × th: towards −Z for a frontal surface, i.e. towards the sensor.
+    const float vx = tv[u], vy = tv[w + u], vz = tv[2 * w + u], vn = tv[3 * w + u];
+    const float hx = th[u], hy = th[w + u], hz = th[2 * w + u], hn = th[3 * w + u];
+    const float cx = vy * hz - vz * hy;
+    const float cy = vz * hx - vx * hz;
+    const float cz = vx * hy - vy * hx;
+    const float length2 = cx * cx + cy * cy + cz * cz;
+    // The cross through the pixel unbroken, enough pairs each way.
+    const bool ok = (centreRow[u] != 0.0f) & (centreColumn[u] != 0.0f) & (hn >= minPairs) & (vn >= minPairs) & (length2 > 0.0f);
+    const float toSensor = cx * x[u] + cy * y[u] + cz * z[u] > 0.0f ? -1.0f : 1.0f;
+    const float scale = toSensor / std::sqrt(length2) + (ok ? 0.0f : kNaN);  // NaN + anything is NaN
+    out[u] = cx * scale;
+    out[w + u] = cy * scale;
+    out[2 * w + u] = cz * scale;
+  }
+}
+
 }  // namespace
 
 std::size_t OrganisedCloud::nValid() const {
@@ -193,18 +274,10 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   for (int v = 0; v < height; ++v) {
     const std::size_t vv = static_cast<std::size_t>(v), base = vv * w;
     if (first_[vv] > last_[vv]) continue;
-    const std::size_t a0 = static_cast<std::size_t>(first_[vv]), a1 = static_cast<std::size_t>(last_[vv]);
-    for (std::size_t u = a0; u < a1; ++u) {
-      const float a = z[base + u], b = z[base + u + 1];
-      gh[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0 : 1;
-    }
+    brokenGaps(z + base, z + base + 1, gh + base, k, static_cast<std::size_t>(first_[vv]), static_cast<std::size_t>(last_[vv]));
     if (v + 1 < height && first_[vv + 1] <= last_[vv + 1]) {
-      const std::size_t b0 = static_cast<std::size_t>(std::max(first_[vv], first_[vv + 1]));
-      const std::size_t b1 = static_cast<std::size_t>(std::min(last_[vv], last_[vv + 1]));
-      for (std::size_t u = b0; u <= b1 && b0 <= b1; ++u) {
-        const float a = z[base + u], b = z[base + w + u];
-        gv[base + u] = (a > 0.0f && b > 0.0f && std::abs(a - b) <= k * (a + b)) ? 0 : 1;
-      }
+      const int b0 = std::max(first_[vv], first_[vv + 1]), b1 = std::min(last_[vv], last_[vv + 1]);
+      if (b0 <= b1) brokenGaps(z + base, z + base + w, gv + base, k, static_cast<std::size_t>(b0), static_cast<std::size_t>(b1) + 1);
     }
   }
   // The columns with a return in rows a … b (clamped to the image): [lo, hi], empty if lo > hi.
@@ -217,15 +290,18 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   };
 
   // Scratch: the ring (2r+1 rows × 4 channels), the column sums of the ring (4), a row of
-  // vertical pairs (4), the sums above (x, y, z, gaps) and below (x, y, z), a row of r-sums (4).
+  // vertical pairs (4), the sums above (x, y, z, gaps) and below (x, y, z), a row of r-sums (4),
+  // the vertical tangents (4) and a row of normals (3).
   const std::size_t ringRows = 2 * ur + 1;
-  work_.assign((ringRows * 4 + 4 + 4 + 4 + 3 + 4) * w, 0.0f);
+  work_.assign((ringRows * 4 + 4 + 4 + 4 + 3 + 4 + 4 + 3) * w, 0.0f);
   float* ring = work_.data();
   float* columns = ring + ringRows * 4 * w;
   float* pairs = columns + 4 * w;
   float* above = pairs + 4 * w;
   float* below = above + 4 * w;
   float* box = below + 3 * w;
+  float* vertical = box + 4 * w;
+  float* planar = vertical + 4 * w;
   const float minPairs = static_cast<float>(r + 1);
 
   // The horizontal pairs of a row into out (4 channels of w, zero on entry): dx, dy, dz,
@@ -255,21 +331,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
         for (std::size_t j = j0; j < j1; ++j) b[j] += in[j + t];
       }
     }
-    const float* bx = box;
-    const float* by = box + w;
-    const float* bz = box + 2 * w;
-    const float* bg = box + 3 * w;
-    float* ox = out;
-    float* oy = out + w;
-    float* oz = out + 2 * w;
-    float* on = out + 3 * w;
-    for (std::size_t u = static_cast<std::size_t>(uFirst); u <= static_cast<std::size_t>(uLast); ++u) {
-      const float ok = (bg[u - ur] + bg[u]) == 0.0f ? 1.0f : 0.0f;  // gaps u−r … u+r−1
-      ox[u] = ok * (bx[u + 1] - bx[u - ur]);
-      oy[u] = ok * (by[u + 1] - by[u - ur]);
-      oz[u] = ok * (bz[u + 1] - bz[u - ur]);
-      on[u] = ok;
-    }
+    horizontalPairs(box, out, w, static_cast<std::size_t>(uFirst), static_cast<std::size_t>(uLast) + 1, ur);
     return {uFirst, uLast + 1};
   };
   slotRange_.assign(ringRows, {0, 0});  // where each slot may be non-zero
@@ -293,13 +355,15 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   for (int row = 0; row < r; ++row) enter(row);
 
   bool columnSumsReady = false;
+  std::pair<std::size_t, std::size_t> pairsRange{0, w};  // where `pairs` may be non-zero
   float* normals = cloud.normals.data()->data();
   std::fill(box, box + 4 * w, 0.0f);
   for (int v = 0; v < height; ++v) {
     enter(v + r);
     const float* centreRowCount = ring + static_cast<std::size_t>(v % static_cast<int>(ringRows)) * 4 * w + 3 * w;
-    // The vertical pairs of this row.
-    std::fill(pairs, pairs + 4 * w, 0.0f);
+    // The vertical pairs of this row: zero but where the last row made them.
+    for (std::size_t c = 0; c < 4; ++c) std::fill(pairs + c * w + pairsRange.first, pairs + c * w + pairsRange.second, 0.0f);
+    pairsRange = {0, 0};
     // Columns where the rows v−r−1 … v+r have returns: elsewhere the column sums neither change
     // (zero in, zero out; broken gaps in and out) nor make pairs.
     int lo = 0, hi = -1;
@@ -336,6 +400,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
         for (std::size_t u = ulo; u < uhi; ++u) g[u] += static_cast<float>(gv[row + (ur - 1) * w + u] - gv[row - (ur + 1) * w + u]);
       }
       const float* g = above + 3 * w;
+      pairsRange = {ulo, uhi};
       for (std::size_t u = ulo; u < uhi; ++u) {
         const float ok = g[u] == 0.0f ? 1.0f : 0.0f;
         pairs[u] = ok * (below[u] - above[u]);
@@ -344,46 +409,22 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
         pairs[3 * w + u] = ok;
       }
     }
-    // The vertical tangents: running sums of the pairs over u−r … u+r, one row of sums in box.
-    const int uFirst = first_[static_cast<std::size_t>(v)], uLast = last_[static_cast<std::size_t>(v)];
+    // The row's normals where its returns are, r pixels or more from the border (nearer, no
+    // row pair counts): the vertical tangents, windows of 2r+1 vertical pairs (zero outside
+    // [ulo, uhi)), then the normals, made in rows per channel and interleaved.
     const float nan = kNaN;
-    float* rowNormals = cloud.normals.data()->data() + 3 * static_cast<std::size_t>(v) * w;
-    std::fill(rowNormals, rowNormals + 3 * w, nan);
-    if (uFirst > uLast) continue;
-    {
-      // Over the row's own returns only; pairs are zero outside [ulo, uhi).
-      const std::size_t s0 = static_cast<std::size_t>(uFirst), s1 = static_cast<std::size_t>(uLast) + 1;
-      float sx = 0, sy = 0, sz = 0, sn = 0;
-      for (std::size_t u = s0 >= ur ? s0 - ur : 0; u < std::min(s0 + ur, w); ++u) sx += pairs[u], sy += pairs[w + u], sz += pairs[2 * w + u], sn += pairs[3 * w + u];
-      for (std::size_t u = s0; u < s1; ++u) {
-        if (u + ur < w) sx += pairs[u + ur], sy += pairs[w + u + ur], sz += pairs[2 * w + u + ur], sn += pairs[3 * w + u + ur];
-        if (u >= ur + 1 && u > s0) {
-          const std::size_t o = u - ur - 1;
-          sx -= pairs[o], sy -= pairs[w + o], sz -= pairs[2 * w + o], sn -= pairs[3 * w + o];
-        }
-        box[u] = sx, box[w + u] = sy, box[2 * w + u] = sz, box[3 * w + u] = sn;
-      }
-    }
+    float* outRow = normals + 3 * static_cast<std::size_t>(v) * w;
+    std::fill(outRow, outRow + 3 * w, nan);
+    const std::size_t u0 = static_cast<std::size_t>(std::max(first_[static_cast<std::size_t>(v)], r));
+    const std::size_t u1 = std::min(static_cast<std::size_t>(last_[static_cast<std::size_t>(v)] + 1), w - ur);
+    if (first_[static_cast<std::size_t>(v)] > last_[static_cast<std::size_t>(v)] || u0 >= u1) continue;
+    windowSums(pairs, box, vertical, w, u0, u1, ur);
     const std::size_t base = static_cast<std::size_t>(v) * w;
-    const float* hx = columns;
-    const float* hy = columns + w;
-    const float* hz = columns + 2 * w;
-    const float* hn = columns + 3 * w;
-    for (std::size_t u = static_cast<std::size_t>(uFirst); u <= static_cast<std::size_t>(uLast); ++u) {
-      const std::size_t i = base + u;
-      // tv × th: towards −Z for a frontal surface, i.e. towards the sensor.
-      const float vx = box[u], vy = box[w + u], vz = box[2 * w + u], vn = box[3 * w + u];
-      const float cx = vy * hz[u] - vz * hy[u];
-      const float cy = vz * hx[u] - vx * hz[u];
-      const float cz = vx * hy[u] - vy * hx[u];
-      const float length2 = cx * cx + cy * cy + cz * cz;
-      // The cross through the pixel unbroken, enough pairs each way.
-      const bool ok = centreRowCount[u] != 0.0f && pairs[3 * w + u] != 0.0f && hn[u] >= minPairs && vn >= minPairs && length2 > 0.0f;
-      const float toSensor = cx * x[i] + cy * y[i] + cz * z[i] > 0.0f ? -1.0f : 1.0f;
-      const float scale = ok ? toSensor / std::sqrt(length2) : kNaN;
-      normals[3 * i] = cx * scale;
-      normals[3 * i + 1] = cy * scale;
-      normals[3 * i + 2] = cz * scale;
+    rowNormals({vertical, columns, centreRowCount, pairs + 3 * w, x + base, y + base, z + base}, planar, w, minPairs, u0, u1);
+    for (std::size_t u = u0; u < u1; ++u) {
+      outRow[3 * u] = planar[u];
+      outRow[3 * u + 1] = planar[w + u];
+      outRow[3 * u + 2] = planar[2 * w + u];
     }
   }
 }
