@@ -30,6 +30,18 @@ void checkIntrinsics(const CameraIntrinsics& c, std::string_view what) {
 // and `&` rather than `&&`, so that GCC vectorises them (it if-converts neither a select of a
 // load nor a short-circuit, and assumes rows of one buffer may overlap).
 
+/// A row's x = z·(x/z) and y = z·(y/z) (0 where z is 0): `rayY` per column with step 1, or one
+/// value for the row with step 0.
+void pointsXY(const float* __restrict z, const float* __restrict rayX, const float* __restrict rayY, std::size_t rayYStep, float* __restrict x,
+              float* __restrict y, std::size_t w) {
+  if (rayYStep == 0) {
+    const float ry = rayY[0];
+    for (std::size_t u = 0; u < w; ++u) x[u] = z[u] * rayX[u], y[u] = z[u] * ry;
+  } else {
+    for (std::size_t u = 0; u < w; ++u) x[u] = z[u] * rayX[u], y[u] = z[u] * rayY[u];
+  }
+}
+
 /// out[u] = 1 where the gap between depths a[u] and b[u] breaks the surface (either has no
 /// return, or |a − b| > k (a + b)), else 0; for u in [u0, u1).
 void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8_t* __restrict out, float k, std::size_t u0, std::size_t u1) {
@@ -39,11 +51,21 @@ void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8
   }
 }
 
-/// The horizontal pairs of a row at u in [u0, u1) from its r-sums (`sums`: x, y, z and broken
-/// gaps, rows of w; sums[j] over j … j+r−1) into `out` (dx, dy, dz, counted; rows of w).
-void horizontalPairs(const float* __restrict sums, float* __restrict out, std::size_t w, std::size_t u0, std::size_t u1, std::size_t ur) {
+/// out[j] = 1 where any of the gaps j … j+r−1 of a row is broken (bytes: 16 a vector), for j in
+/// [j0, j1).
+void brokenRuns(const std::uint8_t* __restrict gaps, std::uint8_t* __restrict out, std::size_t j0, std::size_t j1, std::size_t ur) {
+  for (std::size_t j = j0; j < j1; ++j) out[j] = gaps[j];
+  for (std::size_t t = 1; t < ur; ++t) {
+    for (std::size_t j = j0; j < j1; ++j) out[j] |= gaps[j + t];
+  }
+}
+
+/// The horizontal pairs of a row at u in [u0, u1) from its r-sums (`sums`: x, y, z, rows of w;
+/// sums[j] over j … j+r−1) and broken runs (brokenRuns) into `out` (dx, dy, dz, counted).
+void horizontalPairs(const float* __restrict sums, const std::uint8_t* __restrict broken, float* __restrict out, std::size_t w, std::size_t u0,
+                     std::size_t u1, std::size_t ur) {
   for (std::size_t u = u0; u < u1; ++u) {
-    const float ok = (sums[3 * w + u - ur] + sums[3 * w + u]) == 0.0f ? 1.0f : 0.0f;  // gaps u−r … u+r−1
+    const float ok = (broken[u - ur] | broken[u]) == 0 ? 1.0f : 0.0f;  // gaps u−r … u+r−1
     out[u] = ok * (sums[u + 1] - sums[u - ur]);
     out[w + u] = ok * (sums[w + u + 1] - sums[w + u - ur]);
     out[2 * w + u] = ok * (sums[2 * w + u + 1] - sums[2 * w + u - ur]);
@@ -210,35 +232,31 @@ void OrganisedCloudBuilder::finish(OrganisedCloud& cloud) {
   const std::size_t w = static_cast<std::size_t>(cloud.width);
   const int width = cloud.width;
   cloud.points.resize(n);
-  x_.resize(n);
-  y_.resize(n);
   first_.assign(static_cast<std::size_t>(cloud.height), width);
   last_.assign(static_cast<std::size_t>(cloud.height), -1);
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
   for (std::size_t v = 0; v < static_cast<std::size_t>(cloud.height); ++v) {
     const float* z = z_.data() + v * w;
-    float* x = x_.data() + v * w;
-    float* y = y_.data() + v * w;
     float* p = cloud.points.data()->data() + 3 * v * w;  // Eigen::Vector3f is three packed floats
     // Without distortion a ray's x/z depends on the column only and y/z on the row only.
     const float* rx = separable_ ? raysX_.data() : raysX_.data() + v * w;
-    if (separable_) {
-      const float ry = raysY_[v * w];
-      for (std::size_t u = 0; u < w; ++u) x[u] = z[u] * rx[u], y[u] = z[u] * ry;
-    } else {
-      const float* ry = raysY_.data() + v * w;
-      for (std::size_t u = 0; u < w; ++u) x[u] = z[u] * rx[u], y[u] = z[u] * ry[u];
-    }
-    for (std::size_t u = 0; u < w; ++u) {
-      const bool valid = z[u] > 0.0f;
-      p[3 * u] = valid ? x[u] : kNaN;
-      p[3 * u + 1] = valid ? y[u] : kNaN;
-      p[3 * u + 2] = valid ? z[u] : kNaN;
-    }
+    const float* ry = raysY_.data() + v * w;
+    const std::size_t ryStep = separable_ ? 0 : 1;
     int a = 0, b = width - 1;
     while (a < width && z[a] == 0.0f) ++a;
     while (b >= a && z[b] == 0.0f) --b;
     if (a <= b) first_[v] = a, last_[v] = b;
+    // NaN beyond the row's returns by a plain fill (which vectorises; the interleaved stores
+    // of the points do not), the points between them.
+    const std::size_t a0 = static_cast<std::size_t>(std::min(a, width)), b1 = static_cast<std::size_t>(std::max(b + 1, a));
+    std::fill(p, p + 3 * a0, kNaN);
+    std::fill(p + 3 * b1, p + 3 * w, kNaN);
+    for (std::size_t u = a0; u < b1; ++u) {
+      const float none = z[u] > 0.0f ? 0.0f : kNaN;  // NaN + anything is NaN
+      p[3 * u] = z[u] * rx[u] + none;
+      p[3 * u + 1] = z[u] * ry[u * ryStep] + none;
+      p[3 * u + 2] = z[u] + none;
+    }
   }
   if (options_.normals) {
     estimateNormals(cloud);
@@ -261,9 +279,21 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   const std::size_t n = z_.size();
   const std::size_t w = static_cast<std::size_t>(width), ur = static_cast<std::size_t>(r);
   cloud.normals.resize(n);
-  const float* x = x_.data();
-  const float* y = y_.data();
   const float* z = z_.data();
+  // x and y (mm, 0 where no return) of the rows v−r−1 … v+r the pass at row v reads, in a ring
+  // of 2r+2 rows made as they enter (z·ray, as the points): a whole image of them would be
+  // written out and read back from memory.
+  const std::size_t ringXY = 2 * ur + 2;
+  xy_.resize(2 * ringXY * w);
+  const auto rowOf = [&](std::size_t c, int row) -> const float* {  // channel c (x, y, z) of a row
+    if (c == 2) return z + static_cast<std::size_t>(row) * w;
+    return xy_.data() + (c * ringXY + static_cast<std::size_t>(row) % ringXY) * w;
+  };
+  const auto makeRow = [&](int row) {
+    const std::size_t base = static_cast<std::size_t>(row) * w, slot = static_cast<std::size_t>(row) % ringXY;
+    pointsXY(z + base, separable_ ? raysX_.data() : raysX_.data() + base, raysY_.data() + base, separable_ ? 0 : 1, xy_.data() + slot * w,
+             xy_.data() + (ringXY + slot) * w, w);
+  };
   const float k = static_cast<float>(options_.normal.maxDepthChange / 2.0);
   // Broken gaps: gh_[i] between pixel i and its right neighbour, gv_[i] between i and the one
   // below; computed only between returns (each row's first to last), broken elsewhere.
@@ -302,6 +332,8 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   float* box = below + 3 * w;
   float* vertical = box + 4 * w;
   float* planar = vertical + 4 * w;
+  brokenRun_.assign(w, 0);
+  std::uint8_t* broken = brokenRun_.data();
   const float minPairs = static_cast<float>(r + 1);
 
   // The horizontal pairs of a row into out (4 channels of w, zero on entry): dx, dy, dz,
@@ -314,7 +346,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
     const std::size_t base = static_cast<std::size_t>(row) * w;
     // Sums of r values starting at j, for j = uFirst − r … uLast + 1.
     const std::size_t j0 = static_cast<std::size_t>(uFirst) - ur, j1 = static_cast<std::size_t>(uLast) + 2;
-    const float* channels[3] = {x + base, y + base, z + base};
+    const float* channels[3] = {rowOf(0, row), rowOf(1, row), z + base};
     for (int c = 0; c < 3; ++c) {
       const float* in = channels[c];
       float* b = box + static_cast<std::size_t>(c) * w;
@@ -323,15 +355,8 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
         for (std::size_t j = j0; j < j1; ++j) b[j] += in[j + t];
       }
     }
-    {
-      const std::uint8_t* in = gh + base;
-      float* b = box + 3 * w;
-      for (std::size_t j = j0; j < j1; ++j) b[j] = in[j];
-      for (std::size_t t = 1; t < ur; ++t) {
-        for (std::size_t j = j0; j < j1; ++j) b[j] += in[j + t];
-      }
-    }
-    horizontalPairs(box, out, w, static_cast<std::size_t>(uFirst), static_cast<std::size_t>(uLast) + 1, ur);
+    brokenRuns(gh + base, broken, j0, j1, ur);
+    horizontalPairs(box, broken, out, w, static_cast<std::size_t>(uFirst), static_cast<std::size_t>(uLast) + 1, ur);
     return {uFirst, uLast + 1};
   };
   slotRange_.assign(ringRows, {0, 0});  // where each slot may be non-zero
@@ -352,6 +377,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
       }
     }
   };
+  for (int row = 0; row < std::min(r, height); ++row) makeRow(row);
   for (int row = 0; row < r; ++row) enter(row);
 
   bool columnSumsReady = false;
@@ -359,6 +385,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
   float* normals = cloud.normals.data()->data();
   std::fill(box, box + 4 * w, 0.0f);
   for (int v = 0; v < height; ++v) {
+    if (v + r < height) makeRow(v + r);
     enter(v + r);
     const float* centreRowCount = ring + static_cast<std::size_t>(v % static_cast<int>(ringRows)) * 4 * w + 3 * w;
     // The vertical pairs of this row: zero but where the last row made them.
@@ -371,29 +398,32 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
     const std::size_t ulo = static_cast<std::size_t>(std::max(lo, 0)), uhi = static_cast<std::size_t>(std::max(hi + 1, lo));
     if (v - r >= 0 && v + r < height) {
       const std::size_t row = static_cast<std::size_t>(v) * w;
-      const float* channels[3] = {x, y, z};
       if (!columnSumsReady) {
         std::fill(above, above + 4 * w, 0.0f);
         std::fill(below, below + 3 * w, 0.0f);
         for (std::size_t t = 1; t <= ur; ++t) {
-          for (int c = 0; c < 3; ++c) {
-            const float* in = channels[c];
-            float* a = above + static_cast<std::size_t>(c) * w;
-            float* b = below + static_cast<std::size_t>(c) * w;
-            for (std::size_t u = 0; u < w; ++u) a[u] += in[row - t * w + u], b[u] += in[row + t * w + u];
+          for (std::size_t c = 0; c < 3; ++c) {
+            const float* up = rowOf(c, v - static_cast<int>(t));
+            const float* down = rowOf(c, v + static_cast<int>(t));
+            float* a = above + c * w;
+            float* b = below + c * w;
+            for (std::size_t u = 0; u < w; ++u) a[u] += up[u], b[u] += down[u];
           }
           float* g = above + 3 * w;
           for (std::size_t u = 0; u < w; ++u) g[u] += static_cast<float>(gv[row - t * w + u] + gv[row + (t - 1) * w + u]);  // gaps v−t→, v+t−1→
         }
         columnSumsReady = true;
       } else {
-        for (int c = 0; c < 3; ++c) {
-          const float* in = channels[c];
-          float* a = above + static_cast<std::size_t>(c) * w;
-          float* b = below + static_cast<std::size_t>(c) * w;
+        for (std::size_t c = 0; c < 3; ++c) {
+          const float* entering = rowOf(c, v - 1);
+          const float* leaving = rowOf(c, v - r - 1);
+          const float* belowEntering = rowOf(c, v + r);
+          const float* belowLeaving = rowOf(c, v);
+          float* a = above + c * w;
+          float* b = below + c * w;
           for (std::size_t u = ulo; u < uhi; ++u) {
-            a[u] += in[row - w + u] - in[row - (ur + 1) * w + u];
-            b[u] += in[row + ur * w + u] - in[row + u];
+            a[u] += entering[u] - leaving[u];
+            b[u] += belowEntering[u] - belowLeaving[u];
           }
         }
         float* g = above + 3 * w;
@@ -420,7 +450,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
     if (first_[static_cast<std::size_t>(v)] > last_[static_cast<std::size_t>(v)] || u0 >= u1) continue;
     windowSums(pairs, box, vertical, w, u0, u1, ur);
     const std::size_t base = static_cast<std::size_t>(v) * w;
-    rowNormals({vertical, columns, centreRowCount, pairs + 3 * w, x + base, y + base, z + base}, planar, w, minPairs, u0, u1);
+    rowNormals({vertical, columns, centreRowCount, pairs + 3 * w, rowOf(0, v), rowOf(1, v), z + base}, planar, w, minPairs, u0, u1);
     for (std::size_t u = u0; u < u1; ++u) {
       outRow[3 * u] = planar[u];
       outRow[3 * u + 1] = planar[w + u];

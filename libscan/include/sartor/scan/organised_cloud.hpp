@@ -110,9 +110,11 @@ class OrganisedCloudBuilder {
   bool haveRays_ = false;
   bool separable_ = false;  // no distortion: x/z by column, y/z by row
   std::vector<float> raysX_, raysY_;
-  std::vector<float> x_, y_, z_;  // the points (mm), 0 where no return in range
+  std::vector<float> z_;   // the depth (mm), 0 where no return in range
+  std::vector<float> xy_;  // the normal estimation's ring of x and y rows (see estimateNormals)
   std::vector<std::uint8_t> gh_, gv_;  // 1 where the gap to the right / lower neighbour breaks the surface
   std::vector<float> work_;       // the normal estimation's rows of sums (see estimateNormals)
+  std::vector<std::uint8_t> brokenRun_;  // a row of "a broken gap among the next r"
   std::vector<int> first_, last_;  // per row, the first and last column with a return
   std::vector<std::pair<int, int>> slotRange_;  // per ring slot, the columns it may be non-zero in
 };
