@@ -28,11 +28,64 @@ void checkIntrinsics(const CameraIntrinsics& c, std::string_view what) {
 
 // The row loops below are small functions of __restrict rows, with selects between constants
 // and `&` rather than `&&`, so that GCC vectorises them (it if-converts neither a select of a
-// load nor a short-circuit, and assumes rows of one buffer may overlap).
+// load nor a short-circuit, and assumes rows of one buffer may overlap). With GCC on x86-64
+// each is also compiled for AVX2 and the processor's best is chosen when the library loads
+// (function multiversioning): AVX2 without FMA rounds every operation as SSE2 does, so the
+// cloud is the same on every x86-64 processor.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SARTOR_ROW_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define SARTOR_ROW_LOOP
+#endif
+
+/// out[j] = Σ in[j … j+r−1] for j in [j0, j1).
+SARTOR_ROW_LOOP void runSums(const float* __restrict in, float* __restrict out, std::size_t j0, std::size_t j1, std::size_t ur) {
+  for (std::size_t j = j0; j < j1; ++j) out[j] = in[j];
+  for (std::size_t t = 1; t < ur; ++t) {
+    for (std::size_t j = j0; j < j1; ++j) out[j] += in[j + t];
+  }
+}
+
+/// sum[u] += entering[u] − leaving[u] for u in [u0, u1): a sum of rows sliding down by one.
+SARTOR_ROW_LOOP void slide(float* __restrict sum, const float* __restrict entering, const float* __restrict leaving, std::size_t u0, std::size_t u1) {
+  for (std::size_t u = u0; u < u1; ++u) sum[u] += entering[u] - leaving[u];
+}
+
+/// sum[u] += entering[u] − leaving[u] for bytes: the broken gaps of the column sums.
+SARTOR_ROW_LOOP void slideGaps(float* __restrict sum, const std::uint8_t* __restrict entering, const std::uint8_t* __restrict leaving, std::size_t u0,
+                               std::size_t u1) {
+  for (std::size_t u = u0; u < u1; ++u) sum[u] += static_cast<float>(entering[u] - leaving[u]);
+}
+
+/// A ring slot leaving the column sums (subtracted, then cleared) for u in [u0, u1).
+SARTOR_ROW_LOOP void leaveColumns(float* __restrict columns, float* __restrict slot, std::size_t u0, std::size_t u1) {
+  for (std::size_t u = u0; u < u1; ++u) {
+    columns[u] -= slot[u];
+    slot[u] = 0.0f;
+  }
+}
+
+/// A ring slot entering the column sums for u in [u0, u1).
+SARTOR_ROW_LOOP void enterColumns(float* __restrict columns, const float* __restrict slot, std::size_t u0, std::size_t u1) {
+  for (std::size_t u = u0; u < u1; ++u) columns[u] += slot[u];
+}
+
+/// The vertical pairs of a row for u in [u0, u1): the sums below minus the sums above (x, y, z
+/// rows of w), counted where no gap among them is broken (`above` + 3w: their broken gaps).
+SARTOR_ROW_LOOP void verticalPairs(const float* __restrict above, const float* __restrict below, float* __restrict pairs, std::size_t w,
+                                   std::size_t u0, std::size_t u1) {
+  for (std::size_t u = u0; u < u1; ++u) {
+    const float ok = above[3 * w + u] == 0.0f ? 1.0f : 0.0f;
+    pairs[u] = ok * (below[u] - above[u]);
+    pairs[w + u] = ok * (below[w + u] - above[w + u]);
+    pairs[2 * w + u] = ok * (below[2 * w + u] - above[2 * w + u]);
+    pairs[3 * w + u] = ok;
+  }
+}
 
 /// A row's x = z·(x/z) and y = z·(y/z) (0 where z is 0): `rayY` per column with step 1, or one
 /// value for the row with step 0.
-void pointsXY(const float* __restrict z, const float* __restrict rayX, const float* __restrict rayY, std::size_t rayYStep, float* __restrict x,
+SARTOR_ROW_LOOP void pointsXY(const float* __restrict z, const float* __restrict rayX, const float* __restrict rayY, std::size_t rayYStep, float* __restrict x,
               float* __restrict y, std::size_t w) {
   if (rayYStep == 0) {
     const float ry = rayY[0];
@@ -44,7 +97,7 @@ void pointsXY(const float* __restrict z, const float* __restrict rayX, const flo
 
 /// out[u] = 1 where the gap between depths a[u] and b[u] breaks the surface (either has no
 /// return, or |a − b| > k (a + b)), else 0; for u in [u0, u1).
-void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8_t* __restrict out, float k, std::size_t u0, std::size_t u1) {
+SARTOR_ROW_LOOP void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8_t* __restrict out, float k, std::size_t u0, std::size_t u1) {
   for (std::size_t u = u0; u < u1; ++u) {
     const float p = a[u], q = b[u];
     out[u] = ((p > 0.0f) & (q > 0.0f) & (std::abs(p - q) <= k * (p + q))) ? 0 : 1;
@@ -53,7 +106,7 @@ void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8
 
 /// out[j] = 1 where any of the gaps j … j+r−1 of a row is broken (bytes: 16 a vector), for j in
 /// [j0, j1).
-void brokenRuns(const std::uint8_t* __restrict gaps, std::uint8_t* __restrict out, std::size_t j0, std::size_t j1, std::size_t ur) {
+SARTOR_ROW_LOOP void brokenRuns(const std::uint8_t* __restrict gaps, std::uint8_t* __restrict out, std::size_t j0, std::size_t j1, std::size_t ur) {
   for (std::size_t j = j0; j < j1; ++j) out[j] = gaps[j];
   for (std::size_t t = 1; t < ur; ++t) {
     for (std::size_t j = j0; j < j1; ++j) out[j] |= gaps[j + t];
@@ -62,7 +115,7 @@ void brokenRuns(const std::uint8_t* __restrict gaps, std::uint8_t* __restrict ou
 
 /// The horizontal pairs of a row at u in [u0, u1) from its r-sums (`sums`: x, y, z, rows of w;
 /// sums[j] over j … j+r−1) and broken runs (brokenRuns) into `out` (dx, dy, dz, counted).
-void horizontalPairs(const float* __restrict sums, const std::uint8_t* __restrict broken, float* __restrict out, std::size_t w, std::size_t u0,
+SARTOR_ROW_LOOP void horizontalPairs(const float* __restrict sums, const std::uint8_t* __restrict broken, float* __restrict out, std::size_t w, std::size_t u0,
                      std::size_t u1, std::size_t ur) {
   for (std::size_t u = u0; u < u1; ++u) {
     const float ok = (broken[u - ur] | broken[u]) == 0 ? 1.0f : 0.0f;  // gaps u−r … u+r−1
@@ -75,7 +128,7 @@ void horizontalPairs(const float* __restrict sums, const std::uint8_t* __restric
 
 /// out[c][u] = Σ in[c][u−r … u+r] for the 4 channels c (rows of w) and u in [u0, u1), with
 /// r ≤ u0 and u1 + r ≤ w; `scratch` (4 rows) holds the r-sums the windows are made of.
-void windowSums(const float* __restrict in, float* __restrict scratch, float* __restrict out, std::size_t w, std::size_t u0, std::size_t u1,
+SARTOR_ROW_LOOP void windowSums(const float* __restrict in, float* __restrict scratch, float* __restrict out, std::size_t w, std::size_t u0, std::size_t u1,
                 std::size_t ur) {
   for (std::size_t c = 0; c < 4; ++c) {
     const float* i = in + c * w;
@@ -103,7 +156,7 @@ struct NormalRow {
 
 /// Unit normals tv × th towards the sensor, NaN where undefined, at u in [u0, u1) into `out`
 /// (x, y, z rows of w).
-void rowNormals(const NormalRow& in, float* __restrict out, std::size_t w, float minPairs, std::size_t u0, std::size_t u1) {
+SARTOR_ROW_LOOP void rowNormals(const NormalRow& in, float* __restrict out, std::size_t w, float minPairs, std::size_t u0, std::size_t u1) {
   const float* __restrict tv = in.vertical;
   const float* __restrict th = in.horizontal;
   const float* __restrict centreRow = in.centreRow;
@@ -347,14 +400,7 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
     // Sums of r values starting at j, for j = uFirst − r … uLast + 1.
     const std::size_t j0 = static_cast<std::size_t>(uFirst) - ur, j1 = static_cast<std::size_t>(uLast) + 2;
     const float* channels[3] = {rowOf(0, row), rowOf(1, row), z + base};
-    for (int c = 0; c < 3; ++c) {
-      const float* in = channels[c];
-      float* b = box + static_cast<std::size_t>(c) * w;
-      for (std::size_t j = j0; j < j1; ++j) b[j] = in[j];
-      for (std::size_t t = 1; t < ur; ++t) {
-        for (std::size_t j = j0; j < j1; ++j) b[j] += in[j + t];
-      }
-    }
+    for (std::size_t c = 0; c < 3; ++c) runSums(channels[c], box + c * w, j0, j1, ur);
     brokenRuns(gh + base, broken, j0, j1, ur);
     horizontalPairs(box, broken, out, w, static_cast<std::size_t>(uFirst), static_cast<std::size_t>(uLast) + 1, ur);
     return {uFirst, uLast + 1};
@@ -365,16 +411,11 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
     const std::size_t s = static_cast<std::size_t>(((row % static_cast<int>(ringRows)) + static_cast<int>(ringRows)) % static_cast<int>(ringRows));
     float* slot = ring + s * 4 * w;
     for (std::size_t c = 0; c < 4; ++c) {
-      for (std::size_t u = static_cast<std::size_t>(slotRange[s].first); u < static_cast<std::size_t>(slotRange[s].second); ++u) {
-        columns[c * w + u] -= slot[c * w + u];
-        slot[c * w + u] = 0.0f;
-      }
+      leaveColumns(columns + c * w, slot + c * w, static_cast<std::size_t>(slotRange[s].first), static_cast<std::size_t>(slotRange[s].second));
     }
     slotRange[s] = horizontalRow(row, slot);
     for (std::size_t c = 0; c < 4; ++c) {
-      for (std::size_t u = static_cast<std::size_t>(slotRange[s].first); u < static_cast<std::size_t>(slotRange[s].second); ++u) {
-        columns[c * w + u] += slot[c * w + u];
-      }
+      enterColumns(columns + c * w, slot + c * w, static_cast<std::size_t>(slotRange[s].first), static_cast<std::size_t>(slotRange[s].second));
     }
   };
   for (int row = 0; row < std::min(r, height); ++row) makeRow(row);
@@ -415,29 +456,13 @@ void OrganisedCloudBuilder::estimateNormals(OrganisedCloud& cloud) {
         columnSumsReady = true;
       } else {
         for (std::size_t c = 0; c < 3; ++c) {
-          const float* entering = rowOf(c, v - 1);
-          const float* leaving = rowOf(c, v - r - 1);
-          const float* belowEntering = rowOf(c, v + r);
-          const float* belowLeaving = rowOf(c, v);
-          float* a = above + c * w;
-          float* b = below + c * w;
-          for (std::size_t u = ulo; u < uhi; ++u) {
-            a[u] += entering[u] - leaving[u];
-            b[u] += belowEntering[u] - belowLeaving[u];
-          }
+          slide(above + c * w, rowOf(c, v - 1), rowOf(c, v - r - 1), ulo, uhi);
+          slide(below + c * w, rowOf(c, v + r), rowOf(c, v), ulo, uhi);
         }
-        float* g = above + 3 * w;
-        for (std::size_t u = ulo; u < uhi; ++u) g[u] += static_cast<float>(gv[row + (ur - 1) * w + u] - gv[row - (ur + 1) * w + u]);
+        slideGaps(above + 3 * w, gv + row + (ur - 1) * w, gv + row - (ur + 1) * w, ulo, uhi);
       }
-      const float* g = above + 3 * w;
       pairsRange = {ulo, uhi};
-      for (std::size_t u = ulo; u < uhi; ++u) {
-        const float ok = g[u] == 0.0f ? 1.0f : 0.0f;
-        pairs[u] = ok * (below[u] - above[u]);
-        pairs[w + u] = ok * (below[w + u] - above[w + u]);
-        pairs[2 * w + u] = ok * (below[2 * w + u] - above[2 * w + u]);
-        pairs[3 * w + u] = ok;
-      }
+      verticalPairs(above, below, pairs, w, ulo, uhi);
     }
     // The row's normals where its returns are, r pixels or more from the border (nearer, no
     // row pair counts): the vertical tangents, windows of 2r+1 vertical pairs (zero outside
