@@ -245,6 +245,39 @@ TEST(OrganisedCloud, DistortedCameraPointsProjectBackToTheirPixels) {
   EXPECT_GT(pinholeShift, 10.0);  // the distortion was really applied
 }
 
+// Exact float depths of a tilted plane, through a pinhole and through a distorted lens (each
+// pixel's own ray rather than a column's and a row's): every tangent lies in the plane, so every
+// normal is the plane's up to float rounding.
+TEST(OrganisedCloud, NormalsOfAnExactPlaneAreThePlanesThroughAPinholeAndADistortedLens) {
+  const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.4, -1.0).normalized(), q(0.0, 0.0, 1400.0);
+  for (const bool distorted : {false, true}) {
+    CameraIntrinsics c = primeSenseIntrinsics();
+    if (distorted) c.distortion = {-0.25, 0.08, 0.001, -0.0015, -0.01};
+    OrganisedCloudBuilder builder;
+    OrganisedCloud cloud;
+    FloatDepthImage depth = FloatDepthImage::filled(c.width, c.height);
+    builder.build(depth, c, cloud);  // no returns: only to make the rays
+    for (int v = 0; v < c.height; ++v) {
+      for (int u = 0; u < c.width; ++u) {
+        const std::size_t i = cloud.index(u, v);
+        const Eigen::Vector3d ray(builder.raysX()[i], builder.raysY()[i], 1.0);
+        depth.at(u, v) = static_cast<float>(n.dot(q) / n.dot(ray));
+      }
+    }
+    builder.build(depth, c, cloud);
+    double worst = 0.0;
+    std::size_t nNormals = 0;
+    for (const Eigen::Vector3f& normal : cloud.normals) {
+      if (normal.x() != normal.x()) continue;
+      ++nNormals;
+      worst = std::max(worst, angleDeg(normal.cast<double>(), n));
+    }
+    std::printf("exact plane, %s: %zu normals, worst %.5f deg from the plane's\n", distorted ? "distorted lens" : "pinhole", nNormals, worst);
+    EXPECT_EQ(nNormals, static_cast<std::size_t>((c.width - 10) * (c.height - 10)));  // all but the 5 px border
+    EXPECT_LT(worst, 0.01);
+  }
+}
+
 // The rays are cached per intrinsics: a builder used for two cameras gives each its own.
 TEST(OrganisedCloud, BuilderFollowsAChangeOfIntrinsics) {
   DepthFrame frame;
