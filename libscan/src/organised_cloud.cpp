@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -37,6 +38,33 @@ void checkIntrinsics(const CameraIntrinsics& c, std::string_view what) {
 #else
 #define SARTOR_ROW_LOOP
 #endif
+
+/// The first column of a row of depths with a return, or n. A depth without one is +0 (all bits
+/// clear): 16 at a time are tested by the OR of their bits, which vectorises where a search
+/// pixel by pixel cannot (most of a frame's rows are mostly empty).
+int firstReturn(const float* z, int n) {
+  int a = 0;
+  for (; a + 16 <= n; a += 16) {
+    std::uint32_t any = 0;
+    for (int k = 0; k < 16; ++k) any |= std::bit_cast<std::uint32_t>(z[a + k]);
+    if (any != 0) break;
+  }
+  while (a < n && z[a] == 0.0f) ++a;
+  return a;
+}
+
+/// The last column of a row of depths with a return at or after `from`, or from − 1.
+int lastReturn(const float* z, int n, int from) {
+  int b = n;  // columns [b, n) have none
+  for (; b - 16 >= from; b -= 16) {
+    std::uint32_t any = 0;
+    for (int k = 1; k <= 16; ++k) any |= std::bit_cast<std::uint32_t>(z[b - k]);
+    if (any != 0) break;
+  }
+  --b;
+  while (b >= from && z[b] == 0.0f) --b;
+  return b;
+}
 
 /// out[j] = Σ in[j … j+r−1] for j in [j0, j1).
 SARTOR_ROW_LOOP void runSums(const float* __restrict in, float* __restrict out, std::size_t j0, std::size_t j1, std::size_t ur) {
@@ -295,9 +323,7 @@ void OrganisedCloudBuilder::finish(OrganisedCloud& cloud) {
     const float* rx = separable_ ? raysX_.data() : raysX_.data() + v * w;
     const float* ry = raysY_.data() + v * w;
     const std::size_t ryStep = separable_ ? 0 : 1;
-    int a = 0, b = width - 1;
-    while (a < width && z[a] == 0.0f) ++a;
-    while (b >= a && z[b] == 0.0f) --b;
+    const int a = firstReturn(z, width), b = lastReturn(z, width, a);
     if (a <= b) first_[v] = a, last_[v] = b;
     // NaN beyond the row's returns by a plain fill (which vectorises; the interleaved stores
     // of the points do not), the points between them.
