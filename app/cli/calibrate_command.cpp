@@ -109,7 +109,7 @@ void addCalibrateCommand(CLI::App& app, const Output& output, Action& action) {
                                      "for extrinsics");
   auto args = std::make_shared<CalibrateArgs>();
   command->add_option("images", args->images, "Images of the board (PNG, JPEG, ...), one camera, one size")->check(CLI::ExistingFile);
-  addBoardOptions(*command, args->board);
+  addBoardOptions(*command, args->board, "Side of a square, e.g. 25mm (required to calibrate; to print: 25mm for a chessboard, 40mm for ChArUco)");
   command->add_option("--print-board", args->printBoard, "Write this board (same syntax as --board) as a PDF to print at 1:1, instead of calibrating");
   command->add_option("--corners", args->corners, "Chessboard corners: sector (findChessboardCornersSB) or subpixel (as OpenCV's sample)")
       ->check(CLI::IsMember({"sector", "subpixel"}))

@@ -7,9 +7,9 @@
 
 namespace sartor::cli {
 
-void addBoardOptions(CLI::App& command, BoardOptions& options) {
+void addBoardOptions(CLI::App& command, BoardOptions& options, const std::string& squareHelp) {
   command.add_option("--board", options.board, "chessboard:COLSxROWS (inner corners, e.g. chessboard:9x6) or charuco:COLSxROWS (squares)");
-  command.add_option("--square", options.square, "Side of a square, e.g. 25mm");
+  command.add_option("--square", options.square, squareHelp);
   command.add_option("--marker", options.marker, "ChArUco: side of a marker, e.g. 20mm (default: half the square)");
   command.add_option("--dict", options.dictionary, "ChArUco: OpenCV's dictionary of the markers")->capture_default_str();
 }

@@ -14,8 +14,9 @@ struct BoardOptions {
   std::string dictionary = "6x6_250";
 };
 
-/// Adds --board, --square, --marker and --dict to `command`, filling `options`.
-void addBoardOptions(CLI::App& command, BoardOptions& options);
+/// Adds --board, --square (described by `squareHelp`), --marker and --dict to `command`,
+/// filling `options`.
+void addBoardOptions(CLI::App& command, BoardOptions& options, const std::string& squareHelp = "Side of a square, e.g. 25mm (required)");
 
 /// The board `spec` (given as `option`) with the sizes of `options`: by default 25 mm squares for
 /// a chessboard, 40 mm for ChArUco with markers half as large. Bad usage (CLI::ValidationError,
