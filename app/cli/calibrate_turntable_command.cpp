@@ -17,6 +17,7 @@ namespace {
 struct TurntableArgs {
   std::vector<std::string> images;
   std::string camera;
+  std::string depthToColour;
   BoardOptions board;
   std::string sensorUri, sensorName;
   std::string output;
@@ -39,6 +40,13 @@ int calibrateTurntable(const Output& output, const TurntableArgs& args, const sc
   }
   scan::TurntableCalibration c = scan::calibrateTurntable(board, images, camera.intrinsics);
   c.rejected.insert(c.rejected.begin(), unreadable.begin(), unreadable.end());
+  if (!args.depthToColour.empty()) {
+    // The images are the colour camera's: the axis is written in the depth camera's frame,
+    // where scan record's frames are, with the depth camera's intrinsics.
+    const scan::StereoCalibration stereo = scan::loadStereoCalibration(args.depthToColour);
+    c.axis = scan::transformedAxis(c.axis, stereo.firstToSecond.inverse(Eigen::Isometry));
+    c.camera = stereo.first;
+  }
   // The axis is in this camera's frame: by default the sensor is the camera file's.
   c.sensorUri = args.sensorUri.empty() ? camera.sensorUri : args.sensorUri;
   c.sensorName = args.sensorName.empty() ? camera.sensorName : args.sensorName;
@@ -60,7 +68,8 @@ int calibrateTurntable(const Output& output, const TurntableArgs& args, const sc
          << std::setw(10) << (v == 0 ? std::string("ref") : fixed(axis.viewRmsMm[v], 3)) << '\n';
     views.push_back({{"image", c.viewNames[v]}, {"angle_deg", axis.anglesDeg[v]}, {"rms_mm", axis.viewRmsMm[v]}});
   }
-  text << "axis direction " << vector3(axis.direction, 5) << " through " << vector3(axis.point, 1) << " mm, in the camera's frame\n"
+  text << "axis direction " << vector3(axis.direction, 5) << " through " << vector3(axis.point, 1) << " mm, in the "
+       << (args.depthToColour.empty() ? "camera's frame" : "depth camera's frame") << "\n"
        << "rms " << fixed(axis.rmsMm, 3) << " mm (the board's corners from a pure turn about the axis)\n";
   nlohmann::json rejected = nlohmann::json::array();
   if (!c.rejected.empty()) text << "rejected " << c.rejected.size() << (c.rejected.size() == 1 ? " image" : " images") << ":\n";
@@ -92,6 +101,10 @@ void addCalibrateTurntableCommand(CLI::App& calibrate, const Output& output, Act
   command->add_option("--camera", args->camera, "The still camera's calibration (sartor-cli calibrate; for scan record: the depth camera's)")
       ->check(CLI::ExistingFile)
       ->required();
+  command->add_option("--depth-to-colour", args->depthToColour,
+                      "The images are a depth sensor's colour camera's (--camera): write the axis in its depth camera's frame, through "
+                      "these extrinsics (sartor-cli calibrate stereo)")
+      ->check(CLI::ExistingFile);
   addBoardOptions(*command, args->board);
   command->add_option("--sensor-uri", args->sensorUri, "The sensor's identity written with the calibration (default: the camera file's)");
   command->add_option("--sensor-name", args->sensorName, "The sensor's name written with the calibration (default: the camera file's)");

@@ -108,6 +108,13 @@ TurntableCalibration calibrateTurntable(const CalibrationBoard& board, std::span
   return result;
 }
 
+TurntableAxis transformedAxis(const TurntableAxis& axis, const Eigen::Isometry3d& cameraToOther) {
+  TurntableAxis moved = axis;
+  moved.direction = (cameraToOther.linear() * axis.direction).normalized();
+  moved.point = cameraToOther * axis.point;
+  return moved;
+}
+
 Eigen::Isometry3d cameraToTurntable(const TurntableAxis& axis) {
   const Eigen::Vector3d& p = axis.point;
   // The camera's Y is down in its image: the turntable's up is the direction against it.

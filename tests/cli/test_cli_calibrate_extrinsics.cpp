@@ -274,3 +274,42 @@ TEST(CliCalibrateStereo, DepthToColourFromRenderedPairsWritesROfOpenCVsStereoSam
   EXPECT_EQ(cli("calibrate stereo --pairs " + depthFile.string() + cameras + " --board chessboard:9x6 --square 25mm -o " + out.string()).exitCode, 2);
   EXPECT_EQ(cli("calibrate stereo --pairs" + pairs + " --board chessboard:9x6 --square 25mm -o " + out.string()).exitCode, 2);
 }
+
+TEST(CliCalibrateTurntable, AnAxisFoundWithTheColourCameraIsWrittenInTheDepthCamerasFrame) {
+  // The board on the turntable seen by the sensor's colour camera, 25 mm beside its depth camera.
+  const sartor::testing::TurntableBoardViews truth =
+      sartor::testing::renderTurntableBoard({-40, -20, 0, 20, 40}, colourCamera(), trueDepthToColour());
+  const fs::path folder = testFolder();
+  std::string images;
+  for (const BoardImage& image : truth.images) {
+    writeBoardImage(folder / image.name, image);
+    images += " " + (folder / image.name).string();
+  }
+  const fs::path camera = writeCamera(folder / "colour.yml", colourCamera(), "synth://0");
+  StereoCalibration stereo;
+  stereo.first = primeSenseIntrinsics();
+  stereo.second = colourCamera();
+  stereo.firstToSecond = trueDepthToColour();
+  const fs::path extrinsics = folder / "depth_to_colour.yml";
+  saveStereoCalibration(extrinsics, stereo);
+  const fs::path out = folder / "turntable.yml";
+  const std::string common = "calibrate turntable" + images + " --camera " + camera.string() + " --board chessboard:9x6 --square 60mm";
+  const CliRun r = cli(common + " --depth-to-colour " + extrinsics.string() + " -o " + out.string() + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const Eigen::Vector3d direction = vector3(j["axis_direction"]), point = vector3(j["axis_point_mm"]);
+  const double directionError = sartor::testing::angleBetweenDeg(direction, truth.direction);
+  const double pointError = sartor::testing::distanceFromLine(point, truth.point, truth.direction);
+  std::printf("[cli turntable, colour camera] in the depth camera's frame: direction off by %.4f deg, point %.3f mm from the true axis\n",
+              directionError, pointError);
+  EXPECT_LT(directionError, 0.5);
+  EXPECT_LT(pointError, 3.0);
+  const TurntableCalibration saved = loadTurntableCalibration(out);
+  EXPECT_EQ(saved.camera.width, primeSenseIntrinsics().width);
+  EXPECT_DOUBLE_EQ(saved.camera.fx, primeSenseIntrinsics().fx);  // the depth camera's, as scan record checks
+  // Without the extrinsics the axis is in the colour camera's frame, about a centimetre off the depth camera's.
+  const CliRun colourFrame = cli(common + " -o " + (folder / "colour_frame.yml").string() + " --json");
+  ASSERT_EQ(colourFrame.exitCode, 0) << colourFrame.err;
+  const Eigen::Vector3d colourPoint = vector3(nlohmann::json::parse(colourFrame.out)["axis_point_mm"]);
+  EXPECT_GT(sartor::testing::distanceFromLine(colourPoint, truth.point, truth.direction), 5.0);
+}

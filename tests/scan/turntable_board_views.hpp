@@ -24,9 +24,13 @@ struct TurntableBoardViews {
 };
 
 /// The board 250 mm in front of the axis, 1 m up, facing the sensor at angle 0, rendered at
-/// each of `anglesDeg` (counter-clockwise seen from above, as the synthetic turntable turns).
-inline TurntableBoardViews renderTurntableBoard(const std::vector<double>& anglesDeg) {
+/// each of `anglesDeg` (counter-clockwise seen from above, as the synthetic turntable turns) by
+/// the depth camera, or by another camera (`camera`, at X_camera = depthToCamera · X_depth);
+/// the true axis is in the depth camera's frame either way.
+inline TurntableBoardViews renderTurntableBoard(const std::vector<double>& anglesDeg, const scan::CameraIntrinsics& camera = scan::primeSenseIntrinsics(),
+                                                const Eigen::Isometry3d& depthToCamera = Eigen::Isometry3d::Identity()) {
   TurntableBoardViews v;
+  v.camera = camera;
   v.scene.distance = 1500.0, v.scene.height = 1000.0;
   v.anglesDeg = anglesDeg;
   const Eigen::Isometry3d sensor = v.scene.sensorPose();
@@ -37,7 +41,7 @@ inline TurntableBoardViews renderTurntableBoard(const std::vector<double>& angle
   const scan::BoardRenderer renderer(v.camera, {.samplesPerPixel = 34});
   for (double angle : anglesDeg) {
     const Eigen::Isometry3d turn(Eigen::AngleAxisd(angle * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()));
-    v.images.push_back(renderer.render(v.board, worldToCamera * turn * boardInWorld, "angle" + std::to_string(static_cast<int>(angle)) + ".png"));
+    v.images.push_back(renderer.render(v.board, depthToCamera * worldToCamera * turn * boardInWorld, "angle" + std::to_string(static_cast<int>(angle)) + ".png"));
   }
   return v;
 }

@@ -50,6 +50,11 @@ struct TurntableCalibration {
 /// 2 images remain or the board does not turn.
 [[nodiscard]] TurntableCalibration calibrateTurntable(const CalibrationBoard& board, std::span<const BoardImage> images, const CameraIntrinsics& camera);
 
+/// The same axis in another camera's frame, X_other = cameraToOther · X_camera: for an axis
+/// found with a depth sensor's colour camera, cameraToOther is the depth-to-colour extrinsics'
+/// inverse. The angles and residuals are the axis's own.
+[[nodiscard]] TurntableAxis transformedAxis(const TurntableAxis& axis, const Eigen::Isometry3d& cameraToOther);
+
 /// The turntable's own frame, as the project's: origin at axis.point, Y up along the axis (of
 /// ±direction, the one up in the camera's image, whose Y is down), Z towards the camera (a
 /// subject facing the camera at the first view faces +Z), X = Y × Z. Returns camera → turntable
