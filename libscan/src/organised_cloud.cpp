@@ -75,7 +75,8 @@ SARTOR_ROW_LOOP void runSums(const float* __restrict in, float* __restrict out, 
 }
 
 /// sum[u] += entering[u] − leaving[u] for u in [u0, u1): a sum of rows sliding down by one.
-SARTOR_ROW_LOOP void slide(float* __restrict sum, const float* __restrict entering, const float* __restrict leaving, std::size_t u0, std::size_t u1) {
+SARTOR_ROW_LOOP void slide(float* __restrict sum, const float* __restrict entering, const float* __restrict leaving, std::size_t u0,
+                           std::size_t u1) {
   for (std::size_t u = u0; u < u1; ++u) sum[u] += entering[u] - leaving[u];
 }
 
@@ -113,8 +114,8 @@ SARTOR_ROW_LOOP void verticalPairs(const float* __restrict above, const float* _
 
 /// A row's x = z·(x/z) and y = z·(y/z) (0 where z is 0): `rayY` per column with step 1, or one
 /// value for the row with step 0.
-SARTOR_ROW_LOOP void pointsXY(const float* __restrict z, const float* __restrict rayX, const float* __restrict rayY, std::size_t rayYStep, float* __restrict x,
-              float* __restrict y, std::size_t w) {
+SARTOR_ROW_LOOP void pointsXY(const float* __restrict z, const float* __restrict rayX, const float* __restrict rayY, std::size_t rayYStep,
+                              float* __restrict x, float* __restrict y, std::size_t w) {
   if (rayYStep == 0) {
     const float ry = rayY[0];
     for (std::size_t u = 0; u < w; ++u) x[u] = z[u] * rayX[u], y[u] = z[u] * ry;
@@ -125,7 +126,8 @@ SARTOR_ROW_LOOP void pointsXY(const float* __restrict z, const float* __restrict
 
 /// out[u] = 1 where the gap between depths a[u] and b[u] breaks the surface (either has no
 /// return, or |a − b| > k (a + b)), else 0; for u in [u0, u1).
-SARTOR_ROW_LOOP void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8_t* __restrict out, float k, std::size_t u0, std::size_t u1) {
+SARTOR_ROW_LOOP void brokenGaps(const float* __restrict a, const float* __restrict b, std::uint8_t* __restrict out, float k, std::size_t u0,
+                                std::size_t u1) {
   for (std::size_t u = u0; u < u1; ++u) {
     const float p = a[u], q = b[u];
     out[u] = ((p > 0.0f) & (q > 0.0f) & (std::abs(p - q) <= k * (p + q))) ? 0 : 1;
@@ -134,7 +136,8 @@ SARTOR_ROW_LOOP void brokenGaps(const float* __restrict a, const float* __restri
 
 /// out[j] = 1 where any of the gaps j … j+r−1 of a row is broken (bytes: 16 a vector), for j in
 /// [j0, j1).
-SARTOR_ROW_LOOP void brokenRuns(const std::uint8_t* __restrict gaps, std::uint8_t* __restrict out, std::size_t j0, std::size_t j1, std::size_t ur) {
+SARTOR_ROW_LOOP void brokenRuns(const std::uint8_t* __restrict gaps, std::uint8_t* __restrict out, std::size_t j0, std::size_t j1,
+                                std::size_t ur) {
   for (std::size_t j = j0; j < j1; ++j) out[j] = gaps[j];
   for (std::size_t t = 1; t < ur; ++t) {
     for (std::size_t j = j0; j < j1; ++j) out[j] |= gaps[j + t];
@@ -143,8 +146,8 @@ SARTOR_ROW_LOOP void brokenRuns(const std::uint8_t* __restrict gaps, std::uint8_
 
 /// The horizontal pairs of a row at u in [u0, u1) from its r-sums (`sums`: x, y, z, rows of w;
 /// sums[j] over j … j+r−1) and broken runs (brokenRuns) into `out` (dx, dy, dz, counted).
-SARTOR_ROW_LOOP void horizontalPairs(const float* __restrict sums, const std::uint8_t* __restrict broken, float* __restrict out, std::size_t w, std::size_t u0,
-                     std::size_t u1, std::size_t ur) {
+SARTOR_ROW_LOOP void horizontalPairs(const float* __restrict sums, const std::uint8_t* __restrict broken, float* __restrict out, std::size_t w,
+                                     std::size_t u0, std::size_t u1, std::size_t ur) {
   for (std::size_t u = u0; u < u1; ++u) {
     const float ok = (broken[u - ur] | broken[u]) == 0 ? 1.0f : 0.0f;  // gaps u−r … u+r−1
     out[u] = ok * (sums[u + 1] - sums[u - ur]);
@@ -156,8 +159,8 @@ SARTOR_ROW_LOOP void horizontalPairs(const float* __restrict sums, const std::ui
 
 /// out[c][u] = Σ in[c][u−r … u+r] for the 4 channels c (rows of w) and u in [u0, u1), with
 /// r ≤ u0 and u1 + r ≤ w; `scratch` (4 rows) holds the r-sums the windows are made of.
-SARTOR_ROW_LOOP void windowSums(const float* __restrict in, float* __restrict scratch, float* __restrict out, std::size_t w, std::size_t u0, std::size_t u1,
-                std::size_t ur) {
+SARTOR_ROW_LOOP void windowSums(const float* __restrict in, float* __restrict scratch, float* __restrict out, std::size_t w, std::size_t u0,
+                                std::size_t u1, std::size_t ur) {
   for (std::size_t c = 0; c < 4; ++c) {
     const float* i = in + c * w;
     float* sum = scratch + c * w;
