@@ -276,7 +276,7 @@ void OrganisedCloudBuilder::build(const DepthFrame& frame, OrganisedCloud& cloud
   const std::uint16_t* d = frame.depth.data.data();
   for (std::size_t i = 0; i < n; ++i) {
     const float z = d[i];
-    z_[i] = (z > 0.0f && z >= lo && z <= hi) ? z : 0.0f;
+    z_[i] = ((z > 0.0f) & (z >= lo) & (z <= hi)) ? z : 0.0f;  // `&`: the loop vectorises
   }
   cloud.width = frame.depth.width;
   cloud.height = frame.depth.height;
@@ -303,7 +303,7 @@ void OrganisedCloudBuilder::build(const FloatDepthImage& depth, const CameraIntr
   const float hi = static_cast<float>(std::min(options_.maxDepth, 1e30));
   for (std::size_t i = 0; i < n; ++i) {
     const float z = depth.data[i];
-    z_[i] = (z > 0.0f && z >= lo && z <= hi) ? z : 0.0f;  // NaN fails every comparison
+    z_[i] = ((z > 0.0f) & (z >= lo) & (z <= hi)) ? z : 0.0f;  // NaN fails every comparison
   }
   cloud.width = depth.width;
   cloud.height = depth.height;
