@@ -78,7 +78,7 @@ struct CloudOptions {
 /// cloud to build into): no allocation per frame once the sizes are set. Not thread-safe.
 /// Cost (tests/bench/bench_depth_points, one core of the project's 2-core machine): a 640×480
 /// frame of a standing body at 1.5 m about 1.9 ms with normals and 0.55 ms without; a frame with
-/// a return at every pixel 3.4 ms with normals.
+/// a return at every pixel 3.2 ms with normals.
 ///
 ///     OrganisedCloudBuilder builder;                   // defaults: normals of radius 5 px
 ///     OrganisedCloud cloud;
