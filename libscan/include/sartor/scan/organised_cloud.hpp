@@ -76,6 +76,9 @@ struct CloudOptions {
 /// no distortion, else the undistorted ray of the pixel (cv::undistortPoints). A point is then
 /// z times its ray, with z the depth (mm). Reuse one builder for a sequence (and pass the same
 /// cloud to build into): no allocation per frame once the sizes are set. Not thread-safe.
+/// Cost (tests/bench/bench_depth_points, one core of the project's 2-core machine): a 640×480
+/// frame of a standing body at 1.5 m about 1.9 ms with normals and 0.55 ms without; a frame with
+/// a return at every pixel 3.2 ms with normals.
 ///
 ///     OrganisedCloudBuilder builder;                   // defaults: normals of radius 5 px
 ///     OrganisedCloud cloud;
@@ -110,9 +113,11 @@ class OrganisedCloudBuilder {
   bool haveRays_ = false;
   bool separable_ = false;  // no distortion: x/z by column, y/z by row
   std::vector<float> raysX_, raysY_;
-  std::vector<float> x_, y_, z_;  // the points (mm), 0 where no return in range
+  std::vector<float> z_;   // the depth (mm), 0 where no return in range
+  std::vector<float> xy_;  // the normal estimation's ring of x and y rows (see estimateNormals)
   std::vector<std::uint8_t> gh_, gv_;  // 1 where the gap to the right / lower neighbour breaks the surface
   std::vector<float> work_;       // the normal estimation's rows of sums (see estimateNormals)
+  std::vector<std::uint8_t> brokenRun_;  // a row of "a broken gap among the next r"
   std::vector<int> first_, last_;  // per row, the first and last column with a return
   std::vector<std::pair<int, int>> slotRange_;  // per ring slot, the columns it may be non-zero in
 };
