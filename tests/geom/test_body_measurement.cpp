@@ -16,6 +16,7 @@
 #include "sartor/geom/error.hpp"
 #include "analytic_shapes.hpp"
 #include "public_bodies.hpp"
+#include "iso_20685_allowable.hpp"
 #include "scan_defects.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
@@ -33,14 +34,7 @@ namespace {
 const fs::path kData = fs::path(SARTOR_SHARED_DATA_DIR);
 
 // ISO 20685-1 allowable differences as MEASUREMENTS.md assigns the keys to classes (mm).
-double allowable(const std::string& key) {
-  static const std::map<std::string, double> e{
-      {"bust_girth", 9}, {"chest_girth", 9}, {"underbust_girth", 9}, {"waist_girth", 9}, {"hip_girth", 9},
-      {"shoulder_width", 5}, {"back_neck_to_waist", 5}, {"arm_length", 5}, {"shoulder_length", 5}, {"across_back_width", 5},
-      {"across_front_width", 5}, {"front_neck_to_waist", 5}, {"outside_leg_length", 5}, {"total_crotch_length", 5}};
-  const auto it = e.find(key);
-  return it == e.end() ? 4.0 : it->second;
-}
+double allowable(const std::string& key) { return sartor::testing::allowableDifference(key); }
 
 
 

@@ -16,6 +16,7 @@
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/loft.hpp"
 #include "public_bodies.hpp"
+#include "iso_20685_allowable.hpp"
 #include "scan_defects.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "shoulder_neck.hpp"
@@ -41,7 +42,7 @@ const std::vector<std::string> kKeys{"shoulder_width",   "shoulder_length", "acr
                                      "neck_base_girth",  "armscye_girth",   "arm_length",        "front_neck_to_waist"};
 
 // ISO 20685-1 allowable differences as MEASUREMENTS.md assigns these keys (mm).
-double allowable(const std::string& key) { return key == "neck_base_girth" || key == "armscye_girth" ? 4.0 : 5.0; }
+double allowable(const std::string& key) { return sartor::testing::allowableDifference(key); }
 
 
 TriangleMesh makeHumanBody() {
