@@ -125,10 +125,11 @@ double hat(const std::vector<double>& nodes, size_t j, double y) {
 
 constexpr double kLargestStep = 1.0 / 6.0;  // relative change of a section's size per step
 constexpr double kLargestShift = 40.0;      // of a level per step (mm)
+constexpr double kDeadband = 0.3;           // of a key's tolerance: a residual inside it is not stepped on
 
 class Fitter {
  public:
-  explicit Fitter(const std::map<std::string, double>& requests) : requests_(requests) {}
+  Fitter(const std::map<std::string, double>& requests, const MannequinFitOptions& options) : requests_(requests), options_(options) {}
 
   // One Gauss–Newton step from the body `p` that measured `m`.
   void step(MannequinParameters& p, const BodyMeasurement& m) {
@@ -233,7 +234,7 @@ class Fitter {
       for (size_t j = 0; j < nodes.size(); ++j) {
         if (owner[j]) J(i, *owner[j]) += gain(key) * controls[unknowns[i]]->sensitivity * measured * hat(nodes, j, level);
       }
-      r(i) = *requested(key) - measured;
+      r(i) = settled(key, *requested(key) - measured);
     }
     Eigen::VectorXd delta = J.colPivHouseholderQr().solve(r);
     // A step that changes a section by more than a sixth is the linear model's guess far from
@@ -289,7 +290,7 @@ class Fitter {
     const auto residual = [&](const char* key) -> std::optional<double> {
       const auto target = requested(key), measured = m.measurements.valueMm(key);
       if (!target || !measured) return std::nullopt;
-      return *target - *measured;
+      return settled(key, *target - *measured);
     };
     if (const auto r = residual("shoulder_width")) {
       const double half = 0.5 * std::clamp(*r, -40.0, 40.0);
@@ -313,7 +314,7 @@ class Fitter {
   }
 
   // The shapes that no girth sets, each by one relative change of a few sections: the
-  // breasts' prominence (the bust-point breadth) and the width of the neck's root (the
+  // bust section's width at the same girth (the bust-point breadth) and the width of the neck's root (the
   // shoulder length, from the side neck point in the fillet above it). Each slope, d key /
   // d change of the key, was measured on the standard bodies; it is learnt as a girth's gain
   // is. (The across widths by the depth under the arms, the armscye by the arm's top and the
@@ -324,13 +325,18 @@ class Fitter {
       const auto target = requested(key), measured = m.measurements.valueMm(key);
       if (!target || !measured) return;
       const double d = slope * gain(key) * *measured;
-      const double change = std::clamp((*target - *measured) / d, -kLargestStep, kLargestStep);
+      const double change = std::clamp(settled(key, *target - *measured) / d, -kLargestStep, kLargestStep);
       pending_[key] = {*measured, d * change};
       apply(change);
     };
     const auto named = [&](const char* name) -> MannequinSection& { return sectionNamed(p.trunk, name); };
-    if (steeredFor(p.sex, "bust_point_to_bust_point")) shape("bust_point_to_bust_point", 0.75, [&](double c) {
-      for (const char* name : {"bust", "chest"}) named(name).bust *= 1.0 + c;
+    if (steeredFor(p.sex, "bust_point_to_bust_point")) shape("bust_point_to_bust_point", 1.4, [&](double c) {
+      // The bust section wider and shallower by as much, its girth about the same: the breasts
+      // stand further apart. (Their prominence moved the points a quarter as much, and the
+      // girths round them as much again.)
+      MannequinSection& bust = named("bust");
+      const double w = bust.halfWidth;
+      bust.halfWidth *= 1.0 + c, bust.halfDepth -= 0.9 * w * c;
     });
     shape("shoulder_length", -0.54, [&](double c) {
       // Between the neck's base and the shoulder: the side neck point must stay on a fillet.
@@ -360,7 +366,7 @@ class Fitter {
     const auto residual = [&](const std::string& key, std::optional<double> target) -> std::optional<double> {
       const auto measured = m.measurements.valueMm(key);
       if (!measured || !target) return std::nullopt;
-      return *target - *measured;
+      return settled(key, *target - *measured);
     };
     const auto height = [&](const std::string& key) { return m.measurements.valueMm(key); };
     for (const auto& [key, target] : {std::pair{"crotch_height", requested("crotch_height") ? requested("crotch_height") : requested("inside_leg_length")},
@@ -404,7 +410,12 @@ class Fitter {
     p.stature = points.back().second;
   }
 
+  // A residual well inside its tolerance is left alone: a key that is done stays a fixed
+  // point for the others' steps instead of being nudged, with them, by its own.
+  double settled(const std::string& key, double r) const { return std::abs(r) < kDeadband * tolerance(key, options_) ? 0.0 : r; }
+
   const std::map<std::string, double>& requests_;
+  const MannequinFitOptions& options_;
   std::map<std::string, double> gain_;                        // by key, 1 until a step says otherwise
   std::map<std::string, std::pair<double, double>> pending_;  // by key: measured, predicted change
 };
@@ -506,7 +517,7 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   };
   MannequinFit fit;
   fit.parameters = mannequinFromSurveyTable(sex, table);
-  Fitter fitter(measurements);
+  Fitter fitter(measurements, options);
   // The best body so far by the sum of squared errors in tolerances: where the steps do not
   // reach every tolerance (a landmark that jumps between levels), the best one is kept.
   std::optional<MannequinFit> best;
