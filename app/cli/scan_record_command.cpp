@@ -4,7 +4,11 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <chrono>
+#include <cstdlib>
 #include <sstream>
+#include <thread>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "input_frame_options.hpp"
@@ -45,6 +49,47 @@ int report(const Output& output, const scan::Recording& r, const std::string& fo
   return r.stoppedEarly ? 1 : 0;
 }
 
+// How the turntable gets to the next view with a camera: "prompt" (the technician turns it and
+// presses Enter), "none" (views back to back: it turns on its own as fast as frames come), or
+// a time to wait ("3s", "2500ms": a motorised turntable's step).
+struct TurnBetweenViews {
+  enum class Kind { Prompt, None, Wait } kind = Kind::None;
+  std::chrono::milliseconds wait{0};
+};
+
+TurnBetweenViews parseTurn(const std::string& text) {
+  if (text == "prompt") return {TurnBetweenViews::Kind::Prompt, {}};
+  if (text == "none") return {TurnBetweenViews::Kind::None, {}};
+  const bool ms = text.size() > 2 && text.ends_with("ms"), s = !ms && text.size() > 1 && text.ends_with('s');
+  if (ms || s) {
+    const std::string number = text.substr(0, text.size() - (ms ? 2 : 1));
+    char* end = nullptr;
+    const double value = std::strtod(number.c_str(), &end);
+    if (end == number.c_str() + number.size() && value >= 0.0 && value <= (ms ? 600000.0 : 600.0)) {
+      return {TurnBetweenViews::Kind::Wait, std::chrono::milliseconds(static_cast<long long>(std::llround(ms ? value : 1000.0 * value)))};
+    }
+  }
+  throw CLI::ValidationError("--turn", "expected prompt, none or a time up to 600 s such as 3s or 2500ms, not \"" + text + "\"");
+}
+
+// Frames dropped after each turn: those the camera queued while the turntable moved.
+constexpr int kSettleFrames = 5;
+
+// The turn before view `view` as `turn` says: asked on the terminal and answered on the
+// standard input (no answer, its end, stops the capture with what was taken), or waited for.
+void turnTo(const TurnBetweenViews& turn, const std::vector<scan::SessionView>& views, int view) {
+  if (turn.kind == TurnBetweenViews::Kind::Wait) {
+    std::this_thread::sleep_for(turn.wait);
+    return;
+  }
+  if (turn.kind != TurnBetweenViews::Kind::Prompt) return;
+  std::cerr << "Turn the turntable to view " << view + 1 << " of " << views.size();
+  if (const auto angle = views[static_cast<size_t>(view)].turntableAngleDeg) std::cerr << " (" << std::lround(*angle) << "°)";
+  std::cerr << " and press Enter" << std::endl;
+  std::string line;
+  if (!std::getline(std::cin, line)) throw Cancelled();
+}
+
 }  // namespace
 
 void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) {
@@ -57,6 +102,7 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
     double distance = 0.0;
     bool oni = false;
     std::string turntableCalibration;
+    std::string turn;
     std::string output;
   };
   auto args = std::make_shared<Args>();
@@ -79,6 +125,10 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
                       "With --device: the turntable's axis in the depth camera's frame (sartor-cli calibrate turntable); each view's pose "
                       "then turns about it, and scan cloud merges the views")
       ->check(CLI::ExistingFile);
+  command->add_option("--turn", args->turn,
+                      "With --device: how the turntable reaches each next view — prompt (turned by hand, Enter when it is there; "
+                      "the default at a terminal), none (views back to back; the default otherwise) or a wait such as 3s for a "
+                      "motorised turntable");
   command->add_flag("--oni", args->oni, "With --device: record an .oni of the streams too (never the only copy)");
   command->add_option("-o,--output", args->output, "The session folder to write (must not hold a session already)")->required();
   command->callback([&output, &action, args, frame, command] {
@@ -86,6 +136,8 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
     if (fromDevice == !args->synthetic.empty()) throw CLI::ValidationError("scan record", "give --device [URI] or --synthetic MESH");
     // Checked here, while parsing, so that they are bad usage (exit 2).
     if (!fromDevice && args->oni) throw CLI::ValidationError("scan record", "--oni records an OpenNI2 device's streams: it needs --device");
+    if (!fromDevice && !args->turn.empty()) throw CLI::ValidationError("scan record", "--turn is for a device; the synthetic turntable turns itself");
+    if (!args->turn.empty()) (void)parseTurn(args->turn);
     if (!fromDevice && !args->turntableCalibration.empty()) {
       throw CLI::ValidationError("scan record", "--turntable-calibration is for a device; the synthetic sensor's turntable is known exactly");
     }
@@ -118,7 +170,23 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
         scan::RecordingOptions options;
         options.framesPerView = args->frames;
         if (args->oni) options.oni = "capture.oni";
-        return report(output, scan::recordSession(source, views, args->output, options, Output::progress()), args->output);
+        const TurnBetweenViews turn = args->turn.empty() ? TurnBetweenViews{isatty(STDIN_FILENO) ? TurnBetweenViews::Kind::Prompt : TurnBetweenViews::Kind::None, {}}
+                                                         : parseTurn(args->turn);
+        if (turn.kind != TurnBetweenViews::Kind::None) {
+          options.beforeView = [&turn, &views](int view, int) { turnTo(turn, views, view); };
+          options.settleFrames = kSettleFrames;
+        }
+        try {
+          return report(output, scan::recordSession(source, views, args->output, options, Output::progress()), args->output);
+        } catch (const Cancelled&) {
+          // No answer to the prompt: what was taken is kept, and said so.
+          const scan::CaptureSession taken = scan::readSession(args->output);
+          return report(output,
+                        scan::Recording{taken, "the capture was stopped before view " + std::to_string(taken.views.size() + 1) +
+                                                   " (no answer on the standard input); the " + std::to_string(taken.nFrames()) +
+                                                   " frames taken are kept in " + args->output},
+                        args->output);
+        }
       }
       const geom::TriangleMesh subject = args->synthetic == "mannequin" ? geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female))
                                                                          : readBodyMesh(args->synthetic, {.frame = frame->resolve(), .groups = {}});

@@ -36,6 +36,7 @@ Recording recordSession(DepthSource& source, const std::vector<SessionView>& vie
                         const RecordingOptions& options, const geom::Progress& progress) {
   if (views.empty()) throw InvalidInput("recording: no views to capture");
   if (options.framesPerView < 1) throw InvalidInput("recording: at least one frame per view");
+  if (options.settleFrames < 0) throw InvalidInput("recording: the frames to drop after a turn cannot be negative");
   auto* openni = dynamic_cast<OpenNISource*>(&source);
   if (options.oni && !openni) throw InvalidInput("recording: an .oni can be recorded from an OpenNI2 device only, not from " + source.uri());
   SessionWriter writer(folder, {source.uri(), source.name(), source.intrinsics()});
@@ -61,22 +62,37 @@ Recording recordSession(DepthSource& source, const std::vector<SessionView>& vie
     return stop(std::string("the sensor could not start: ") + e.what());
   }
   const double total = static_cast<double>(views.size()) * options.framesPerView;
+  // The next frame, or why there is none.
+  const auto next = [&](FrameRead& read) -> std::optional<std::string> {
+    try {
+      read = source.readFrame(options.timeout);
+    } catch (const DeviceError& e) {
+      return std::string(e.what());
+    }
+    if (read.status == FrameRead::Status::Timeout) {
+      return "no frame came from " + source.uri() + " within " + std::to_string(options.timeout.count()) + " ms";
+    }
+    if (read.status == FrameRead::Status::End) return source.uri() + " ended after " + std::to_string(writer.session().nFrames()) + " frames";
+    return std::nullopt;
+  };
   for (std::size_t v = 0; v < views.size(); ++v) {
+    if (v > 0 && options.beforeView) {
+      try {
+        options.beforeView(static_cast<int>(v), static_cast<int>(views.size()));
+      } catch (const Cancelled&) {
+        finish();
+        throw;
+      }
+      for (int k = 0; k < options.settleFrames; ++k) {
+        FrameRead dropped;
+        if (const auto why = next(dropped)) return stop(*why);
+      }
+    }
     const int view = writer.addView(views[v]);
     for (int k = 0; k < options.framesPerView; ++k) {
       progress.report((static_cast<double>(v) * options.framesPerView + k) / total, "capturing");
       FrameRead read;
-      try {
-        read = source.readFrame(options.timeout);
-      } catch (const DeviceError& e) {
-        return stop(e.what());
-      }
-      if (read.status == FrameRead::Status::Timeout) {
-        return stop("no frame came from " + source.uri() + " within " + std::to_string(options.timeout.count()) + " ms");
-      }
-      if (read.status == FrameRead::Status::End) {
-        return stop(source.uri() + " ended after " + std::to_string(writer.session().nFrames()) + " frames");
-      }
+      if (const auto why = next(read)) return stop(*why);
       writer.addFrame(view, *read.frame);
     }
   }

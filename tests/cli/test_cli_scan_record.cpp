@@ -148,3 +148,33 @@ TEST(CliScanCloud, AFrameOfARealOniRecordingInTheCameraFrame) {
   EXPECT_TRUE(std::all_of(points.begin(), points.end(), [](const Eigen::Vector3f& p) { return p.z() >= 500.0f && p.z() <= 3500.0f; }));
   EXPECT_EQ(cli("scan cloud " + oni.string() + " --frame 999 -o " + cloudFile.string()).exitCode, 1);
 }
+
+TEST(CliScanRecord, ACameraOnATurntableTurnedByHandIsAskedForEachTurn) {
+  // Each view after the first is asked for on the terminal and answered with Enter; with no
+  // answer the capture stops, keeping the views taken (exit 1).
+  const auto folder = testFolder() / "by_hand";
+  std::filesystem::remove_all(folder);
+  const auto answers = testFolder() / "enter.txt";
+  std::ofstream(answers) << "\n\n";
+  const auto run = cli("scan record --device synth://0 --turntable 3 --turn prompt -o " + folder.string() + " --format json < " + answers.string());
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.err.find("Turn the turntable to view 2 of 3 (120°) and press Enter"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("view 3 of 3 (240°)"), std::string::npos) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out)["views"], 3);
+
+  const auto unanswered = testFolder() / "unanswered";
+  std::filesystem::remove_all(unanswered);
+  const auto stopped = cli("scan record --device synth://0 --turntable 3 --turn prompt -o " + unanswered.string() + " --format json < /dev/null");
+  EXPECT_EQ(stopped.exitCode, 1) << stopped.err;
+  const auto j = nlohmann::json::parse(stopped.out);
+  EXPECT_EQ(j["views"], 1);
+  EXPECT_NE(j["stopped_early"].get<std::string>().find("stopped before view 2"), std::string::npos);
+  EXPECT_EQ(sartor::scan::readSession(unanswered).nFrames(), 1u);
+
+  // A motorised turntable: a wait between views; a wait that is not a time is bad usage.
+  const auto motor = testFolder() / "motor";
+  std::filesystem::remove_all(motor);
+  EXPECT_EQ(cli("scan record --device synth://0 --turntable 2 --turn 100ms -o " + motor.string() + " < /dev/null").exitCode, 0);
+  EXPECT_EQ(cli("scan record --device synth://0 --turn 3x -o " + (testFolder() / "bad").string()).exitCode, 2);
+  EXPECT_EQ(cli("scan record --synthetic mannequin --turn prompt -o " + (testFolder() / "bad").string()).exitCode, 2);
+}

@@ -164,3 +164,50 @@ TEST(CaptureSession, AFrameOfAnotherSizeIsRefused) {
   EXPECT_EQ(readSession(folder).nFrames(), 0u);
   fs::remove_all(folder);
 }
+
+// A camera on a turntable turned by hand: before each view after the first the capture asks
+// for the turn, then drops the frames the camera queued while it turned.
+TEST(CaptureSession, EachViewAfterTheFirstWaitsForTheTurnAndDropsTheFramesTakenMeanwhile) {
+  const fs::path folder = freshFolder("turned");
+  // A still subject, looping: frames keep coming, as from a live camera.
+  SyntheticSourceOptions o;
+  o.name = "still";
+  o.loop = true;
+  SyntheticDepthSource source(ball(), o);
+  std::vector<SessionView> views(3);
+  for (int k = 0; k < 3; ++k) views[static_cast<size_t>(k)].turntableAngleDeg = 120.0 * k;
+  RecordingOptions options = twoPerView();
+  options.settleFrames = 3;
+  std::vector<std::pair<int, int>> asked;
+  options.beforeView = [&](int view, int count) { asked.emplace_back(view, count); };
+  const Recording r = recordSession(source, views, folder, options);
+  ASSERT_FALSE(r.stoppedEarly) << *r.stoppedEarly;
+  EXPECT_EQ(asked, (std::vector<std::pair<int, int>>{{1, 3}, {2, 3}}));
+  // View v's frames follow v turns, each after 3 dropped frames: indices 0 1, 5 6, 10 11.
+  const CaptureSession s = readSession(folder);
+  ASSERT_EQ(s.views.size(), 3u);
+  for (int v = 0; v < 3; ++v) {
+    for (int k = 0; k < 2; ++k) EXPECT_EQ(loadFrame(s, v, k).index, 5 * v + k) << "view " << v << " frame " << k;
+  }
+  fs::remove_all(folder);
+}
+
+// No turn (the operator gave up, or the turntable failed): the capture ends with what was taken.
+TEST(CaptureSession, ACancelledTurnEndsTheCaptureKeepingTheViewsTaken) {
+  const fs::path folder = freshFolder("cancelled");
+  SyntheticSourceOptions o;
+  o.name = "still";
+  o.loop = true;
+  SyntheticDepthSource source(ball(), o);
+  RecordingOptions options = twoPerView();
+  options.beforeView = [](int view, int) {
+    if (view == 2) throw sartor::Cancelled();
+  };
+  EXPECT_THROW((void)recordSession(source, std::vector<SessionView>(4), folder, options), sartor::Cancelled);
+  const CaptureSession s = readSession(folder);
+  EXPECT_EQ(s.views.size(), 2u);
+  EXPECT_EQ(s.nFrames(), 4u);
+  options.settleFrames = -1;
+  EXPECT_THROW((void)recordSession(source, std::vector<SessionView>(2), freshFolder("negative"), options), sartor::InvalidInput);
+  fs::remove_all(folder);
+}

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,14 @@ struct RecordingOptions {
   /// For an OpenNI2 source: also record an .oni of the streams into the session folder under
   /// this name (never the only copy: the frames are written too).
   std::optional<std::filesystem::path> oni;
+  /// Called before each view after the first (its index, and the number of views), for the
+  /// turntable to be turned to it: an operator's prompt, a motorised turntable's move. A
+  /// source that turns by itself (the synthetic turntable) needs none. It may throw
+  /// sartor::Cancelled to end the capture, the frames taken kept.
+  std::function<void(int view, int views)> beforeView;
+  /// Frames read and dropped once beforeView has returned, before the view's own: a camera's
+  /// queue still holds frames taken while the turntable turned.
+  int settleFrames = 0;
 };
 
 /// The views of a turntable capture with a sensor standing at `sensorPose` (camera to world):
