@@ -122,8 +122,10 @@ class Stream final : public oni::driver::StreamBase {
   [[nodiscard]] const std::vector<OniVideoMode>& modes() const { return modes_; }
   [[nodiscard]] OniVideoMode mode() const;
 
-  /// Hands one rendered frame to OpenNI2 (called by the device's thread, its mutex held).
-  void deliver(const DepthFrame& frame, std::int64_t index, std::uint64_t timestampUs);
+  /// Hands one rendered frame in `mode` to OpenNI2 (called by the device's thread holding its
+  /// delivery lock, not its mutex: OpenNI2's listeners, its recorder among them, call back
+  /// into the stream's properties while a frame is raised).
+  void deliver(const DepthFrame& frame, std::int64_t index, std::uint64_t timestampUs, const OniVideoMode& mode);
 
  private:
   friend class Device;
@@ -176,9 +178,10 @@ class Device final : public oni::driver::DeviceBase {
   void destroyStream(oni::driver::StreamBase* base) override {
     auto* stream = static_cast<Stream*>(base);
     {
-      const std::lock_guard lock(mutex_);  // not while a frame is being delivered to it
+      const std::lock_guard lock(mutex_);
       std::erase(streams_, stream);
     }
+    const std::lock_guard delivering(delivery_);  // not while a frame is being delivered to it
     delete stream;
   }
 
@@ -223,6 +226,8 @@ class Device final : public oni::driver::DeviceBase {
 
   [[nodiscard]] const SyntheticScene& scene() const { return scene_; }
   std::mutex& mutex() { return mutex_; }
+  /// Held while frames are raised to OpenNI2; taken alone, never with the mutex held.
+  std::recursive_mutex& delivery() { return delivery_; }
   void wake() { wake_.notify_all(); }
   [[nodiscard]] bool isDisconnected() const { return disconnected_; }  // mutex held
 
@@ -238,6 +243,7 @@ class Device final : public oni::driver::DeviceBase {
   std::map<std::tuple<int, int, bool>, SyntheticSensor> renderers_;  // by width, height, colour
 
   std::mutex mutex_;
+  std::recursive_mutex delivery_;  // (recursive: a listener may stop a stream from its callback)
   std::condition_variable wake_;
   std::vector<Stream*> streams_;
   OniImageRegistrationMode registration_ = ONI_IMAGE_REGISTRATION_DEPTH_TO_COLOR;
@@ -321,9 +327,12 @@ OniStatus Stream::start() {
 
 void Stream::stop() {
   {
-    const std::lock_guard lock(device_.mutex());  // waits for a delivery in progress
+    const std::lock_guard lock(device_.mutex());
     started_ = false;
   }
+  // Once stopped, no frame of this stream is still being raised: OpenNI2 takes a recorder
+  // apart after its streams stop, and a frame raised meanwhile deadlocked the two.
+  { const std::lock_guard delivering(device_.delivery()); }
   device_.wake();
 }
 
@@ -389,7 +398,7 @@ OniStatus Stream::setProperty(int id, const void* data, int size) {
   }
 }
 
-void Stream::deliver(const DepthFrame& frame, std::int64_t index, std::uint64_t timestampUs) {
+void Stream::deliver(const DepthFrame& frame, std::int64_t index, std::uint64_t timestampUs, const OniVideoMode& mode) {
   OniFrame* out = getServices().acquireFrame();
   if (out == nullptr) return;
   const bool depth = type_ == ONI_SENSOR_DEPTH;
@@ -407,7 +416,7 @@ void Stream::deliver(const DepthFrame& frame, std::int64_t index, std::uint64_t 
   out->frameIndex = static_cast<int>(index + 1);  // OpenNI2's devices count frames from 1
   out->width = width;
   out->height = height;
-  out->videoMode = mode_;
+  out->videoMode = mode;
   out->croppingEnabled = FALSE;
   out->cropOriginX = 0;
   out->cropOriginY = 0;
@@ -482,15 +491,28 @@ void Device::run() {
       lock.lock();
       wake_.wait_until(lock, start + std::chrono::microseconds(timestamp), [this] { return quit_; });
       if (quit_) break;
-      for (Stream* s : streams_) {
-        if (!s->started_) continue;
-        const DepthFrame* frame = nullptr;
-        if (s->type_ == ONI_SENSOR_DEPTH && depthMode && sameMode(s->mode_, *depthMode)) frame = depthFrame ? &*depthFrame : nullptr;
-        if (s->type_ == ONI_SENSOR_COLOR && colourMode && sameMode(s->mode_, *colourMode)) {
-          frame = colourFrame ? &*colourFrame : (depthFrame ? &*depthFrame : nullptr);
+      // The frames go out without the mutex (a listener reads the stream's properties, which
+      // take it: held here, that deadlocked now and then); the delivery lock keeps the streams
+      // from being destroyed meanwhile, and each is checked again under it.
+      lock.unlock();
+      {
+        const std::lock_guard delivering(delivery_);
+        std::vector<std::tuple<Stream*, const DepthFrame*, OniVideoMode>> out;
+        {
+          const std::lock_guard again(mutex_);
+          for (Stream* s : streams_) {
+            if (!s->started_) continue;
+            const DepthFrame* frame = nullptr;
+            if (s->type_ == ONI_SENSOR_DEPTH && depthMode && sameMode(s->mode_, *depthMode)) frame = depthFrame ? &*depthFrame : nullptr;
+            if (s->type_ == ONI_SENSOR_COLOR && colourMode && sameMode(s->mode_, *colourMode)) {
+              frame = colourFrame ? &*colourFrame : (depthFrame ? &*depthFrame : nullptr);
+            }
+            if (frame != nullptr && (s->type_ == ONI_SENSOR_DEPTH || frame->hasColour())) out.emplace_back(s, frame, s->mode_);
+          }
         }
-        if (frame != nullptr && (s->type_ == ONI_SENSOR_DEPTH || frame->hasColour())) s->deliver(*frame, k, static_cast<std::uint64_t>(timestamp));
+        for (const auto& [s, frame, mode] : out) s->deliver(*frame, k, static_cast<std::uint64_t>(timestamp), mode);
       }
+      lock.lock();
     }
   }
 }

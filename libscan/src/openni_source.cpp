@@ -513,9 +513,14 @@ void OpenNISource::startRecording(const std::filesystem::path& oni, bool lossyCo
 
 void OpenNISource::stopRecording() {
   if (!impl_->recording) return;
+  // No frame may be raised to the recorder while it is taken apart (OpenNI2 deadlocks between
+  // the two now and then): running streams pause for it.
+  const bool running = impl_->running;
+  if (running) stop();
   impl_->recorder.stop();
   impl_->recorder.destroy();  // writes the seek tables and the end record
   impl_->recording = false;
+  if (running) start();
 }
 
 bool OpenNISource::isRecording() const { return impl_->recording; }

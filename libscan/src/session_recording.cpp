@@ -41,9 +41,11 @@ Recording recordSession(DepthSource& source, const std::vector<SessionView>& vie
   if (options.oni && !openni) throw InvalidInput("recording: an .oni can be recorded from an OpenNI2 device only, not from " + source.uri());
   SessionWriter writer(folder, {source.uri(), source.name(), source.intrinsics()});
   Recording recording;
+  // The streams stop before the recording closes: OpenNI2's recorder, taken apart while a
+  // frame is being raised to it, deadlocked now and then.
   const auto finish = [&] {
-    if (openni && openni->isRecording()) openni->stopRecording();
     source.stop();
+    if (openni && openni->isRecording()) openni->stopRecording();
   };
   const auto stop = [&](std::string why) {
     finish();

@@ -107,6 +107,8 @@ class OpenNISource final : public DepthSource {
   /// recording is already on. An .oni is complete only once stopRecording has returned.
   void startRecording(const std::filesystem::path& oni, bool lossyColour = false);
   /// Closes the recording: the file is complete and playable. Nothing when none is on.
+  /// Running streams pause while the recorder closes (a frame raised to it meanwhile could
+  /// deadlock OpenNI2) and start again after.
   void stopRecording();
   [[nodiscard]] bool isRecording() const;  ///< startRecording was called, stopRecording not yet
 
