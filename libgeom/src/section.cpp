@@ -5,35 +5,28 @@
 #include <limits>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
+#include "edge_nodes.hpp"
 #include "sartor/geom/error.hpp"
 
 namespace sartor::geom {
 namespace {
 
-// A point where the plane crosses a mesh edge, keyed by the edge's two vertices.
-using EdgeKey = std::uint64_t;
-
-EdgeKey edgeKey(int a, int b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (hi << 32) | lo;
-}
-
 // The crossing segments of one plane: pairs of node indices, and the nodes' points.
 struct Crossings {
+  explicit Crossings(size_t expected = 256) : nodeOfEdge(expected) {}
+
   std::vector<Eigen::Vector3d> nodes;
   std::vector<std::array<int, 2>> segments;
-  std::unordered_map<EdgeKey, int> nodeOfEdge;
+  EdgeNodes nodeOfEdge;
 
   int node(const TriangleMesh& mesh, int a, int b, double da, double db) {
-    const auto [it, inserted] = nodeOfEdge.emplace(edgeKey(a, b), static_cast<int>(nodes.size()));
+    const auto [index, inserted] = nodeOfEdge.findOrInsert(edgeKey(a, b), static_cast<int>(nodes.size()));
     if (inserted) {
       const double t = da / (da - db);  // da and db have opposite signs (db < 0 ≤ da or reverse)
       nodes.push_back((1.0 - t) * mesh.vertices.row(a).transpose() + t * mesh.vertices.row(b).transpose());
     }
-    return it->second;
+    return index;
   }
 };
 
@@ -289,7 +282,7 @@ std::vector<Section> sectionsAtLevels(const TriangleMesh& mesh, const Eigen::Vec
   for (size_t k = 0; k < order.size(); ++k) {
     const double level = sorted[k];
     const Plane plane(level * n, n);
-    Crossings crossings;
+    Crossings crossings(buckets[k].size());
     crossings.nodes.reserve(buckets[k].size());
     crossings.segments.reserve(buckets[k].size());
     for (int f : buckets[k]) {
