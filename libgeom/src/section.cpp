@@ -1,7 +1,9 @@
 #include "sartor/geom/section.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -222,20 +224,31 @@ MeshSlicer::MeshSlicer(const TriangleMesh& mesh, double cellSize) : mesh_(mesh),
 std::vector<int> MeshSlicer::facesNear(const Plane& plane, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const {
   // The cells of [lo, hi] that the plane passes through; their faces once each, in index
   // order, as a cut of the whole mesh takes them, so that the contours come out the same.
+  // A face overlapping several cells is marked once in a bit per face, and the marks read
+  // back in order: no sort of the (repeated) indices.
   const double reach = 0.5 * cell_ * plane.normal().cwiseAbs().sum();
-  std::vector<int> faces;
+  std::vector<std::uint64_t> marked(static_cast<size_t>(mesh_.nFaces() + 63) / 64, 0);
+  size_t first = marked.size(), last = 0, count = 0;
   for (int z = lo.z(); z <= hi.z(); ++z) {
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3d centre = origin_ + cell_ * (Eigen::Vector3d(x, y, z).array() + 0.5).matrix();
         if (std::abs(plane.signedDistance(centre)) > reach) continue;
-        const auto& cell = facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)];
-        faces.insert(faces.end(), cell.begin(), cell.end());
+        for (int f : facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)]) {
+          const size_t word = static_cast<size_t>(f) >> 6;
+          const std::uint64_t bit = std::uint64_t{1} << (f & 63);
+          count += (marked[word] & bit) == 0;
+          marked[word] |= bit;
+          first = std::min(first, word), last = std::max(last, word);
+        }
       }
     }
   }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  std::vector<int> faces;
+  faces.reserve(count);
+  for (size_t word = first; word <= last && word < marked.size(); ++word) {
+    for (std::uint64_t bits = marked[word]; bits != 0; bits &= bits - 1) faces.push_back(static_cast<int>(64 * word) + std::countr_zero(bits));
+  }
   return faces;
 }
 
