@@ -204,21 +204,35 @@ MeshSlicer::MeshSlicer(const TriangleMesh& mesh, double cellSize) : mesh_(mesh),
   const Eigen::AlignedBox3d box = boundingBox(mesh);
   origin_ = box.min();
   cells_ = ((box.sizes() / cell_).array().floor().cast<int>() + 1).matrix();
-  facesOfCell_.resize(static_cast<size_t>(cells_.prod()));
   // Each face in every cell its bounding box overlaps: a face that a plane crosses then lies
-  // in a cell that the plane passes through, however large the face (a cap's fan).
+  // in a cell that the plane passes through, however large the face (a cap's fan). The cell
+  // of a point grows with each of its coordinates, so the cells of a face's box run from the
+  // least to the greatest of its vertices' cells: each vertex's cell is found once, not each
+  // face's two corners. (p − origin_ ≥ 0, the origin being the box's least corner, so the
+  // truncating cast is the floor, without a call to floor per coordinate.)
   const auto cellOf = [&](const Eigen::Vector3d& p) {
-    return ((p - origin_) / cell_).array().floor().cast<int>().min(cells_.array() - 1).max(0).matrix().eval();
+    return ((p - origin_) / cell_).array().cast<int>().min(cells_.array() - 1).max(0).matrix().eval();
   };
-  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)), b = mesh.vertices.row(mesh.faces(f, 1)), c = mesh.vertices.row(mesh.faces(f, 2));
-    const Eigen::Vector3i lo = cellOf(a.cwiseMin(b).cwiseMin(c)), hi = cellOf(a.cwiseMax(b).cwiseMax(c));
+  std::vector<Eigen::Vector3i> cellOfVertex(static_cast<size_t>(mesh.nVertices()));
+  for (Eigen::Index v = 0; v < mesh.nVertices(); ++v) cellOfVertex[static_cast<size_t>(v)] = cellOf(mesh.vertices.row(v).transpose());
+  const auto forEachCellOf = [&](Eigen::Index f, auto&& visit) {
+    const Eigen::Vector3i& a = cellOfVertex[static_cast<size_t>(mesh.faces(f, 0))];
+    const Eigen::Vector3i& b = cellOfVertex[static_cast<size_t>(mesh.faces(f, 1))];
+    const Eigen::Vector3i& c = cellOfVertex[static_cast<size_t>(mesh.faces(f, 2))];
+    const Eigen::Vector3i lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
     for (int z = lo.z(); z <= hi.z(); ++z) {
       for (int y = lo.y(); y <= hi.y(); ++y) {
-        for (int x = lo.x(); x <= hi.x(); ++x) facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)].push_back(static_cast<int>(f));
+        for (int x = lo.x(); x <= hi.x(); ++x) visit(static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x));
       }
     }
-  }
+  };
+  // Counted, then filled in face order: one array for all the cells.
+  cellStart_.assign(static_cast<size_t>(cells_.prod()) + 1, 0);
+  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) forEachCellOf(f, [&](size_t cell) { ++cellStart_[cell + 1]; });
+  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+  cellFaces_.resize(cellStart_.back());
+  std::vector<size_t> next(cellStart_.begin(), cellStart_.end() - 1);
+  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) forEachCellOf(f, [&](size_t cell) { cellFaces_[next[cell]++] = static_cast<int>(f); });
 }
 
 std::vector<int> MeshSlicer::facesNear(const Plane& plane, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const {
@@ -234,7 +248,9 @@ std::vector<int> MeshSlicer::facesNear(const Plane& plane, const Eigen::Vector3i
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3d centre = origin_ + cell_ * (Eigen::Vector3d(x, y, z).array() + 0.5).matrix();
         if (std::abs(plane.signedDistance(centre)) > reach) continue;
-        for (int f : facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)]) {
+        const size_t cell = static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x);
+        for (size_t i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
+          const int f = cellFaces_[i];
           const size_t word = static_cast<size_t>(f) >> 6;
           const std::uint64_t bit = std::uint64_t{1} << (f & 63);
           count += (marked[word] & bit) == 0;

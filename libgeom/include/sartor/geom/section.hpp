@@ -73,7 +73,10 @@ class MeshSlicer {
   Eigen::Vector3d origin_;
   double cell_;
   Eigen::Vector3i cells_;
-  std::vector<std::vector<int>> facesOfCell_;  ///< every face in each cell its bounding box overlaps
+  // Every face in each cell its bounding box overlaps, cell after cell (x fastest, then y, z):
+  // the faces of cell c are cellFaces_[cellStart_[c], cellStart_[c + 1]), in index order.
+  std::vector<size_t> cellStart_;
+  std::vector<int> cellFaces_;
 
   [[nodiscard]] std::vector<int> facesNear(const Plane& plane, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const;
 };
