@@ -2,12 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace sartor::geom {
 namespace {
 
 // Loops smaller than this are debris, fingers or hair, not a body part (mm²).
 constexpr double kMinPartArea = 300.0;
+
+// The share of the sweep's levels, the upper ones, cut on the second thread: the first also
+// builds the slicer's grid, which takes about as long as cutting a third to a half of the
+// levels. Timed on the 981k-triangle mannequin, the two threads then end within about 10 ms
+// of each other.
+constexpr double kUpperShare = 0.7;
 
 std::vector<double> levelsEvery(double spacing, double stature) {
   std::vector<double> ys;
@@ -48,21 +55,34 @@ double leastOfParabola(const std::vector<std::pair<double, double>>& samples, do
 
 BodySweep::BodySweep(const TriangleMesh& mesh, double stature, double spacing) : BodySweep(mesh, stature, levelsEvery(spacing, stature)) {}
 
-// The sweep's sections are cut on a thread of their own while the slicer's grid is built on
-// this one.
+// The sweep is cut on two threads: the upper levels on a thread of their own, while this
+// one builds the slicer's grid and then cuts the lower levels.
 BodySweep::BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys)
-    : BodySweep(mesh, stature, ys, std::async(std::launch::async, [&mesh, ys] { return sectionsAtLevels(mesh, Eigen::Vector3d::UnitY(), ys); })) {}
+    : BodySweep(mesh, stature, ys, std::async(std::launch::async, [&mesh, upper = std::vector<double>(ys.begin() + static_cast<std::ptrdiff_t>(lowerLevels(ys.size())), ys.end())] {
+                  return levelsAt(mesh, upper);
+                })) {}
 
-BodySweep::BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys, std::future<std::vector<Section>> sections)
+BodySweep::BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys, std::future<std::vector<Level>> upper)
     : mesh_(mesh), slicer_(mesh), stature_(stature) {
-  std::vector<Section> cut = sections.get();
-  levels_.reserve(ys.size());
-  for (size_t k = 0; k < ys.size(); ++k) levels_.push_back(makeLevel(ys[k], std::move(cut[k])));
+  ys.resize(lowerLevels(ys.size()));
+  levels_ = levelsAt(mesh, ys);
+  std::vector<Level> above = upper.get();
+  levels_.insert(levels_.end(), std::make_move_iterator(above.begin()), std::make_move_iterator(above.end()));
+}
+
+size_t BodySweep::lowerLevels(size_t nLevels) { return nLevels - static_cast<size_t>(kUpperShare * static_cast<double>(nLevels)); }
+
+std::vector<Level> BodySweep::levelsAt(const TriangleMesh& mesh, const std::vector<double>& ys) {
+  std::vector<Section> cut = sectionsAtLevels(mesh, Eigen::Vector3d::UnitY(), ys);
+  std::vector<Level> levels;
+  levels.reserve(ys.size());
+  for (size_t k = 0; k < ys.size(); ++k) levels.push_back(makeLevel(ys[k], std::move(cut[k])));
+  return levels;
 }
 
 Level BodySweep::levelAt(double y) const { return makeLevel(y, slicer_.section(Plane::horizontal(y))); }
 
-Level BodySweep::makeLevel(double y, Section section) const {
+Level BodySweep::makeLevel(double y, Section section) {
   Level level{y, std::move(section), {}};
   for (size_t i = 0; i < level.section.contours.size(); ++i) {
     const SectionContour& c = level.section.contours[i];

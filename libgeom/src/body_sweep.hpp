@@ -69,8 +69,11 @@ class BodySweep {
 
  private:
   BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys);
-  BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys, std::future<std::vector<Section>> sections);
-  [[nodiscard]] Level makeLevel(double y, Section section) const;
+  BodySweep(const TriangleMesh& mesh, double stature, std::vector<double> ys, std::future<std::vector<Level>> upper);
+  /// How many of the sweep's levels, the lowest, this thread cuts.
+  [[nodiscard]] static size_t lowerLevels(size_t nLevels);
+  [[nodiscard]] static std::vector<Level> levelsAt(const TriangleMesh& mesh, const std::vector<double>& ys);
+  [[nodiscard]] static Level makeLevel(double y, Section section);
 
   const TriangleMesh& mesh_;
   MeshSlicer slicer_;
