@@ -1,39 +1,34 @@
 #include "sartor/geom/section.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
+#include "edge_nodes.hpp"
 #include "sartor/geom/error.hpp"
 
 namespace sartor::geom {
 namespace {
 
-// A point where the plane crosses a mesh edge, keyed by the edge's two vertices.
-using EdgeKey = std::uint64_t;
-
-EdgeKey edgeKey(int a, int b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (hi << 32) | lo;
-}
-
 // The crossing segments of one plane: pairs of node indices, and the nodes' points.
 struct Crossings {
+  explicit Crossings(size_t expected = 256) : nodeOfEdge(expected) {}
+
   std::vector<Eigen::Vector3d> nodes;
   std::vector<std::array<int, 2>> segments;
-  std::unordered_map<EdgeKey, int> nodeOfEdge;
+  EdgeNodes nodeOfEdge;
 
   int node(const TriangleMesh& mesh, int a, int b, double da, double db) {
-    const auto [it, inserted] = nodeOfEdge.emplace(edgeKey(a, b), static_cast<int>(nodes.size()));
+    const auto [index, inserted] = nodeOfEdge.findOrInsert(edgeKey(a, b), static_cast<int>(nodes.size()));
     if (inserted) {
       const double t = da / (da - db);  // da and db have opposite signs (db < 0 ≤ da or reverse)
       nodes.push_back((1.0 - t) * mesh.vertices.row(a).transpose() + t * mesh.vertices.row(b).transpose());
     }
-    return it->second;
+    return index;
   }
 };
 
@@ -209,40 +204,67 @@ MeshSlicer::MeshSlicer(const TriangleMesh& mesh, double cellSize) : mesh_(mesh),
   const Eigen::AlignedBox3d box = boundingBox(mesh);
   origin_ = box.min();
   cells_ = ((box.sizes() / cell_).array().floor().cast<int>() + 1).matrix();
-  facesOfCell_.resize(static_cast<size_t>(cells_.prod()));
   // Each face in every cell its bounding box overlaps: a face that a plane crosses then lies
-  // in a cell that the plane passes through, however large the face (a cap's fan).
+  // in a cell that the plane passes through, however large the face (a cap's fan). The cell
+  // of a point grows with each of its coordinates, so the cells of a face's box run from the
+  // least to the greatest of its vertices' cells: each vertex's cell is found once, not each
+  // face's two corners. (p − origin_ ≥ 0, the origin being the box's least corner, so the
+  // truncating cast is the floor, without a call to floor per coordinate.)
   const auto cellOf = [&](const Eigen::Vector3d& p) {
-    return ((p - origin_) / cell_).array().floor().cast<int>().min(cells_.array() - 1).max(0).matrix().eval();
+    return ((p - origin_) / cell_).array().cast<int>().min(cells_.array() - 1).max(0).matrix().eval();
   };
-  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)), b = mesh.vertices.row(mesh.faces(f, 1)), c = mesh.vertices.row(mesh.faces(f, 2));
-    const Eigen::Vector3i lo = cellOf(a.cwiseMin(b).cwiseMin(c)), hi = cellOf(a.cwiseMax(b).cwiseMax(c));
+  std::vector<Eigen::Vector3i> cellOfVertex(static_cast<size_t>(mesh.nVertices()));
+  for (Eigen::Index v = 0; v < mesh.nVertices(); ++v) cellOfVertex[static_cast<size_t>(v)] = cellOf(mesh.vertices.row(v).transpose());
+  const auto forEachCellOf = [&](Eigen::Index f, auto&& visit) {
+    const Eigen::Vector3i& a = cellOfVertex[static_cast<size_t>(mesh.faces(f, 0))];
+    const Eigen::Vector3i& b = cellOfVertex[static_cast<size_t>(mesh.faces(f, 1))];
+    const Eigen::Vector3i& c = cellOfVertex[static_cast<size_t>(mesh.faces(f, 2))];
+    const Eigen::Vector3i lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
     for (int z = lo.z(); z <= hi.z(); ++z) {
       for (int y = lo.y(); y <= hi.y(); ++y) {
-        for (int x = lo.x(); x <= hi.x(); ++x) facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)].push_back(static_cast<int>(f));
+        for (int x = lo.x(); x <= hi.x(); ++x) visit(static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x));
       }
     }
-  }
+  };
+  // Counted, then filled in face order: one array for all the cells.
+  cellStart_.assign(static_cast<size_t>(cells_.prod()) + 1, 0);
+  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) forEachCellOf(f, [&](size_t cell) { ++cellStart_[cell + 1]; });
+  std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+  cellFaces_.resize(cellStart_.back());
+  std::vector<size_t> next(cellStart_.begin(), cellStart_.end() - 1);
+  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) forEachCellOf(f, [&](size_t cell) { cellFaces_[next[cell]++] = static_cast<int>(f); });
 }
 
 std::vector<int> MeshSlicer::facesNear(const Plane& plane, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const {
   // The cells of [lo, hi] that the plane passes through; their faces once each, in index
   // order, as a cut of the whole mesh takes them, so that the contours come out the same.
+  // A face overlapping several cells is marked once in a bit per face, and the marks read
+  // back in order: no sort of the (repeated) indices.
   const double reach = 0.5 * cell_ * plane.normal().cwiseAbs().sum();
-  std::vector<int> faces;
+  std::vector<std::uint64_t> marked(static_cast<size_t>(mesh_.nFaces() + 63) / 64, 0);
+  size_t first = marked.size(), last = 0, count = 0;
   for (int z = lo.z(); z <= hi.z(); ++z) {
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3d centre = origin_ + cell_ * (Eigen::Vector3d(x, y, z).array() + 0.5).matrix();
         if (std::abs(plane.signedDistance(centre)) > reach) continue;
-        const auto& cell = facesOfCell_[static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x)];
-        faces.insert(faces.end(), cell.begin(), cell.end());
+        const size_t cell = static_cast<size_t>((z * cells_.y() + y) * cells_.x() + x);
+        for (size_t i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
+          const int f = cellFaces_[i];
+          const size_t word = static_cast<size_t>(f) >> 6;
+          const std::uint64_t bit = std::uint64_t{1} << (f & 63);
+          count += (marked[word] & bit) == 0;
+          marked[word] |= bit;
+          first = std::min(first, word), last = std::max(last, word);
+        }
       }
     }
   }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  std::vector<int> faces;
+  faces.reserve(count);
+  for (size_t word = first; word <= last && word < marked.size(); ++word) {
+    for (std::uint64_t bits = marked[word]; bits != 0; bits &= bits - 1) faces.push_back(static_cast<int>(64 * word) + std::countr_zero(bits));
+  }
   return faces;
 }
 
@@ -289,7 +311,7 @@ std::vector<Section> sectionsAtLevels(const TriangleMesh& mesh, const Eigen::Vec
   for (size_t k = 0; k < order.size(); ++k) {
     const double level = sorted[k];
     const Plane plane(level * n, n);
-    Crossings crossings;
+    Crossings crossings(buckets[k].size());
     crossings.nodes.reserve(buckets[k].size());
     crossings.segments.reserve(buckets[k].size());
     for (int f : buckets[k]) {
