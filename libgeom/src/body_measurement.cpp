@@ -460,23 +460,25 @@ class BodyMeasurer {
       if (level.y <= crotch->y() || level.y >= waist->y()) continue;
       const auto t = sweep_.trunk(level);
       if (!t) continue;
-      // The most rearward z, across at the middle of the points within 2 mm of it: on a flat
-      // seat the single most rearward point wanders from side to side under noise.
+      // The most rearward z, its depth from both buttocks' fitted rears: the single most
+      // rearward point is one vertex deep, and under a scan's noise the profile of those
+      // points tilted by 1-2 mm over 50 mm round its flat maximum, which moved the hip level
+      // by up to 6 mm. Across, the middle of the span of the points within 2 mm of that
+      // depth: on a flat seat the most rearward point wanders from side to side under noise,
+      // and so does the mean of the points near it, which one buttock can outnumber (18 mm
+      // off the midline on the grid's large man under 1 mm of noise).
       double rear = 1e300;
       for (const auto& p : level.loops[*t].points) {
         if (std::abs(p.x()) < 0.06 * stature_) rear = std::min(rear, p.y());
       }
-      double sumX = 0.0;
-      int n = 0;
+      if (rear == 1e300) continue;
+      if (const auto fitted = buttocksRear(level.loops[*t].points)) rear = *fitted;
+      double minX = 1e300, maxX = -1e300;
       for (const auto& p : level.loops[*t].points) {
-        if (std::abs(p.x()) < 0.06 * stature_ && p.y() < rear + 2.0) sumX += p.x(), ++n;
+        if (std::abs(p.x()) < 0.06 * stature_ && p.y() < rear + 2.0) minX = std::min(minX, p.x()), maxX = std::max(maxX, p.x());
       }
-      if (n == 0) continue;
-      Eigen::Vector3d best(sumX / n, level.y, rear);
-      // Its depth from both buttocks' fitted rears: the single most rearward point is one
-      // vertex deep, and under a scan's noise the profile of those points tilted by 1-2 mm
-      // over 50 mm round its flat maximum, which moved the hip level by up to 6 mm.
-      if (const auto fitted = buttocksRear(level.loops[*t].points)) best.z() = *fitted;
+      if (minX > maxX) continue;
+      const Eigen::Vector3d best(0.5 * (minX + maxX), level.y, rear);
       back.push_back(best);
     }
     if (back.empty()) {
@@ -486,6 +488,14 @@ class BodyMeasurer {
     // The middle of the most rearward run, then between the levels: the vertex of the back
     // profile's parabola there (a hip height in 5 mm steps would be no better than the sweep).
     Eigen::Vector3d peak = peakCentre(back, -1);
+    // Across, the mean over that run: each level's middle wanders by up to 10 mm under noise.
+    double sumX = 0.0, rearmost = 1e300;
+    int n = 0;
+    for (const auto& p : back) rearmost = std::min(rearmost, p.z());
+    for (const auto& p : back) {
+      if (p.z() <= rearmost + 2.0) sumX += p.x(), ++n;
+    }
+    peak.x() = sumX / n;
     std::vector<std::pair<double, double>> profile;
     for (const auto& p : back) profile.emplace_back(p.y(), p.z());
     peak.y() = leastOfParabola(profile, peak.y(), 35.0);  // wide: the buttock's curve is gentle
