@@ -12,6 +12,7 @@
 #include "sartor/geom/convex_envelope.hpp"
 #include "sartor/geom/convex_hull_2d.hpp"
 #include "sartor/geom/error.hpp"
+#include "sartor/geom/girth.hpp"
 
 namespace sartor::geom {
 namespace {
@@ -194,6 +195,21 @@ void findLowerBodyLandmarks(const BodyInputs& body, BodyRecord& record) {
   record.found("ankle_right", {leg.min.x(), best->y, leg.centroid.y()}, 0.5);
 }
 
+// The tape round a thigh's points (its own loop, or the right half of a merged one), in
+// loop order. The hull of the raw points rides a scan's noise (+5-10 mm under 1 mm of noise
+// on the mannequin grid's thighs); where the points are noisy the girth method's
+// least-squares curve smooths them first, as for the other girths.
+double thighTape(const std::vector<Eigen::Vector2d>& points, const GirthOptions& options) {
+  const double hull = closedPolygonLength(convexHull2d(points));
+  if (points.size() < 16) return hull;
+  std::vector<Eigen::Vector2d> q = orderByAngle(points);
+  double twice = 0.0;
+  for (size_t i = 0; i < q.size(); ++i) twice += q[i].x() * q[(i + 1) % q.size()].y() - q[(i + 1) % q.size()].x() * q[i].y();
+  if (twice < 0.0) std::reverse(q.begin(), q.end());
+  const Girth g = measureGirth2d(q, options);
+  return g.fit == GirthFit::Approximation ? g.convexLength : hull;
+}
+
 void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
   const auto crotch = record.at("crotch");
   if (!crotch) {
@@ -210,7 +226,10 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.02 * body.stature) continue;
     // (A loop closed only by bridging a hole is not a tape's girth: left out.)
     std::vector<Eigen::Vector2d> points;
-    const auto leg = body.sweep.leg(level, kRight);
+    auto leg = body.sweep.leg(level, kRight);
+    // (Not a fragment: noise near the crotch can leave a small loop of its own, 102 mm round,
+    // taken for the leg where the thigh has already merged with the trunk.)
+    if (leg && !gs.empty() && closedPolygonLength(convexHull2d(level.loops[*leg].points)) < 0.5 * gs.back()) leg.reset();
     if (leg) {
       if (!level.loops[*leg].bridged) points = level.loops[*leg].points;
     } else if (const auto t = body.sweep.trunk(level); t && !level.loops[*t].bridged) {
@@ -221,7 +240,7 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     }
     if (points.size() < 3) continue;
     ys.push_back(level.y);
-    gs.push_back(closedPolygonLength(convexHull2d(points)));
+    gs.push_back(leg ? thighTape(points, body.girth) : closedPolygonLength(convexHull2d(points)));
     Eigen::Vector2d centre = Eigen::Vector2d::Zero(), back = points.front();
     for (const auto& p : points) centre += p / static_cast<double>(points.size()), back = p.y() < back.y() ? p : back;
     backs.emplace_back(centre.x(), back.y());
