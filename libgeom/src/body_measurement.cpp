@@ -54,7 +54,12 @@ double bisect(double no, double yes, Test test, double tolerance = 0.25) {
 // noise. Below 0.45 mm (and on fewer than 50 vertices) the extreme vertex itself, so a clean
 // body keeps it exactly (two rings' mean would lift a GarmentCode heel by 1.4 mm); from 0.65
 // mm the smoothed heights; blended between. O(#F).
-std::pair<double, Eigen::Vector2d> smoothedExtreme(const TriangleMesh& mesh, int direction) {
+struct SmoothedExtreme {
+  double height;           // mm
+  Eigen::Vector2d middle;  // (x, z)
+  double noisy;            // 0 on a clean mesh, 1 under 0.65 mm or more of second difference
+};
+SmoothedExtreme smoothedExtreme(const TriangleMesh& mesh, int direction) {
   constexpr double kBand = 25.0, kTop = 1.0;  // mm
   const auto height = [&](Eigen::Index v) { return direction * mesh.vertices(v, 1); };
   const double extreme = direction > 0 ? mesh.vertices.col(1).maxCoeff() : -mesh.vertices.col(1).minCoeff();
@@ -119,7 +124,7 @@ std::pair<double, Eigen::Vector2d> smoothedExtreme(const TriangleMesh& mesh, int
   for (size_t i = 0; i < band.size(); ++i) {
     if (y[i] > top - kTop) middle += Eigen::Vector2d(mesh.vertices(band[i], 0), mesh.vertices(band[i], 2)), ++n;
   }
-  return {direction * top, middle / n};
+  return {direction * top, middle / n, w};
 }
 
 class BodyMeasurer {
@@ -166,9 +171,9 @@ class BodyMeasurer {
     // The heights reported are from the soles' and crown's smoothed extremes; the sections
     // and the proportions of the height that place the levels keep the extreme vertices
     // (those of a noisy scan are 2-3 mm out, but the finders were tuned on that frame).
-    const double floor = smoothedExtreme(mesh, -1).first;
-    const auto [top, crown] = smoothedExtreme(mesh, 1);
-    floorLift_ = floor - record_.floor, crown_ = crown, top_ = top - record_.floor;
+    const SmoothedExtreme floor = smoothedExtreme(mesh, -1), top = smoothedExtreme(mesh, 1);
+    floorLift_ = floor.height - record_.floor, crown_ = top.middle, top_ = top.height - record_.floor;
+    noisy_ = floor.noisy > 0.0;
     if (box.sizes().x() > stature_ || box.sizes().z() > stature_) {
       std::ostringstream s;
       s.precision(0);
@@ -388,7 +393,17 @@ class BodyMeasurer {
       if (crotch && level.y < crotch->y() + 0.05 * stature_) continue;
       const auto t = sweep_.trunk(level);
       if (!t) continue;
-      girths.emplace_back(level.y, convexEnvelope(level.loops[*t].points).length);
+      // On a noisy scan, the loop averaged over ±2 of its points: the envelope of a noisy
+      // loop rides the noise's peaks, by a different 1-2 mm at each level, which on a flat
+      // waist moved the least girth's level by up to 19 mm under 1 mm of noise. (A clean
+      // body's loops are kept: averaged, the fit's round trip moved by 0.2 mm over its limit.)
+      const auto& raw = level.loops[*t].points;
+      const size_t m = raw.size();
+      std::vector<Eigen::Vector2d> loop(raw);
+      if (noisy_) {
+        for (size_t i = 0; i < m; ++i) loop[i] = (raw[(i + m - 2) % m] + raw[(i + m - 1) % m] + raw[i] + raw[(i + 1) % m] + raw[(i + 2) % m]) / 5.0;
+      }
+      girths.emplace_back(level.y, convexEnvelope(loop).length);
       if (girths.back().second < girths[least].second) least = girths.size() - 1;
     }
     if (!girths.empty()) {
@@ -771,6 +786,7 @@ class BodyMeasurer {
   Eigen::Vector2d crown_ = Eigen::Vector2d::Zero();  // (x, z) of the vertex
   double top_ = 0.0;        // the crown's smoothed height, floored
   double floorLift_ = 0.0;  // the soles' smoothed height, floored
+  bool noisy_ = false;      // the soles' vertices are noisy (a scan's)
   bool flatChest_ = false;  ///< the bust points are the pectoral peaks
   TriangleMesh mesh_;
   BodySweep sweep_;
