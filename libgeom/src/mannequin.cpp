@@ -2,8 +2,12 @@
 // caps, and the parts joined by a boolean union into one watertight body.
 #include "sartor/geom/mannequin.hpp"
 
+#include <algorithm>
+#include <array>
 #include <future>
+#include <numeric>
 #include <string>
+#include <tuple>
 
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_union.hpp"
@@ -96,6 +100,36 @@ TriangleMesh mirrored(TriangleMesh m) {
 
 }  // namespace
 
+// The mesh with its vertices sorted by position and its faces by their vertices (each face
+// turned to start at its smallest index, keeping its orientation). The union's output order
+// follows its internal containers and changed from run to run for the same body, so per-vertex
+// data (a test's noise, seeded per vertex) did too. O(#V log #V + #F log #F).
+static TriangleMesh canonicalOrder(const TriangleMesh& mesh) {
+  std::vector<Eigen::Index> order(static_cast<size_t>(mesh.nVertices()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  const auto& v = mesh.vertices;
+  std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return std::tie(v(a, 0), v(a, 1), v(a, 2)) < std::tie(v(b, 0), v(b, 1), v(b, 2));
+  });
+  TriangleMesh out = mesh;
+  std::vector<int> newIndex(order.size());
+  for (size_t i = 0; i < order.size(); ++i) {
+    newIndex[static_cast<size_t>(order[i])] = static_cast<int>(i);
+    out.vertices.row(static_cast<Eigen::Index>(i)) = mesh.vertices.row(order[i]);
+    if (mesh.normals.rows() == mesh.nVertices()) out.normals.row(static_cast<Eigen::Index>(i)) = mesh.normals.row(order[i]);
+    if (mesh.colours.rows() == mesh.nVertices()) out.colours.row(static_cast<Eigen::Index>(i)) = mesh.colours.row(order[i]);
+  }
+  std::vector<std::array<int, 3>> faces(static_cast<size_t>(mesh.nFaces()));
+  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
+    std::array<int, 3> t{newIndex[static_cast<size_t>(mesh.faces(f, 0))], newIndex[static_cast<size_t>(mesh.faces(f, 1))], newIndex[static_cast<size_t>(mesh.faces(f, 2))]};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    faces[static_cast<size_t>(f)] = t;
+  }
+  std::sort(faces.begin(), faces.end());
+  for (size_t f = 0; f < faces.size(); ++f) out.faces.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
+  return out;
+}
+
 TriangleMesh buildMannequin(const MannequinParameters& p, double chordalTolerance, double maxEdgeLength) {
   if (!(p.stature > 0.0)) throw InvalidInput("mannequin: the stature must be positive");
   if (!(chordalTolerance > 0.0)) throw InvalidInput("mannequin: the chordal tolerance must be positive");
@@ -117,7 +151,7 @@ TriangleMesh buildMannequin(const MannequinParameters& p, double chordalToleranc
   const Eigen::AlignedBox3d box = boundingBox(body);
   const double k = p.stature / box.sizes().y();
   body.vertices.col(1) = (body.vertices.col(1).array() - box.min().y()) * k;
-  return body;
+  return canonicalOrder(body);
 }
 
 }  // namespace sartor::geom
