@@ -109,7 +109,7 @@ static TriangleMesh canonicalOrder(const TriangleMesh& mesh) {
   std::iota(order.begin(), order.end(), Eigen::Index{0});
   const auto& v = mesh.vertices;
   std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-    return std::tie(v(a, 0), v(a, 1), v(a, 2)) < std::tie(v(b, 0), v(b, 1), v(b, 2));
+    return std::tie(v(a, 1), v(a, 0), v(a, 2)) < std::tie(v(b, 1), v(b, 0), v(b, 2));
   });
   TriangleMesh out = mesh;
   std::vector<int> newIndex(order.size());
