@@ -5,6 +5,7 @@ add_executable(sartor_cli
   calibrate_stereo_command.cpp
   calibrate_turntable_command.cpp
   calibration_board_option.cpp
+  calibration_images.cpp
   curve_command.cpp
   demo_command.cpp
   input_frame_options.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "calibration_board_option.hpp"
+#include "calibration_images.hpp"
 #include "commands.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/scan/board_pdf.hpp"
@@ -39,15 +40,8 @@ int printBoard(const Output& output, const CalibrateArgs& args, const scan::Cali
 }
 
 int calibrate(const Output& output, const CalibrateArgs& args, const scan::CalibrationBoard& board) {
-  std::vector<scan::BoardImage> images;
   std::vector<scan::RejectedImage> unreadable;
-  for (const std::string& path : args.images) {
-    try {
-      images.push_back(scan::readBoardImage(path));
-    } catch (const sartor::FileError&) {
-      unreadable.push_back({std::filesystem::path(path).filename().string(), "not an image OpenCV can read"});
-    }
-  }
+  const std::vector<scan::BoardImage> images = readBoardImages(args.images, unreadable);
   if (images.empty()) throw sartor::InvalidInput("none of the " + std::to_string(args.images.size()) + " files is an image");
   scan::CalibrationOptions options;
   options.fixAspectRatio = args.fixAspectRatio;
@@ -78,12 +72,7 @@ int calibrate(const Output& output, const CalibrateArgs& args, const scan::Calib
        << "fx " << fixed(k.fx, 2) << "  fy " << fixed(k.fy, 2) << "  cx " << fixed(k.cx, 2) << "  cy " << fixed(k.cy, 2) << " (px)\n"
        << "distortion k1 " << fixed(k.distortion[0], 5) << "  k2 " << fixed(k.distortion[1], 5) << "  p1 " << fixed(k.distortion[2], 5)
        << "  p2 " << fixed(k.distortion[3], 5) << "  k3 " << fixed(k.distortion[4], 5) << '\n';
-  nlohmann::json rejected = nlohmann::json::array();
-  if (!c.rejected.empty()) text << "rejected " << c.rejected.size() << (c.rejected.size() == 1 ? " image" : " images") << ":\n";
-  for (const scan::RejectedImage& r : c.rejected) {
-    text << "  " << r.imageName << ": " << r.reason << '\n';
-    rejected.push_back({{"image", r.imageName}, {"reason", r.reason}});
-  }
+  const nlohmann::json rejected = listRejected(c.rejected, "image", text);
   output.result(text.str(), {{"board", boardSpec(board)},
                              {"square_mm", board.squareMm},
                              {"image_width", k.width},

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "calibration_board_option.hpp"
+#include "calibration_images.hpp"
 #include "commands.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/scan/calibration_file.hpp"
@@ -63,12 +64,7 @@ int calibrateStereo(const Output& output, const StereoArgs& args, const scan::Ca
   }
   text << "T  (" << fixed(t.x(), 2) << ", " << fixed(t.y(), 2) << ", " << fixed(t.z(), 2) << ") mm\n"
        << "rms " << fixed(s.rms, 3) << " px\n";
-  nlohmann::json rejected = nlohmann::json::array();
-  if (!s.rejected.empty()) text << "rejected " << s.rejected.size() << (s.rejected.size() == 1 ? " pair" : " pairs") << ":\n";
-  for (const scan::RejectedImage& x : s.rejected) {
-    text << "  " << x.imageName << ": " << x.reason << '\n';
-    rejected.push_back({{"image", x.imageName}, {"reason", x.reason}});
-  }
+  const nlohmann::json rejected = listRejected(s.rejected, "pair", text);
   output.result(text.str(), {{"board", boardSpec(board)},
                              {"pairs", s.nPairs},
                              {"R", rows},

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "calibration_board_option.hpp"
+#include "calibration_images.hpp"
 #include "commands.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/scan/calibration_file.hpp"
@@ -29,15 +30,8 @@ std::string vector3(const Eigen::Vector3d& v, int digits) {
 
 int calibrateTurntable(const Output& output, const TurntableArgs& args, const scan::CalibrationBoard& board) {
   const scan::CameraCalibration camera = scan::loadCalibration(args.camera);
-  std::vector<scan::BoardImage> images;
   std::vector<scan::RejectedImage> unreadable;
-  for (const std::string& path : args.images) {
-    try {
-      images.push_back(scan::readBoardImage(path));
-    } catch (const sartor::FileError&) {
-      unreadable.push_back({std::filesystem::path(path).filename().string(), "not an image OpenCV can read"});
-    }
-  }
+  const std::vector<scan::BoardImage> images = readBoardImages(args.images, unreadable);
   scan::TurntableCalibration c = scan::calibrateTurntable(board, images, camera.intrinsics);
   c.rejected.insert(c.rejected.begin(), unreadable.begin(), unreadable.end());
   if (!args.depthToColour.empty()) {
@@ -71,12 +65,7 @@ int calibrateTurntable(const Output& output, const TurntableArgs& args, const sc
   text << "axis direction " << vector3(axis.direction, 5) << " through " << vector3(axis.point, 1) << " mm, in the "
        << (args.depthToColour.empty() ? "camera's frame" : "depth camera's frame") << "\n"
        << "rms " << fixed(axis.rmsMm, 3) << " mm (the board's corners from a pure turn about the axis)\n";
-  nlohmann::json rejected = nlohmann::json::array();
-  if (!c.rejected.empty()) text << "rejected " << c.rejected.size() << (c.rejected.size() == 1 ? " image" : " images") << ":\n";
-  for (const scan::RejectedImage& r : c.rejected) {
-    text << "  " << r.imageName << ": " << r.reason << '\n';
-    rejected.push_back({{"image", r.imageName}, {"reason", r.reason}});
-  }
+  const nlohmann::json rejected = listRejected(c.rejected, "image", text);
   output.result(text.str(), {{"board", boardSpec(board)},
                              {"square_mm", board.squareMm},
                              {"axis_direction", {axis.direction.x(), axis.direction.y(), axis.direction.z()}},

@@ -35,6 +35,14 @@ SyntheticSourceOptions turntableOptions() {
 
 sartor::geom::TriangleMesh ball() { return sartor::scan::test::icosphere({0.0, 1000.0, 0.0}, 250.0, 4); }
 
+// A still subject, looping: frames keep coming, as from a live camera.
+SyntheticSourceOptions liveCamera() {
+  SyntheticSourceOptions o;
+  o.name = "still";
+  o.loop = true;
+  return o;
+}
+
 RecordingOptions twoPerView() {
   RecordingOptions options;
   options.framesPerView = 2;
@@ -169,11 +177,7 @@ TEST(CaptureSession, AFrameOfAnotherSizeIsRefused) {
 // for the turn, then drops the frames the camera queued while it turned.
 TEST(CaptureSession, EachViewAfterTheFirstWaitsForTheTurnAndDropsTheFramesTakenMeanwhile) {
   const fs::path folder = freshFolder("turned");
-  // A still subject, looping: frames keep coming, as from a live camera.
-  SyntheticSourceOptions o;
-  o.name = "still";
-  o.loop = true;
-  SyntheticDepthSource source(ball(), o);
+  SyntheticDepthSource source(ball(), liveCamera());
   std::vector<SessionView> views(3);
   for (int k = 0; k < 3; ++k) views[static_cast<size_t>(k)].turntableAngleDeg = 120.0 * k;
   RecordingOptions options = twoPerView();
@@ -195,10 +199,7 @@ TEST(CaptureSession, EachViewAfterTheFirstWaitsForTheTurnAndDropsTheFramesTakenM
 // No turn (the operator gave up, or the turntable failed): the capture ends with what was taken.
 TEST(CaptureSession, ACancelledTurnEndsTheCaptureKeepingTheViewsTaken) {
   const fs::path folder = freshFolder("cancelled");
-  SyntheticSourceOptions o;
-  o.name = "still";
-  o.loop = true;
-  SyntheticDepthSource source(ball(), o);
+  SyntheticDepthSource source(ball(), liveCamera());
   RecordingOptions options = twoPerView();
   options.beforeView = [](int view, int) {
     if (view == 2) throw sartor::Cancelled();
