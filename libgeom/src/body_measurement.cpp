@@ -219,7 +219,7 @@ class BodyMeasurer {
         // fit gap² linearly over the last levels with two whole legs and solve gap = 0.
         if (const auto estimate = extrapolatedCrotch(k)) {
           yc = *estimate, confidence = 0.6;
-        } else if (const auto inside = insideTheCrotchHole(k, yc)) {
+        } else if (const auto inside = insideTheCrotchHole(k)) {
           yc = *inside, confidence = 0.4;
         }
       }
@@ -235,21 +235,35 @@ class BodyMeasurer {
 
   // Where the legs stay well apart up to a hole at the crotch (a mannequin's thighs, lofted
   // apart and joined by the trunk's bowl), their gap does not close towards a point below
-  // it: they join somewhere inside the hole, taken at its middle, between `mergeY` (where the
-  // bridged loops first join) and the first level above whose trunk loop is whole. None where
-  // the thighs nearly touch below the hole (within 8 mm: they merge where it begins) or no
-  // whole trunk comes within 0.05 of the stature.
-  std::optional<double> insideTheCrotchHole(size_t mergeLevel, double mergeY) const {
+  // it: they join somewhere inside the hole, taken at its middle, between its lower border
+  // (where the two legs stop being whole) and its upper one (where the trunk's loop is whole
+  // again), each bisected between the sweep's levels (the levels' 5 mm steps put the middle
+  // up to 5 mm off). None where the thighs nearly touch below the hole (within 8 mm: they
+  // merge where it begins) or no whole trunk comes within 0.05 of the stature.
+  std::optional<double> insideTheCrotchHole(size_t mergeLevel) const {
     const auto& levels = sweep_.levels();
+    const auto legsWhole = [&](const Level& level) {
+      const auto l = sweep_.leg(level, kLeft), r = sweep_.leg(level, kRight);
+      return l && r && !level.loops[*l].bridged && !level.loops[*r].bridged && !sweep_.trunk(level);
+    };
+    std::optional<size_t> below;  // the highest level under the join with both legs whole
     for (size_t k = mergeLevel; k-- > 0;) {
+      if (!legsWhole(levels[k])) continue;
       const auto l = sweep_.leg(levels[k], kLeft), r = sweep_.leg(levels[k], kRight);
-      if (!l || !r || levels[k].loops[*l].bridged || levels[k].loops[*r].bridged) continue;
       if (levels[k].loops[*l].min.x() - levels[k].loops[*r].max.x() < 8.0) return std::nullopt;
+      below = k;
       break;
     }
+    if (!below) return std::nullopt;
+    const double bottom = bisect(levels[*below + 1].y, levels[*below].y, [&](double h) { return legsWhole(sweep_.levelAt(h)); });
+    const auto trunkWhole = [&](const Level& level) {
+      const auto t = sweep_.trunk(level);
+      return t && !level.loops[*t].bridged;
+    };
     for (size_t k = mergeLevel; k < levels.size() && levels[k].y < levels[mergeLevel].y + 0.05 * stature_; ++k) {
-      const auto t = sweep_.trunk(levels[k]);
-      if (t && !levels[k].loops[*t].bridged) return 0.5 * (mergeY + levels[k].y);
+      if (!trunkWhole(levels[k])) continue;
+      const double top = bisect(levels[k - 1].y, levels[k].y, [&](double h) { return trunkWhole(sweep_.levelAt(h)); });
+      return 0.5 * (bottom + top);
     }
     return std::nullopt;
   }

@@ -224,19 +224,27 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
   std::vector<bool> apart;             // the right leg's own loop at that level (not merged)
   for (const Level& level : body.sweep.levels()) {
     if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.02 * body.stature) continue;
-    // (A loop closed only by bridging a hole is not a tape's girth: left out.)
+    // Where a hole cuts the thigh (a depth camera does not see between the thighs), its
+    // border is taken for the body's edge, as a tape spans it: a bridged loop counts as it
+    // is; below the crotch, a loop that spans the midline only because the bridge joins the
+    // thighs across the hole is two legs, the right one its points at x < 0. (Leaving the
+    // bridged loops out hid the levels round the crotch, and the fold, 12 mm away.)
     std::vector<Eigen::Vector2d> points;
     auto leg = body.sweep.leg(level, kRight);
     // (Not a fragment: noise near the crotch can leave a small loop of its own, 102 mm round,
     // taken for the leg where the thigh has already merged with the trunk.)
     if (leg && !gs.empty() && closedPolygonLength(convexHull2d(level.loops[*leg].points)) < 0.5 * gs.back()) leg.reset();
+    const auto t = leg ? std::nullopt : body.sweep.trunk(level);
+    const bool joinedByHole = t && level.loops[*t].bridged && level.y < crotch->y();
     if (leg) {
-      if (!level.loops[*leg].bridged) points = level.loops[*leg].points;
-    } else if (const auto t = body.sweep.trunk(level); t && !level.loops[*t].bridged) {
+      points = level.loops[*leg].points;
+    } else if (t) {
       for (const auto& p : level.loops[*t].points) {
         if (p.x() < 0.0) points.push_back(p);
       }
-      for (const double z : crossings(level.loops[*t].points, Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitY())) points.emplace_back(0.0, z);
+      if (!joinedByHole) {
+        for (const double z : crossings(level.loops[*t].points, Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitY())) points.emplace_back(0.0, z);
+      }
     }
     if (points.size() < 3) continue;
     ys.push_back(level.y);
