@@ -173,7 +173,9 @@ class BodyMeasurer {
     // (those of a noisy scan are 2-3 mm out, but the finders were tuned on that frame).
     const SmoothedExtreme floor = smoothedExtreme(mesh, -1), top = smoothedExtreme(mesh, 1);
     floorLift_ = floor.height - record_.floor, crown_ = top.middle, top_ = top.height - record_.floor;
+    record_.floorLift = floorLift_;
     noisy_ = floor.noisy > 0.0;
+    record_.noisy = noisy_;
     if (box.sizes().x() > stature_ || box.sizes().z() > stature_) {
       std::ostringstream s;
       s.precision(0);

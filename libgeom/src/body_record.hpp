@@ -12,6 +12,10 @@ namespace sartor::geom {
 
 struct BodyRecord {
   double floor = 0.0;  ///< the mesh's lowest y, added back to every landmark
+  /// The soles' smoothed height in the floored frame, which the heights are measured from (a
+  /// noisy scan's lowest vertex lies 2-3 mm below the soles).
+  double floorLift = 0.0;
+  bool noisy = false;  ///< the soles' vertices are noisy (a scan's)
   BodyMeasurement result;
 
   void found(const std::string& name, const Eigen::Vector3d& floored, double confidence) {

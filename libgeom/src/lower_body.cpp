@@ -43,6 +43,31 @@ std::vector<double> crossings(const std::vector<Eigen::Vector2d>& loop, const Ei
   return ts;
 }
 
+// The sweep's levels between heights lo and hi, put at the same heights above the soles as
+// on a clean body: the sweep counts its levels from the lowest vertex, which on a noisy scan
+// lies floorLift (2-3 mm) below the soles, and what is interpolated between levels near a
+// step of the sections (the thigh's own loop giving way to the trunk's at the crotch) moved
+// with them (under 1 mm of noise the gluteal fold by 2.7 mm and the thigh girth by 5 mm on the
+// mannequin grid's small man). On a clean mesh (no lift) the sweep's own levels.
+struct LevelsAboveSoles {
+  std::vector<Level> cut;  // the levels cut again, lifted
+  std::vector<const Level*> levels;
+};
+LevelsAboveSoles levelsAboveSoles(const BodyInputs& body, const BodyRecord& record, double lo, double hi) {
+  LevelsAboveSoles out;
+  const double lift = record.floorLift;
+  for (const Level& level : body.sweep.levels()) {
+    if (level.y + lift < lo || level.y + lift > hi) continue;
+    if (lift > 0.0) {
+      out.cut.push_back(body.sweep.levelAt(level.y + lift));
+    } else {
+      out.levels.push_back(&level);
+    }
+  }
+  for (const Level& level : out.cut) out.levels.push_back(&level);
+  return out;
+}
+
 // outside_leg_length: from the right side waist point down the side of the body to the
 // floor. The body's right side as seen from the front: each level's outermost point of the
 // trunk (above the crotch) or the right leg (below it); the tape spans that outline on the
@@ -84,7 +109,18 @@ void outsideLegLength(const BodyInputs& body, BodyRecord& record) {
     return record.cannot(key, "the right side is missing at " + std::to_string(missed) + " of " + std::to_string(levels) +
                                   " levels between the waist and the floor (holes in the mesh, or no right leg down to the floor)");
   }
-  profile.emplace_back(profile.back().x(), 0.0);  // down to the floor
+  // Down to the floor that the heights are measured from (the soles' smoothed height, not a
+  // noisy scan's lowest vertex 2-3 mm below it), hanging straight from the foot's outermost
+  // point below the ankle: not round the sole's rounded edge, whose outline a level a few mm
+  // lower (a noisy scan's lowest vertex puts every level 2-3 mm lower on the body) drew
+  // 5-10 mm further in, which added up to 6 mm to the length under 1 mm of noise.
+  const auto ankle = record.at("ankle_right");
+  const double footTop = ankle ? ankle->y() : 0.045 * body.stature;
+  double foot = profile.back().x();
+  for (const auto& p : profile) {
+    if (p.y() < footTop) foot = std::max(foot, p.x());
+  }
+  profile.emplace_back(foot, std::min(record.floorLift, profile.back().y()));
   record.put(key, tautLength(profile), {"waist_side_right"});
 }
 
@@ -180,19 +216,31 @@ double tautLength(const std::vector<Eigen::Vector2d>& profile) {
 }
 
 void findLowerBodyLandmarks(const BodyInputs& body, BodyRecord& record) {
-  // The right ankle: the smallest whole (not bridged) right-leg loop, by its raw convex hull.
-  const Level* best = nullptr;
-  double bestLength = 1e300;
-  for (const Level& level : body.sweep.levels()) {
-    if (level.y < 0.045 * body.stature || level.y > 0.10 * body.stature) continue;
-    const auto leg = body.sweep.leg(level, kRight);
-    if (!leg || level.loops[*leg].bridged) continue;
-    const double length = convexEnvelope(level.loops[*leg].points).length;
-    if (length < bestLength) bestLength = length, best = &level;
+  // The right ankle: the least girth of the whole (not bridged) right-leg loops, by the raw
+  // convex hull; on a noisy scan by the girth method's fitted curve (the tape that ankle_girth
+  // takes there: the hull of a noisy loop rides the noise, by 10-150 mm on the mannequin grid,
+  // and its least level wandered by up to 22 mm under 1 mm of noise), at the same heights above
+  // the soles as on a clean body. Between the levels, the vertex of the girths' parabola within
+  // ±20 mm: the leg is within 0.5 mm of its least girth over 10-15 mm, and noise moved the least
+  // level from one end of that to the other.
+  constexpr double kWindow = 20.0;  // mm
+  const LevelsAboveSoles band = levelsAboveSoles(body, record, 0.045 * body.stature, 0.10 * body.stature);
+  std::vector<std::pair<double, double>> girths;  // (y, girth)
+  size_t least = 0;
+  for (const Level* level : band.levels) {
+    const auto leg = body.sweep.leg(*level, kRight);
+    if (!leg || level->loops[*leg].bridged) continue;
+    const LoopInfo& loop = level->loops[*leg];
+    girths.emplace_back(level->y, record.noisy ? measureGirth(level->section.contours[loop.contour], level->section.plane, body.girth).convexLength
+                                               : convexEnvelope(loop.points).length);
+    if (girths.back().second < girths[least].second) least = girths.size() - 1;
   }
-  if (!best) return record.missing("ankle_right", "no whole right-leg section between 0.045 and 0.10 of the height");
-  const LoopInfo& leg = best->loops[*body.sweep.leg(*best, kRight)];
-  record.found("ankle_right", {leg.min.x(), best->y, leg.centroid.y()}, 0.5);
+  if (girths.empty()) return record.missing("ankle_right", "no whole right-leg section between 0.045 and 0.10 of the height");
+  const double y = leastOfParabola(girths, girths[least].first, kWindow);
+  const Level level = body.sweep.levelAt(y);
+  const auto leg = body.sweep.leg(level, kRight);
+  if (!leg) return record.missing("ankle_right", "no right leg at the least girth's level");
+  record.found("ankle_right", {level.loops[*leg].min.x(), y, level.loops[*leg].centroid.y()}, 0.5);
 }
 
 // The tape round a thigh's points (its own loop, or the right half of a merged one), in
@@ -222,8 +270,9 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
   std::vector<double> ys, gs;
   std::vector<Eigen::Vector2d> backs;  // the back of the right thigh at each level (x, z)
   std::vector<bool> apart;             // the right leg's own loop at that level (not merged)
-  for (const Level& level : body.sweep.levels()) {
-    if (level.y < crotch->y() - 0.08 * body.stature || level.y > crotch->y() + 0.02 * body.stature) continue;
+  const LevelsAboveSoles band = levelsAboveSoles(body, record, crotch->y() - 0.08 * body.stature, crotch->y() + 0.02 * body.stature);
+  for (const Level* at : band.levels) {
+    const Level& level = *at;
     // Where a hole cuts the thigh (a depth camera does not see between the thighs), its
     // border is taken for the body's edge, as a tape spans it: a bridged loop counts as it
     // is; below the crotch, a loop that spans the midline only because the bridge joins the
@@ -236,8 +285,10 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     if (leg && !gs.empty() && closedPolygonLength(convexHull2d(level.loops[*leg].points)) < 0.5 * gs.back()) leg.reset();
     const auto t = leg ? std::nullopt : body.sweep.trunk(level);
     const bool joinedByHole = t && level.loops[*t].bridged && level.y < crotch->y();
+    std::optional<double> ownCentre;  // x of the leg's own loop's centroid
     if (leg) {
       points = level.loops[*leg].points;
+      ownCentre = level.loops[*leg].centroid.x();
     } else if (t) {
       for (const auto& p : level.loops[*t].points) {
         if (p.x() < 0.0) points.push_back(p);
@@ -251,7 +302,9 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     gs.push_back(leg ? thighTape(points, body.girth) : closedPolygonLength(convexHull2d(points)));
     Eigen::Vector2d centre = Eigen::Vector2d::Zero(), back = points.front();
     for (const auto& p : points) centre += p / static_cast<double>(points.size()), back = p.y() < back.y() ? p : back;
-    backs.emplace_back(centre.x(), back.y());
+    // (Across, the leg's own loop's area centroid: the mean of its points follows where the
+    // level crosses the mesh's rows, 10 mm off on the small man's thigh under noise.)
+    backs.emplace_back(ownCentre.value_or(centre.x()), back.y());
     apart.push_back(leg.has_value());
   }
   const double spacing = body.sweep.levels().size() > 1 ? body.sweep.levels()[1].y - body.sweep.levels()[0].y : 5.0;

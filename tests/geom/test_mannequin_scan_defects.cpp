@@ -32,16 +32,18 @@ struct GridBody {
 };
 
 // What this version does not meet yet, by body, defect and landmark or key; every other
-// value is asserted. Under noise: the thigh's fold and girth where noise merges thighs 16-24
-// mm apart, the surface lengths over the noisy surface, the ankle, the front neck point, the
-// armpit folds and the arm length. With holes: the armpit folds beside the armpit holes and
-// what is taken through them (the armscye, the across-front width, the large woman's chest).
+// value is asserted. Under noise: the total crotch length, which runs from the waist level
+// down the front and up the back and so moves by twice the waist level's own noise (the
+// small man's waist 3.7 mm up, his crotch length +8.9 mm; the small woman's is within 0.2 mm
+// of its limit), the front neck point, the armpit folds and the arm length. With holes: the
+// armpit folds beside the armpit holes and what is taken through them (the armscye, the
+// across-front width, the large woman's chest).
 // The noise is drawn vertex by vertex in the mesh's order; with the mannequin's order now
 // fixed, what is over for that one realisation is listed: among them the small man's neck
 // (its front point 17 mm off, the neck girth +6.8 mm) and his bust points (10 mm apart more).
 // Another order of the same vertices had the large man's cervicale 14 mm off instead.
 const std::set<std::tuple<std::string, std::string, std::string>> kKnownGaps{
-    {"Fsmall", "noise", "ankle_right"}, {"Fsmall", "noise", "gluteal_fold_right"}, {"Fsmall", "noise", "ankle_girth"}, {"Fsmall", "holes", "armscye_girth"}, {"Fsmall", "noise", "outside_leg_length"}, {"Fsmall", "noise", "total_crotch_length"}, {"Flarge", "holes", "armpit_fold_back_left"}, {"Flarge", "holes", "armpit_fold_back_right"}, {"Flarge", "holes", "armpit_fold_front_left"}, {"Flarge", "holes", "armpit_fold_front_right"}, {"Flarge", "noise", "front_neck_point"}, {"Flarge", "holes", "across_front_width"}, {"Flarge", "noise", "arm_length"}, {"Flarge", "holes", "armscye_girth"}, {"Flarge", "holes", "chest_girth"}, {"Flarge", "noise", "front_neck_to_waist"}, {"Flarge", "noise", "outside_leg_length"}, {"Msmall", "noise", "armpit_fold_back_left"}, {"Msmall", "noise", "armpit_fold_back_right"}, {"Msmall", "noise", "across_front_width"}, {"Msmall", "noise", "neck_front"}, {"Msmall", "noise", "bust_point_to_bust_point"}, {"Msmall", "noise", "neck_girth"}, {"Msmall", "noise", "outside_leg_length"}, {"Msmall", "noise", "thigh_girth"}, {"Msmall", "noise", "total_crotch_length"}, {"Mlarge", "noise", "outside_leg_length"}, {"Mlarge", "noise", "thigh_girth"}};
+    {"Fsmall", "holes", "armscye_girth"}, {"Fsmall", "noise", "total_crotch_length"}, {"Flarge", "holes", "armpit_fold_back_left"}, {"Flarge", "holes", "armpit_fold_back_right"}, {"Flarge", "holes", "armpit_fold_front_left"}, {"Flarge", "holes", "armpit_fold_front_right"}, {"Flarge", "noise", "front_neck_point"}, {"Flarge", "holes", "across_front_width"}, {"Flarge", "noise", "arm_length"}, {"Flarge", "holes", "armscye_girth"}, {"Flarge", "holes", "chest_girth"}, {"Flarge", "noise", "front_neck_to_waist"}, {"Msmall", "noise", "armpit_fold_back_left"}, {"Msmall", "noise", "armpit_fold_back_right"}, {"Msmall", "noise", "across_front_width"}, {"Msmall", "noise", "neck_front"}, {"Msmall", "noise", "bust_point_to_bust_point"}, {"Msmall", "noise", "neck_girth"}, {"Msmall", "noise", "total_crotch_length"}};
 
 std::string nameOf(const GridBody& b) {
   char s[64];
