@@ -392,8 +392,10 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
     const Plane sagittal(Eigen::Vector3d(x, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
     const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {x, 0.5 * (top + bottom), neck.centre.y()}, 0.06 * H));
     for (int i = 0; i < n; ++i) {
+      // Only the faces near the neck are cut: low on the chest, where the front lies outside
+      // them, the most forward crossing left is the back's, behind the neck's centre.
       const double z = frontAt(c, sagittal, from + i);
-      if (z < -1e299) continue;
+      if (z < neck.centre.y()) continue;
       sum[static_cast<size_t>(i)] += z, ++count[static_cast<size_t>(i)];
       if (k == kPlanes / 2) centre[static_cast<size_t>(i)] = z;
     }
@@ -655,36 +657,44 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
     }
   }
 
-  // Neck base: the plane fitted to the back, side and front neck points.
+  // Neck base: the tape pinned at the back and front neck points and held level across the
+  // side neck points, i.e. the plane through cervicale and the front neck point that holds
+  // the line between the side neck points' direction. (The plane fitted to the four points
+  // runs below the front neck point where the side neck points lie low in their fillets,
+  // below the line from cervicale to the front neck point: 6 mm on the GarmentCode bodies,
+  // 19 mm on MakeHuman's, whose loop then ran out over the top of the chest, 409 mm against
+  // 356 mm round the neck.)
   if (have(record, {"cervicale", "side_neck_point_left", "side_neck_point_right", "front_neck_point"}, "neck_base_girth")) {
-    const std::vector<Eigen::Vector3d> p{*record.at("cervicale"), *record.at("side_neck_point_left"), *record.at("side_neck_point_right"),
-                                         *record.at("front_neck_point")};
-    // The side neck points sit in the fillet into the shoulders, so the plane through them
-    // grazes the shoulders and its loop may run out over one (a scan's noise is enough): it
-    // is taken 3 mm higher, and raised 2 mm at a time (up to 21 mm) until the loop stays
-    // round the neck (no wider than the side neck points allow). The girth falls by 3-5 mm
-    // per mm of lift there, so it is interpolated between the last lift too wide and the
-    // first one round the neck, to where the loop is exactly that wide: a step of 2 mm
-    // changed it by up to 8 mm under noise.
-    const double halfWidth = 0.5 * std::abs(p[1].x() - p[2].x());
-    std::optional<double> girth;
-    std::optional<std::pair<double, double>> over;  // (width, girth) at the last lift too wide
-    for (double lift = 3.0; lift <= 21.0 && !girth; lift += 2.0) {
-      std::vector<Eigen::Vector3d> q = p;
-      for (auto& x : q) x.y() += lift;
-      const auto g = obliqueGirthThrough(slicer, q, 0.10 * H, body.girth);
-      if (!g) continue;
+    const Eigen::Vector3d back = *record.at("cervicale"), front = *record.at("front_neck_point");
+    const Eigen::Vector3d across = *record.at("side_neck_point_left") - *record.at("side_neck_point_right");
+    const Eigen::Vector3d normal = (front - back).cross(across).normalized();
+    const double halfWidth = 0.5 * across.norm();
+    // The loop at `lift` mm above, where it stays round the neck (no wider than the side neck
+    // points allow); where it does not, the plane grazes the shoulders.
+    const auto roundTheNeck = [&](double lift) -> std::optional<double> {
+      const Eigen::Vector3d centre = 0.5 * (back + front) + lift * Eigen::Vector3d::UnitY();
+      const Section section = slicer.sectionNear(Plane(centre, normal), centre, 0.10 * H);
+      const auto loop = loopAround(section, centre);
+      if (!loop) return std::nullopt;
+      const Girth g = measureGirth(section.contours[*loop], section.plane, body.girth);
+      const Eigen::Vector2d o = section.plane.toPlane(centre), side = (section.plane.toPlane(centre + across) - o).normalized();
       double width = 0.0;
-      for (const auto& c : g->envelope) width = std::max(width, std::abs(c.x()));
-      if (width > halfWidth) {
-        over = std::make_pair(width, g->convexLength);
-        continue;
-      }
-      girth = g->convexLength;
-      if (over) {
-        // Between the two lifts, where the loop's width is the side neck points' exactly.
-        const double f = (over->first - halfWidth) / (over->first - width);
-        girth = over->second + f * (g->convexLength - over->second);
+      for (const auto& c : g.envelope) width = std::max(width, std::abs((c - o).dot(side)));
+      return width > halfWidth ? std::nullopt : std::optional(g.convexLength);
+    };
+    // Raised 2 mm at a time (up to 20 mm) until the loop stays round the neck, then the lift
+    // bisected down to 1/8 mm between the last lift that ran out and the first that did not:
+    // the girth falls by 3-5 mm per mm of lift there, so a 2 mm step changed it by up to 8 mm
+    // under noise.
+    std::optional<double> girth;
+    for (double lift = 0.0; lift <= 20.0 && !girth; lift += 2.0) {
+      girth = roundTheNeck(lift);
+      if (!girth || lift == 0.0) continue;
+      double out = lift - 2.0, in = lift;
+      while (in - out > 0.125) {
+        const double mid = 0.5 * (out + in);
+        if (const auto g = roundTheNeck(mid)) in = mid, girth = g;
+        else out = mid;
       }
     }
     if (girth) {
