@@ -14,6 +14,7 @@ add_library(sartor_geom
   src/geodesic.cpp
   src/gltf_io.cpp
   src/input_frame.cpp
+  src/kneecap.cpp
   src/loft.cpp
   src/lower_body.cpp
   src/mannequin.cpp

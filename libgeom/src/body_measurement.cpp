@@ -16,6 +16,7 @@
 #include "body_sweep.hpp"
 #include "bust_apex.hpp"
 #include "chest_peak.hpp"
+#include "kneecap.hpp"
 #include "lower_body.hpp"
 #include "shoulder_neck.hpp"
 #include "upper_body.hpp"
@@ -190,7 +191,9 @@ class BodyMeasurer {
     return out;
   }
 
-  void found(const std::string& name, const Eigen::Vector3d& p, double confidence) { record_.found(name, p, confidence); }
+  void found(const std::string& name, const Eigen::Vector3d& p, double confidence, std::string note = {}) {
+    record_.found(name, p, confidence, std::move(note));
+  }
   void missing(const std::string& name, const std::string& why) { record_.missing(name, why); }
   std::optional<Eigen::Vector3d> at(const std::string& name) const { return record_.at(name); }
 
@@ -517,15 +520,22 @@ class BodyMeasurer {
     found("hip_back", peak, 0.8);
   }
 
-  // Knee and ankle on the right leg (ISO measures the right side).
+  // The right knee (ISO measures the right side): the centre of the kneecap, the bump on the
+  // leg's front profile in 0.22–0.32 of the height (MEASUREMENTS.md). Where the profile has
+  // no bump there, the ANSUR II median proportion (0.276), said so and with a low confidence.
   void findLegLevels() {
-    const double knee = 0.276 * stature_;  // mid-patella, ANSUR II median ratio
+    const Kneecap k = findKneecap(mesh_, sweep_, kRight, 0.22 * stature_, 0.32 * stature_);
+    if (k.found) {
+      found("knee_right", {k.front.x(), k.level, k.front.y()}, k.confidence);
+      return;
+    }
+    const double knee = 0.276 * stature_;
     const Level l = sweep_.levelAt(knee);
     if (const auto leg = sweep_.leg(l, kRight)) {
       const LoopInfo& info = l.loops[*leg];
-      found("knee_right", {info.centroid.x(), knee, info.max.y()}, 0.4);
+      found("knee_right", {info.centroid.x(), knee, info.max.y()}, 0.2, "no kneecap bump on the right leg's front profile: at 0.276 of the height");
     } else {
-      missing("knee_right", "no right leg at 0.276 of the height");
+      missing("knee_right", "no right leg between 0.22 and 0.32 of the height, where the kneecap is");
     }
   }
 

@@ -14,8 +14,8 @@ struct BodyRecord {
   double floor = 0.0;  ///< the mesh's lowest y, added back to every landmark
   BodyMeasurement result;
 
-  void found(const std::string& name, const Eigen::Vector3d& floored, double confidence) {
-    result.landmarks.found[name] = Landmark{floored + Eigen::Vector3d(0, floor, 0), confidence};
+  void found(const std::string& name, const Eigen::Vector3d& floored, double confidence, std::string note = {}) {
+    result.landmarks.found[name] = Landmark{floored + Eigen::Vector3d(0, floor, 0), confidence, std::move(note)};
   }
   void missing(const std::string& name, const std::string& why) { result.landmarks.missing[name] = why; }
   /// A landmark in the floored frame.

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <future>
 #include <numeric>
 #include <string>
 #include <tuple>
 
+#include "mannequin_sections.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_union.hpp"
 #include "sartor/geom/nurbs/interpolation.hpp"
@@ -26,7 +28,8 @@ const MannequinLimb& trunkFrame() {
   return frame;
 }
 
-nurbs::Curve sectionCurve(const MannequinLimb& frame, const MannequinSection& s) {
+nurbs::Curve sectionCurve(const MannequinLimb& frame, MannequinSection s) {
+  s.kneecap = 0.0;  // displaced onto the lofted part (kneecaps)
   const Eigen::MatrixX2d outline = sectionOutline(s, kSectionPoints);
   Eigen::MatrixXd points(kSectionPoints, 3);
   for (int k = 0; k < kSectionPoints; ++k) {
@@ -65,6 +68,26 @@ TriangleMesh closedTube(const nurbs::SurfaceTessellation& t) {
   return m;
 }
 
+// The sections' kneecaps displaced onto the part's mesh, forward along the depth axis, each
+// a bump in angle about its section's front and in height about its level. Lofted with the
+// sections, a kneecap would need sections of its own round it (the next ones are a tenth of
+// the stature away) and a finer grid for the whole part; displaced, the part keeps the grid
+// it has without one, so that its vertices and their order are those of the body without it
+// (the scan-defect tests draw their noise vertex by vertex).
+void kneecaps(TriangleMesh& part, const MannequinLimb& frame, const std::vector<MannequinSection>& sections) {
+  for (const MannequinSection& s : sections) {
+    if (!(s.kneecap > 0.0)) continue;
+    const double front = s.halfDepth * (1.0 + s.asymmetry);
+    for (Eigen::Index v = 0; v < part.nVertices(); ++v) {
+      const Eigen::Vector3d p = part.vertices.row(v).transpose() - frame.origin;
+      const double along = p.dot(frame.axis) - s.height;
+      const double w = (p.dot(frame.widthAxis) - s.centreX) / s.halfWidth, d = (p.dot(frame.depthAxis) - s.centreZ) / front;
+      if (d <= 0.0 || std::abs(along) > 4.0 * kKneecapHeight * s.halfDepth) continue;
+      part.vertices.row(v) += kneecapBump(s, std::atan2(w, d), along) * frame.depthAxis.transpose();
+    }
+  }
+}
+
 TriangleMesh partMesh(const MannequinLimb& frame, const std::vector<MannequinSection>& sections, double tolerance, double maxEdge,
                       const char* name) {
   if (sections.size() < 4) throw InvalidInput(std::string("mannequin: the ") + name + " needs at least 4 sections");
@@ -75,7 +98,9 @@ TriangleMesh partMesh(const MannequinLimb& frame, const std::vector<MannequinSec
     curves.push_back(sectionCurve(frame, s));
   }
   const nurbs::Skinning skinning = nurbs::skin(curves);
-  return closedTube(nurbs::tessellate(skinning.surface, {.chordalTolerance = tolerance, .maxEdgeLength = maxEdge, .normals = false}));
+  TriangleMesh part = closedTube(nurbs::tessellate(skinning.surface, {.chordalTolerance = tolerance, .maxEdgeLength = maxEdge, .normals = false}));
+  kneecaps(part, frame, sections);
+  return part;
 }
 
 TriangleMesh concatenated(const std::vector<TriangleMesh>& meshes) {

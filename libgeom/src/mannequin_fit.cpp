@@ -267,7 +267,7 @@ class Fitter {
     }
     for (MannequinSection& s : sections) {
       const double f = factor(s.height), fd = factor(s.height, true);
-      s.halfWidth *= f, s.halfDepth *= fd, s.bust *= fd;
+      s.halfWidth *= f, s.halfDepth *= fd, s.bust *= fd, s.kneecap *= fd;
       if (part == Part::Trunk) s.centreZ *= fd;
     }
     if (part == Part::Leg) {

@@ -33,13 +33,19 @@ Eigen::MatrixX2d sectionOutline(const MannequinSection& s, int n) {
       const auto bump = [&](double at) { return std::exp(-0.5 * std::pow((t - at) / kBustSpread, 2)); };
       p(k, 1) += s.bust * (bump(0.5 * std::numbers::pi - kBustAngle) + bump(0.5 * std::numbers::pi + kBustAngle));
     }
+    if (s.kneecap > 0.0) p(k, 1) += kneecapBump(s, t - 0.5 * std::numbers::pi, 0.0);
   }
   return p;
 }
 
+double kneecapBump(const MannequinSection& s, double fromFront, double along) {
+  const double a = fromFront / kKneecapSpread, h = along / (kKneecapHeight * s.halfDepth);
+  return s.kneecap * std::exp(-0.5 * (a * a + h * h));
+}
+
 double sectionGirth(const MannequinSection& section) {
   const Eigen::MatrixX2d p = sectionOutline(section, 720);
-  if (section.bust <= 0.0) {
+  if (section.bust <= 0.0 && section.kneecap <= 0.0) {
     // Convex for squareness ≥ 0: its perimeter is the tape's girth.
     double length = 0.0;
     for (Eigen::Index k = 0; k < p.rows(); ++k) length += (p.row((k + 1) % p.rows()) - p.row(k)).norm();

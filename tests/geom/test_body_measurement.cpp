@@ -113,6 +113,17 @@ TEST(BodyMeasurement, GarmentCodeMeanBodiesAgainstTheirPublishedMeasurements) {
                   allowable(ours));
       EXPECT_NEAR(value, expected, allowable(ours)) << body << " " << ours;
     }
+    // GarmentCode publishes no knee height: the kneecap found on the leg's front profile is
+    // held to ANSUR II's 5th-95th percentile of knee height over stature (MEASUREMENTS.md §2).
+    const Landmark* knee = m.landmarks.find("knee_right");
+    ASSERT_TRUE(knee) << body << ": " << m.landmarks.missing.at("knee_right");
+    const double ratio = m.measurements.valueMm("knee_height").value() / m.measurements.valueMm("stature").value();
+    const bool female = body == "mean_female";
+    std::printf("%-12s %-16s %10.3f %10s %8s  (of the stature; ANSUR II %s; confidence %.2f)\n", body.c_str(), "knee_height", ratio, "", "",
+                female ? "0.261-0.291" : "0.263-0.294", knee->confidence);
+    EXPECT_GE(ratio, female ? 0.261 : 0.263) << body;
+    EXPECT_LE(ratio, female ? 0.291 : 0.294) << body;
+    EXPECT_TRUE(knee->note.empty()) << body << ": " << knee->note;
   }
 }
 
@@ -386,6 +397,12 @@ TEST(BodyMeasurement, LowerBodyLengthsOfStraightSidesAreExact) {
   EXPECT_NEAR(crotch, 2 * (waist - 800.0) + 220.0, 1.0);
   ASSERT_TRUE(m.landmarks.found.count("ankle_right"));
   EXPECT_NEAR(m.landmarks.found.at("ankle_right").position.x(), -160.0, 0.5);  // on the leg's outer side
+  // Straight legs have no kneecap: the knee falls back on the survey's proportion, and says so.
+  const Landmark* knee = m.landmarks.find("knee_right");
+  ASSERT_TRUE(knee);
+  EXPECT_NEAR(knee->position.y(), 0.276 * 1700.0, 0.5);
+  EXPECT_LE(knee->confidence, 0.2);
+  EXPECT_NE(knee->note.find("no kneecap"), std::string::npos) << knee->note;
 }
 
 TEST(BodyMeasurement, LowerBodyLengthsOfTheGarmentCodeBodiesAgainstTheSurvey) {

@@ -2,7 +2,9 @@
 // stature that the measurement engine recognises, with girths near the survey's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
+#include "sartor/geom/mannequin_fit.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "sartor/geom/mesh_validation.hpp"
 
@@ -98,7 +101,7 @@ TEST_P(MannequinBody, MeasuresNearTheSurveyTable) {
       {"waist_height", "waist_height_iso", true},
       {"cervicale_height", "cervicaleheight", true},
       {"shoulder_width", "biacromialbreadth", true},
-      {"knee_height", "kneeheightmidpatella", false},
+      {"knee_height", "kneeheightmidpatella", true},
       {"bust_girth", "chestcircumference", female},
       {"chest_girth", "chestcircumference", !female},
       {"waist_girth", "waistcircumference", true},
@@ -130,6 +133,34 @@ TEST_P(MannequinBody, MeasuresNearTheSurveyTable) {
       if (key.ends_with("_height") || key == "shoulder_width") {
         EXPECT_LT(std::abs(*measured - table), 10.0) << key;
       }
+    }
+  }
+}
+
+// The knee is found, not assumed: the engine finds the kneecap's bump on the leg's front
+// profile at the knee section's level (the construction is the truth), for both sexes and
+// the corners of the fit's grid.
+TEST(MannequinKnee, TheKneecapIsFoundAtTheKneeSection) {
+  for (const Sex sex : {Sex::Female, Sex::Male}) {
+    const std::map<std::string, double> median = surveyTable(sex);
+    for (const auto& [s, g] : {std::pair{1.0, 1.0}, std::pair{0.92, 0.90}, std::pair{1.08, 1.12}, std::pair{0.92, 1.12}, std::pair{1.08, 0.90}}) {
+      std::map<std::string, double> request{{"stature", s * median.at("stature")}};
+      for (const auto& [key, column] : {std::pair{"bust_girth", "chestcircumference"}, std::pair{"waist_girth", "waistcircumference"},
+                                        std::pair{"hip_girth", "buttockcircumference"}}) {
+        request[key] = g * median.at(column);
+      }
+      const MannequinParameters p = mannequinFromSurveyTable(sex, completedSurveyTable(sex, request));
+      const auto knee = std::find_if(p.leg.sections.begin(), p.leg.sections.end(), [](const MannequinSection& x) { return x.name == "knee"; });
+      ASSERT_NE(knee, p.leg.sections.end());
+      const BodyMeasurement m = measureBody(buildMannequin(p));
+      const Landmark* k = m.landmarks.find("knee_right");
+      ASSERT_TRUE(k) << m.landmarks.missing.at("knee_right");
+      const double height = m.measurements.valueMm("knee_height").value_or(NAN);
+      std::printf("%-7s stature x%.2f girths x%.2f: knee section at %.1f, knee_height %.1f (%+.2f), confidence %.2f\n", name(sex), s, g,
+                  knee->height, height, height - knee->height, k->confidence);
+      EXPECT_NEAR(height, knee->height, 4.0) << name(sex) << " x" << s << " x" << g;
+      EXPECT_GE(k->confidence, 0.8);
+      EXPECT_TRUE(k->note.empty()) << k->note;
     }
   }
 }

@@ -12,6 +12,9 @@ namespace sartor::geom {
 struct Landmark {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double confidence = 1.0;
+  /// How it was placed where that is not by its surface feature (a proportion of the stature
+  /// in place of a bump that is not there); empty otherwise.
+  std::string note;
 };
 
 /// The landmarks of a body by name, and for those that could not be found, why.

@@ -30,6 +30,9 @@ struct MannequinSection {
   /// mm: how far two breasts stand forward of the section's front, at kBustAngle either side
   /// of the front (0: none). The section is then not convex; its girth is its hull's, the tape's.
   double bust = 0.0;
+  /// mm: how far a kneecap stands forward of the section's front, one bump about the front
+  /// (0: none). Like the bust, the section is then not convex and its girth is its hull's.
+  double kneecap = 0.0;
   /// The body level the section stands for ("waist", "knee", "wrist"…), where it has one:
   /// what a fit to measurements steers. Empty for the sections between.
   std::string name;
