@@ -524,7 +524,7 @@ class BodyMeasurer {
   // leg's front profile in 0.22–0.32 of the height (MEASUREMENTS.md). Where the profile has
   // no bump there, the ANSUR II median proportion (0.276), said so and with a low confidence.
   void findLegLevels() {
-    const Kneecap k = findKneecap(mesh_, sweep_, kRight, 0.22 * stature_, 0.32 * stature_);
+    const Kneecap k = findKneecap(sweep_, kRight, 0.22 * stature_, 0.32 * stature_);
     if (k.found) {
       found("knee_right", {k.front.x(), k.level, k.front.y()}, k.confidence);
       return;

@@ -15,19 +15,18 @@ struct Kneecap {
 };
 
 /// The kneecap's centre on the front profile of one leg (side +1 the body's left, −1 its
-/// right) between heights lo and hi, on `mesh` (floor at y = 0, facing +z) and its `sweep`.
-/// The profile is fitted to the mesh's vertices on the front of the leg (within 30 mm across
-/// of the leg loop's centroid, in front of it) rather than read off the sections' extremes,
-/// which 1 mm of vertex noise moves by as much as a kneecap stands out. At each height c a
-/// bump exp(−t²/2σ²) (t = y − c, σ = 40 mm: the kneecap and the soft parts round it) on the
-/// plane-and-parabola of the leg's front, z ≈ a + b t + A bump(t) + d u + e u² (u across from
-/// the centroid), is fitted by weighted least squares (biweights over ±110 mm up and down and
-/// ±30 mm across); the
-/// bump's amplitude A, its prominence, is how far the front stands out at c beyond the line
-/// of the leg's taper and lean there. The kneecap is where the prominence is greatest
-/// (refined by a parabola through the 1 mm grid's neighbours): a matched filter. Not found
-/// where no prominence reaches 0.5 mm, or where the sweep has no leg loop on that side over
-/// most of the range. O(#V) plus (hi − lo) / 1 mm fits of the vertices round them.
-[[nodiscard]] Kneecap findKneecap(const TriangleMesh& mesh, const BodySweep& sweep, int side, double lo, double hi);
+/// right) between heights lo and hi, from the `sweep` of a body standing on y = 0, facing +z.
+/// At each level the leg's front is the parabola z ≈ a + d u + e u² fitted to its loop's
+/// front (u across from the loop's centroid, within 40 mm of it), taken at u = 0: the loop's
+/// most forward point alone is one mesh edge deep, and 1 mm of vertex noise moves it by as
+/// much as a kneecap stands out. Along that profile, at each height c a bump exp(−t²/2σ²)
+/// (t = y − c, σ = 40 mm) on a straight line, a + b t + A bump(t), is fitted by weighted least
+/// squares (biweight over ±110 mm); its amplitude A, the prominence, is how far the front
+/// stands out at c beyond the line of the leg's taper and lean there. The kneecap is where the
+/// prominence is greatest (refined by a parabola through the 1 mm grid's neighbours): a
+/// matched filter. Not found where no prominence reaches 0.5 mm, or where the levels with a
+/// leg loop on that side do not reach 77 mm either side of some height in the range.
+/// O(levels in the range · (hi − lo) / 1 mm).
+[[nodiscard]] Kneecap findKneecap(const BodySweep& sweep, int side, double lo, double hi);
 
 }  // namespace sartor::geom
