@@ -91,7 +91,7 @@ constexpr SectionControl kControls[] = {
 };
 
 // The heights the fit moves: key and the landmark whose y the engine reports for it.
-constexpr const char* kSteeredHeights[] = {"crotch_height", "hip_height", "waist_height", "cervicale_height"};
+constexpr const char* kSteeredHeights[] = {"knee_height", "crotch_height", "hip_height", "waist_height", "cervicale_height"};
 // The lengths that the shape sets (adjustShapes), and those that a level sets where the
 // level's own height is not asked for (key, the height that takes its place).
 constexpr const char* kSteeredLengths[] = {"bust_point_to_bust_point", "shoulder_length"};
@@ -369,7 +369,10 @@ class Fitter {
       return settled(key, *target - *measured);
     };
     const auto height = [&](const std::string& key) { return m.measurements.valueMm(key); };
-    for (const auto& [key, target] : {std::pair{"crotch_height", requested("crotch_height") ? requested("crotch_height") : requested("inside_leg_length")},
+    // The knee between the floor and the crotch: the legs' sections below and above it stretch
+    // apart (the knee section is where the engine finds the kneecap).
+    for (const auto& [key, target] : {std::pair{"knee_height", requested("knee_height")},
+                                      std::pair{"crotch_height", requested("crotch_height") ? requested("crotch_height") : requested("inside_leg_length")},
                                       std::pair{"hip_height", requested("hip_height")}}) {
       if (const auto r = residual(key, target)) move(key, *height(key), *r / gain(key));
     }
@@ -393,7 +396,7 @@ class Fitter {
       if (!(points[k].second > points[k - 1].second + 20.0)) {
         std::ostringstream s;
         s << "mannequin fit: the requested heights are out of order (" << points[k - 1].second << " mm must be below " << points[k].second
-          << " mm by the body's own order: crotch, hip, waist, cervicale, stature)";
+          << " mm by the body's own order: knee, crotch, hip, waist, cervicale, stature)";
         throw InvalidInput(s.str());
       }
     }
@@ -488,7 +491,7 @@ std::map<std::string, double> completedSurveyTable(Sex sex, const std::map<std::
     if (const KeyColumn* c = columnOf(key); c && !(key == "inside_leg_length" && given("crotch_height"))) out[c->column] = value;
   }
   // The body's levels in their order, given or completed: no body has its waist below its hip.
-  const std::pair<const char*, const char*> levels[] = {{"crotch_height", "crotchheight"}, {"hip_height", "buttockheight"},
+  const std::pair<const char*, const char*> levels[] = {{"knee_height", "kneeheightmidpatella"}, {"crotch_height", "crotchheight"}, {"hip_height", "buttockheight"},
                                                         {"waist_height", "waist_height_iso"}, {"cervicale_height", "cervicaleheight"},
                                                         {"stature", "stature"}};
   for (size_t k = 1; k < std::size(levels); ++k) {

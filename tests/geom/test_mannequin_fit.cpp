@@ -69,6 +69,8 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
         if (key == "waist_height") k *= 1.0 + 0.005 * std::sin(2.1 * i);
         request[key] = *v * k;
       }
+      // The knee is a landmark of its own (the kneecap), steered as the other heights are.
+      ASSERT_TRUE(request.count("knee_height"));
       const auto start = std::chrono::steady_clock::now();
       const MannequinFit fit = fitMannequin(sex, request);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -106,6 +108,28 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
     }
   }
   std::printf("worst girth error %.2f mm (limit 2), worst length error %.2f mm (limit 3), %d over\n", worstGirth, worstLength, failures);
+}
+
+// A knee higher or lower than the stature's proportion: the legs' sections stretch apart
+// below and above it, the crotch staying where it is asked.
+TEST(MannequinFit, TheKneeHeightIsSteeredApartFromTheStature) {
+  for (const Sex sex : {Sex::Female, Sex::Male}) {
+    const MannequinFit base = fitMannequin(sex, {});
+    for (const double shift : {-25.0, 25.0}) {
+      std::map<std::string, double> request;
+      for (const char* key : {"stature", "crotch_height", "knee_height"}) request[key] = base.measurement.measurements.valueMm(key).value();
+      request["knee_height"] += shift;
+      const auto start = std::chrono::steady_clock::now();
+      const MannequinFit fit = fitMannequin(sex, request);
+      printFit(sex == Sex::Female ? "female" : "male", fit, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      for (const auto& [key, value] : request) {
+        EXPECT_TRUE(fit.measurements.at(key).steered) << key;
+        EXPECT_NEAR(fit.measurements.at(key).achievedMm.value_or(NAN), value, 3.0) << key << " (knee " << shift << ")";
+      }
+    }
+  }
+  // Above the crotch it is no knee.
+  EXPECT_THROW((void)fitMannequin(Sex::Female, {{"stature", 1650.0}, {"crotch_height", 750.0}, {"knee_height", 760.0}}), sartor::InvalidInput);
 }
 
 // A pattern maker's set: lengths along the body in place of the levels they run from. The
