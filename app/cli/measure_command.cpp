@@ -18,6 +18,7 @@ nlohmann::json toJson(const geom::BodyMeasurement& body) {
   nlohmann::json landmarks = nlohmann::json::object();
   for (const auto& [name, l] : body.landmarks.found) {
     landmarks[name] = {{"position", {l.position.x(), l.position.y(), l.position.z()}}, {"confidence", l.confidence}};
+    if (!l.note.empty()) landmarks[name]["note"] = l.note;  // placed by a fallback, and how
   }
   nlohmann::json missing = nlohmann::json::array();
   for (const auto& [name, why] : body.landmarks.missing) missing.push_back({{"name", name}, {"reason", why}});
@@ -60,7 +61,8 @@ std::string toText(const geom::BodyMeasurement& body) {
   text << "landmarks (mm):\n";
   for (const auto& [name, l] : body.landmarks.found) {
     text << "  " << std::left << std::setw(22) << name << std::right << " (" << l.position.x() << ", " << l.position.y() << ", "
-         << l.position.z() << ")  confidence " << std::setprecision(2) << l.confidence << std::setprecision(1) << '\n';
+         << l.position.z() << ")  confidence " << std::setprecision(2) << l.confidence << std::setprecision(1)
+         << (l.note.empty() ? "" : "  (" + l.note + ")") << '\n';
   }
   text << body.measurements.notMeasured.size() << " measurements not taken and " << body.landmarks.missing.size()
        << " landmarks not found: --format json lists why\n";

@@ -630,7 +630,7 @@ class BodyMeasurer {
     if (const auto h = at("hip_back")) put("hip_height", h->y() - lift, {"hip_back"});
     else cannot("hip_height", "no hip level");
     if (const auto k = at("knee_right")) put("knee_height", k->y() - lift, {"knee_right"});
-    else cannot("knee_height", "no knee");
+    else cannot("knee_height", record_.whyMissing("knee_right"));
     if (const auto c = at("cervicale")) put("cervicale_height", c->y() - lift, {"cervicale"});
     else cannot("cervicale_height", "no cervicale");
   }
@@ -763,7 +763,7 @@ class BodyMeasurer {
     }
     measureThighGirth(BodyInputs{mesh_, sweep_, stature_, options_.girth}, record_);
     if (const auto k = at("knee_right"); k && legGirth(k->y(), kRight)) put("knee_girth", *legGirth(k->y(), kRight), {"knee_right"});
-    else cannot("knee_girth", "no knee");
+    else cannot("knee_girth", at("knee_right") ? "no right leg loop at the knee" : record_.whyMissing("knee_right"));
     std::optional<double> calf, ankle;
     if (const auto y = legLevel(0.16 * stature_, 0.24 * stature_, true)) calf = legGirth(*y, kRight);
     if (const auto a = at("ankle_right")) ankle = legGirth(a->y(), kRight);
