@@ -168,10 +168,12 @@ MannequinLimb legLimb(const Table& m, const MannequinSection& hip) {
   s.push_back(oval(0.14 * h, 0.5 * (ankle + calf), 1.1, -0.1, 0.5 * (xAnkle + xKnee)));
   s.push_back(oval(0.21 * h, calf, 1.08, -0.15, 0.5 * (xAnkle + xKnee) + 0.3 * (xKnee - xAnkle), -0.02 * calf)), s.back().name = "calf";
   // The kneecap, by which the engine finds the knee (MEASUREMENTS.md: the bump on the leg's
-  // front profile), stands a tenth of the knee's depth forward; the girth of 0.97 of the calf's
-  // is the knee's without it.
+  // front profile), stands 0.15 of the knee's half-depth forward (9 mm on the median bodies):
+  // less, and the leg's own bend round the knee section pulls the bump that the engine finds
+  // towards the median proportion (a knee 40 mm off it was found 6-7 mm towards it; now 3-4).
+  // The girth of 0.97 of the calf's is the knee's without it (with it, 2 % more).
   s.push_back(oval(knee, 0.97 * calf, 1.0, 0.0, xKnee)), s.back().name = "knee";
-  s.back().kneecap = 0.1 * s.back().halfDepth;
+  s.back().kneecap = 0.15 * s.back().halfDepth;
   s.push_back(oval(knee + 0.06 * h, lowerThigh, 1.05, 0.0, xKnee + 0.25 * (xTop - xKnee)));
   s.push_back(oval(knee + 0.55 * (crotch - knee), lowerThigh + 0.6 * (thigh - lowerThigh), 1.15, 0.0, xKnee + 0.6 * (xTop - xKnee)));
   // The thighs are deeper than wide so that, side by side, they stay apart below the crotch.

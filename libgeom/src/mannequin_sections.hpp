@@ -6,9 +6,9 @@ namespace sartor::geom {
 
 /// A kneecap's bump (MannequinSection::kneecap): its width in angle about the section's front
 /// (rad, σ; about 45 mm across a knee of 100), and its height along the limb as a share of the
-/// section's mean semi-depth (σ; about 23 mm on a median knee).
+/// section's mean semi-depth (σ; about 29 mm on a median knee).
 constexpr double kKneecapSpread = 0.35;
-constexpr double kKneecapHeight = 0.4;
+constexpr double kKneecapHeight = 0.5;
 
 /// The kneecap's bump at the angle `fromFront` (rad) from the section's front and `along` (mm)
 /// from its level: how far (mm) it stands forward there.
