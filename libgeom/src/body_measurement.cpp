@@ -16,6 +16,7 @@
 #include "body_sweep.hpp"
 #include "bust_apex.hpp"
 #include "chest_peak.hpp"
+#include "kneecap.hpp"
 #include "lower_body.hpp"
 #include "shoulder_neck.hpp"
 #include "upper_body.hpp"
@@ -192,7 +193,9 @@ class BodyMeasurer {
     return out;
   }
 
-  void found(const std::string& name, const Eigen::Vector3d& p, double confidence) { record_.found(name, p, confidence); }
+  void found(const std::string& name, const Eigen::Vector3d& p, double confidence, std::string note = {}) {
+    record_.found(name, p, confidence, std::move(note));
+  }
   void missing(const std::string& name, const std::string& why) { record_.missing(name, why); }
   std::optional<Eigen::Vector3d> at(const std::string& name) const { return record_.at(name); }
 
@@ -533,15 +536,22 @@ class BodyMeasurer {
     found("hip_back", peak, 0.8);
   }
 
-  // Knee and ankle on the right leg (ISO measures the right side).
+  // The right knee (ISO measures the right side): the centre of the kneecap, the bump on the
+  // leg's front profile in 0.22–0.32 of the height (MEASUREMENTS.md). Where the profile has
+  // no bump there, the ANSUR II median proportion (0.276), said so and with a low confidence.
   void findLegLevels() {
-    const double knee = 0.276 * stature_;  // mid-patella, ANSUR II median ratio
+    const Kneecap k = findKneecap(sweep_, kRight, 0.22 * stature_, 0.32 * stature_);
+    if (k.found) {
+      found("knee_right", {k.front.x(), k.level, k.front.y()}, k.confidence);
+      return;
+    }
+    const double knee = 0.276 * stature_;
     const Level l = sweep_.levelAt(knee);
     if (const auto leg = sweep_.leg(l, kRight)) {
       const LoopInfo& info = l.loops[*leg];
-      found("knee_right", {info.centroid.x(), knee, info.max.y()}, 0.4);
+      found("knee_right", {info.centroid.x(), knee, info.max.y()}, 0.2, "no kneecap bump on the right leg's front profile: at 0.276 of the height");
     } else {
-      missing("knee_right", "no right leg at 0.276 of the height");
+      missing("knee_right", "no right leg between 0.22 and 0.32 of the height, where the kneecap is");
     }
   }
 
@@ -636,7 +646,7 @@ class BodyMeasurer {
     if (const auto h = at("hip_back")) put("hip_height", h->y() - lift, {"hip_back"});
     else cannot("hip_height", "no hip level");
     if (const auto k = at("knee_right")) put("knee_height", k->y() - lift, {"knee_right"});
-    else cannot("knee_height", "no knee");
+    else cannot("knee_height", record_.whyMissing("knee_right"));
     if (const auto c = at("cervicale")) put("cervicale_height", c->y() - lift, {"cervicale"});
     else cannot("cervicale_height", "no cervicale");
   }
@@ -769,7 +779,7 @@ class BodyMeasurer {
     }
     measureThighGirth(BodyInputs{mesh_, sweep_, stature_, options_.girth}, record_);
     if (const auto k = at("knee_right"); k && legGirth(k->y(), kRight)) put("knee_girth", *legGirth(k->y(), kRight), {"knee_right"});
-    else cannot("knee_girth", "no knee");
+    else cannot("knee_girth", at("knee_right") ? "no right leg loop at the knee" : record_.whyMissing("knee_right"));
     std::optional<double> calf, ankle;
     if (const auto y = legLevel(0.16 * stature_, 0.24 * stature_, true)) calf = legGirth(*y, kRight);
     if (const auto a = at("ankle_right")) ankle = legGirth(a->y(), kRight);

@@ -18,8 +18,8 @@ struct BodyRecord {
   bool noisy = false;  ///< the soles' vertices are noisy (a scan's)
   BodyMeasurement result;
 
-  void found(const std::string& name, const Eigen::Vector3d& floored, double confidence) {
-    result.landmarks.found[name] = Landmark{floored + Eigen::Vector3d(0, floor, 0), confidence};
+  void found(const std::string& name, const Eigen::Vector3d& floored, double confidence, std::string note = {}) {
+    result.landmarks.found[name] = Landmark{floored + Eigen::Vector3d(0, floor, 0), confidence, std::move(note)};
   }
   void missing(const std::string& name, const std::string& why) { result.landmarks.missing[name] = why; }
   /// A landmark in the floored frame.
