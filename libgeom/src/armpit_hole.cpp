@@ -6,6 +6,11 @@
 #include <vector>
 
 namespace sartor::geom {
+namespace {
+
+constexpr double kShortBridge = 0.005;  // of the stature
+
+}  // namespace
 
 std::optional<Eigen::Vector3d> armpitAboveHole(const BodySweep& sweep, size_t levelIndex, int side) {
   // The sweep's level just below the armpit found (no further cut of the mesh).
@@ -13,26 +18,39 @@ std::optional<Eigen::Vector3d> armpitAboveHole(const BodySweep& sweep, size_t le
   const Level& at = levels[levelIndex];
   const auto t = sweep.trunk(at), a = sweep.arm(at, side);
   if (!(t && at.loops[*t].bridged) && !(a && at.loops[*a].bridged)) return std::nullopt;
-  std::vector<std::pair<double, double>> samples;  // (y, gap), highest first
-  std::vector<std::pair<double, double>> trunkX, trunkZ;  // (y, the trunk's side x / centre z) there
-  for (size_t k = levelIndex + 1; k-- > 0 && samples.size() < 4;) {
+  // The arm's inner side and the trunk's side, each fitted over its own four highest whole
+  // levels: the hole round the armpit reaches further down the trunk's side than the arm's,
+  // which leans away from it, and the arm's side steepens towards the armpit (about 25 mm
+  // below it on the grid's mannequins), so every level of the arm counts. (The gap fitted
+  // only where both loops were whole came out 1.4-7.5 mm too high there.) A loop bridged
+  // over a few millimetres only, a face or two of the hole's rim, counts as whole: the
+  // bridge's chord lies within a tenth of a millimetre of a limb's surface.
+  const auto whole = [&](const Level& l, size_t i) {
+    return !l.loops[i].bridged || l.section.contours[l.loops[i].contour].bridgedLength <= kShortBridge * sweep.stature();
+  };
+  std::vector<std::pair<double, double>> armX, trunkX, trunkZ;  // (y, x / z), highest first
+  for (size_t k = levelIndex + 1; k-- > 0 && (armX.size() < 4 || trunkX.size() < 4);) {
     const auto tk = sweep.trunk(levels[k]), ak = sweep.arm(levels[k], side);
-    if (!tk || !ak || levels[k].loops[*tk].bridged || levels[k].loops[*ak].bridged) continue;
-    const LoopInfo &trunk = levels[k].loops[*tk], &arm = levels[k].loops[*ak];
-    const double gap = side > 0 ? arm.min.x() - trunk.max.x() : trunk.min.x() - arm.max.x();
-    if (gap <= 0.0) continue;
-    samples.emplace_back(levels[k].y, gap);
-    trunkX.emplace_back(levels[k].y, side > 0 ? trunk.max.x() : trunk.min.x());
-    trunkZ.emplace_back(levels[k].y, trunk.centroid.y());
+    if (ak && whole(levels[k], *ak) && armX.size() < 4) {
+      const LoopInfo& arm = levels[k].loops[*ak];
+      armX.emplace_back(levels[k].y, side > 0 ? arm.min.x() : arm.max.x());
+    }
+    if (tk && whole(levels[k], *tk) && trunkX.size() < 4) {
+      const LoopInfo& trunk = levels[k].loops[*tk];
+      trunkX.emplace_back(levels[k].y, side > 0 ? trunk.max.x() : trunk.min.x());
+      trunkZ.emplace_back(levels[k].y, trunk.centroid.y());
+    }
   }
-  if (samples.size() < 3) return std::nullopt;
-  const StraightLine gap = fitStraightLine(samples);
-  if (!(gap.slope < 0.0)) return std::nullopt;
-  const double root = -gap.intercept / gap.slope;
-  // Between the highest whole level with a gap and a little above it; on the side of the
+  if (armX.size() < 3 || trunkX.size() < 3) return std::nullopt;
+  const StraightLine arm = fitStraightLine(armX), trunk = fitStraightLine(trunkX);
+  // The gap side·(arm − trunk) = 0.
+  const double slope = side * (arm.slope - trunk.slope);
+  if (!(slope < 0.0)) return std::nullopt;
+  const double root = -side * (arm.intercept - trunk.intercept) / slope;
+  // Between the highest whole level of the arm and a little above it; on the side of the
   // trunk extrapolated likewise (at the height found, the bridged trunk takes in the arm).
-  const double y = std::clamp(root, samples.front().first, samples.front().first + 0.03 * sweep.stature());
-  return Eigen::Vector3d(fitStraightLine(trunkX).at(y), y, fitStraightLine(trunkZ).at(y));
+  const double y = std::clamp(root, armX.front().first, armX.front().first + 0.03 * sweep.stature());
+  return Eigen::Vector3d(trunk.at(y), y, fitStraightLine(trunkZ).at(y));
 }
 
 }  // namespace sartor::geom

@@ -12,9 +12,9 @@ namespace sartor::geom {
 /// first at which the arm on `side` is separate, going down; +1 the body's left) are bridged,
 /// the armpit is extrapolated instead: in an A-pose the arm leaves the trunk in a V, the gap
 /// between them closing linearly up to the armpit (about 1 mm per mm on the GarmentCode
-/// bodies, to within 2 mm of the apex); the gap is fitted linearly over the four highest
-/// whole levels at or below `levelIndex` and solved for gap = 0, the trunk's side and centre
-/// extrapolated likewise. Returns that point (trunk side x, height, trunk centre z), or none
+/// bodies, to within 2 mm of the apex); the arm's inner side and the trunk's side are each
+/// fitted linearly over their four highest whole levels at or below `levelIndex` and met,
+/// the trunk's centre extrapolated likewise. Returns that point (trunk side x, height, trunk centre z), or none
 /// where nothing was bridged or too few whole levels are left. Uses only the sweep's levels.
 [[nodiscard]] std::optional<Eigen::Vector3d> armpitAboveHole(const BodySweep& sweep, size_t levelIndex, int side);
 

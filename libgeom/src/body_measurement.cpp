@@ -641,6 +641,30 @@ class BodyMeasurer {
     return measureGirth(l.section.contours[l.loops[*leg].contour], l.section.plane, options_.girth).convexLength;
   }
 
+  // The chest girth at y, between the armpits' sides (x). The level is 10-20 mm below the
+  // armpits, inside a scan's holes under the arms: where one breaks the trunk's loop there,
+  // the tape over the trunk's pieces of the section as the mesh gives them (bridging may
+  // join the trunk's open ends to an arm's across the hole, or leave them open), those whose
+  // middle lies between the armpits' sides.
+  std::optional<double> chestGirth(double y, double right, double left) const {
+    const Level l = sweep_.levelAt(y);
+    if (const auto t = sweep_.trunk(l); t && !l.loops[*t].bridged) {
+      return measureGirth(l.section.contours[l.loops[*t].contour], l.section.plane, options_.girth).convexLength;
+    }
+    const Section pieces = sweep_.slicer().section(l.section.plane, {.maxGap = 0.0});
+    std::vector<Eigen::Vector2d> points;
+    double length = 0.0;  // of the pieces kept
+    for (const SectionContour& c : pieces.contours) {
+      const std::vector<Eigen::Vector2d> p = contourInPlane(c, pieces.plane);
+      double x = 0.0;
+      for (const auto& q : p) x += q.x() / static_cast<double>(p.size());
+      if (x > right && x < left) points.insert(points.end(), p.begin(), p.end()), length += contourLength(c);
+    }
+    // (Most of the way round: a hole or two, not a trunk seen from one side only.)
+    if (points.size() < 16 || !(length > 0.8 * convexEnvelope(points).length)) return std::nullopt;
+    return measureGirth2d(orderByAngle(points), options_.girth).convexLength;
+  }
+
   void girthAt(const std::string& key, double y, std::vector<std::string> landmarks) {
     if (const auto g = trunkGirth(y)) {
       put(key, *g, std::move(landmarks));
@@ -653,7 +677,8 @@ class BodyMeasurer {
     const auto al = at("armpit_left"), ar = at("armpit_right");
     if (al && ar) {
       // At the armpits, under the arms: just below where they leave the trunk.
-      girthAt("chest_girth", 0.5 * (al->y() + ar->y()) - 15.0, {"armpit_left", "armpit_right"});
+      if (const auto g = chestGirth(0.5 * (al->y() + ar->y()) - 15.0, ar->x(), al->x())) put("chest_girth", *g, {"armpit_left", "armpit_right"});
+      else cannot("chest_girth", "no trunk section at its level");
     } else {
       cannot("chest_girth", "needs both armpits");
     }
