@@ -14,6 +14,8 @@ namespace {
 constexpr int kRight = -1;
 // Farther than this from a limb's axis (mm) a cut square to it meets other parts of the body.
 constexpr double kLimbRadius = 120.0;
+// The neck's levels: raw hulls up to this many times the least.
+constexpr double kNeckHulls = 4.0 / 3.0;
 
 // The loop of `section` that encloses `point` (a limb's section round its axis, not a finger
 // beside it), with its girth in the plane (tape, convex).
@@ -112,6 +114,44 @@ void findArm(const BodyInputs& body, BodyRecord& record) {
   record.found("arm_top_right", axis->top, 0.4);
 }
 
+// A level of the neck: the trunk's loop at one of the sweep's levels between 0.80 and 0.90
+// of the height where it is a neck's (its raw hull within a third of the least).
+struct NeckLevel {
+  double y;
+  double girth;            // the tape girth of the loop's fitted curve
+  Eigen::Vector2d centre;  // the loop's centroid (x, z)
+  double front;            // the fitted curve's largest z
+};
+
+// Those levels, upwards. The narrowest neck is judged on the fitted girths: the raw loop's
+// hull rides a scan's noise, 20-50 mm longer under 1 mm of vertex noise and by a different
+// amount at each level, which moved the narrowest level by 10 mm (the neck girth +6.8 mm)
+// on the grid's small man.
+std::vector<NeckLevel> neckLevels(const BodyInputs& body) {
+  const double H = body.stature;
+  // The raw hulls first, to fit the curve only to the neck's loops (not the shoulders' and
+  // the head's) among the sweep's levels.
+  std::vector<std::pair<const Level*, size_t>> loops;  // (level, trunk loop)
+  std::vector<double> hulls;
+  for (const Level& level : body.sweep.levels()) {
+    if (level.y < 0.80 * H || level.y > 0.90 * H) continue;
+    if (const auto t = body.sweep.trunk(level)) loops.emplace_back(&level, *t), hulls.push_back(convexEnvelope(level.loops[*t].points).length);
+  }
+  std::vector<NeckLevel> out;
+  if (hulls.empty()) return out;
+  const double least = *std::min_element(hulls.begin(), hulls.end());
+  for (size_t i = 0; i < loops.size(); ++i) {
+    if (hulls[i] > kNeckHulls * least) continue;
+    const Level& level = *loops[i].first;
+    const LoopInfo& loop = level.loops[loops[i].second];
+    const Girth g = measureGirth(level.section.contours[loop.contour], level.section.plane, body.girth);
+    double front = -1e300;
+    for (const auto& c : g.envelope) front = std::max(front, c.y());
+    out.push_back({level.y, g.convexLength, loop.centroid, front});
+  }
+  return out;
+}
+
 }  // namespace
 
 void findUpperBodyLandmarks(const BodyInputs& body, BodyRecord& record) {
@@ -119,29 +159,17 @@ void findUpperBodyLandmarks(const BodyInputs& body, BodyRecord& record) {
 }
 
 void measureUpperBody(const BodyInputs& body, BodyRecord& record) {
-  const double H = body.stature;
-
   // Neck girth: the smallest tape round the neck, over planes tilted ±15° about the x axis
   // through the narrowest horizontal neck section.
   // The narrowest level refined between the sweep's levels (a parabola through the
-  // lengths within ±15 mm): the neck's girth is flat round its least, and noise moved the
+  // girths within ±15 mm): the neck's girth is flat round its least, and noise moved the
   // narrowest sampled level by up to 10 mm.
-  struct NeckLevel {
-    double y;
-    Eigen::Vector2d centre;  // (x, z)
-    double front;            // z of the neck's front
-  };
+  const std::vector<NeckLevel> levels = neckLevels(body);
   double narrowest = 1e300, y0 = 0.0;
-  std::vector<std::pair<double, double>> lengths;  // (y, tape length)
-  std::vector<NeckLevel> levels;
-  for (const Level& level : body.sweep.levels()) {
-    if (level.y < 0.80 * H || level.y > 0.90 * H) continue;
-    const auto t = body.sweep.trunk(level);
-    if (!t) continue;
-    const double length = convexEnvelope(level.loops[*t].points).length;
-    lengths.emplace_back(level.y, length);
-    levels.push_back({level.y, level.loops[*t].centroid, level.loops[*t].max.y()});
-    if (length < narrowest) narrowest = length, y0 = level.y;
+  std::vector<std::pair<double, double>> lengths;  // (y, girth)
+  for (const NeckLevel& l : levels) {
+    lengths.emplace_back(l.y, l.girth);
+    if (l.girth < narrowest) narrowest = l.girth, y0 = l.y;
   }
   if (narrowest < 1e299) {
     const double y = leastOfParabola(lengths, y0, 15.0);
