@@ -497,11 +497,32 @@ std::optional<Crease> crease(const std::vector<Eigen::Vector2d>& loop, int s, in
 // of the depth; in x and z, the median of the creases within ±0.006 of the height of there
 // (just above the armpit the crease moves by up to 10 mm from one level to the next). Unlike
 // a fixed height above the armpit this does not follow the armpit's height, which a hole in
-// the armpit moves by up to 8 mm. Where the crease is shallower than that on the lowest whole
-// level (its top inside a hole), the crease there, the nearest seen.
+// the armpit moves by up to 8 mm. Where the crease is that deep all the way up (the grid's
+// mannequins), the fold is at 0.035 of the height above the armpit exactly (not the last level
+// below there, 0-5 mm lower as the armpit moved). Where the crease is shallower than that on
+// the lowest whole level (its top inside a hole), the crease there, the nearest seen.
 constexpr double kFoldDepth = 0.004;
 constexpr double kFoldReach = 0.035;
 constexpr double kFoldBand = 0.006;
+
+// The creases up from the armpit, (level y, crease), without the levels where a scan's noise
+// pinched one: deep in a narrow crease its walls are a few millimetres apart, and where 1 mm
+// of noise makes them cross, the section's loop cuts across the crease (40 mm deep on the
+// grid's small man, read as 2 mm at one level and deep again at the next; the fold point went
+// 15 mm down). Such a level is shallower than half of the level kept below it and of the
+// deeper of the two above (a pinch may last two levels); a clean crease, shallower going up,
+// never is.
+std::vector<std::pair<double, std::optional<Crease>>> withoutPinches(const std::vector<std::pair<double, std::optional<Crease>>>& up) {
+  const auto depth = [&](size_t k) { return k < up.size() && up[k].second ? up[k].second->depth : 0.0; };
+  std::vector<std::pair<double, std::optional<Crease>>> kept;
+  for (size_t i = 0; i < up.size(); ++i) {
+    const double below = kept.empty() || !kept.back().second ? 0.0 : kept.back().second->depth;
+    const double above = std::max(depth(i + 1), depth(i + 2));
+    if (i + 1 < up.size() && depth(i) < 0.5 * std::min(below, above)) continue;
+    kept.push_back(up[i]);
+  }
+  return kept;
+}
 
 void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
   const double H = body.stature;
@@ -515,10 +536,12 @@ void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
     }
     for (int fb : {+1, -1}) {
       const std::string name = std::string("armpit_fold_") + (fb > 0 ? "front" : "back") + "_" + side(s);
-      // (level y, crease) on the whole levels from the armpit up.
+      // (level y, crease) on the whole levels from the armpit up, to the first past the reach.
+      const double end = armpit->y() + kFoldReach * H;
       std::vector<std::pair<double, std::optional<Crease>>> up;
       for (const Level& level : body.sweep.levels()) {
-        if (level.y < armpit->y() || level.y > armpit->y() + kFoldReach * H) continue;
+        if (level.y < armpit->y()) continue;
+        if (!up.empty() && up.back().first > end) break;
         const auto t = body.sweep.trunk(level);
         if (!t || level.loops[*t].bridged) continue;
         // The loop averaged over ±2 of its points: a scan's noise would deepen every pocket.
@@ -528,6 +551,7 @@ void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
         for (size_t i = 0; i < m; ++i) loop[i] = (raw[(i + m - 2) % m] + raw[(i + m - 1) % m] + raw[i] + raw[(i + 1) % m] + raw[(i + 2) % m]) / 5.0;
         up.emplace_back(level.y, crease(loop, s, fb, 0.5 * std::abs(armpit->x()), armpit->z()));
       }
+      up = withoutPinches(up);
       const double deep = kFoldDepth * H;
       std::optional<size_t> top;
       for (size_t i = 0; i + 1 < up.size(); ++i) {
@@ -554,10 +578,12 @@ void findArmpitFolds(const BodyInputs& body, BodyRecord& record) {
         const double f = std::clamp(std::log(c0->depth / deep) / std::log(c0->depth / c1->depth), 0.0, 1.0);
         at = (1.0 - f) * c0->at + f * c1->at, y = y0 + f * (y1 - y0);
       }
-      // Its place across the levels near that height, robustly.
+      y = std::min(y, end);
+      // Its place across the levels near that height, robustly (within the reach: the crease
+      // runs out along the arm above it).
       std::vector<double> xs, zs;
       for (const auto& [yy, c] : up) {
-        if (c && std::abs(yy - y) <= kFoldBand * H) xs.push_back(c->at.x()), zs.push_back(c->at.y());
+        if (c && std::abs(yy - y) <= kFoldBand * H && yy <= end) xs.push_back(c->at.x()), zs.push_back(c->at.y());
       }
       if (!xs.empty()) at = Eigen::Vector2d(median(xs), median(zs));
       record.found(name, {at.x(), y, at.y()}, 0.5);
