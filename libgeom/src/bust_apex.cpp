@@ -9,9 +9,16 @@ namespace sartor::geom {
 namespace {
 
 constexpr double kHeight = 10.0, kAcross = 35.0, kDepth = 20.0;  // mm
+constexpr int kSteps = 4;
 
-// The paraboloid's vertex across (its u and z) about `centre`, or none.
-std::optional<Eigen::Vector2d> apexAbout(const BodySweep& sweep, const Eigen::Vector3d& centre, int side) {
+// The paraboloid fitted about `centre`: its z across, z(u) = c0 + c1 u + c2 u², and the reach
+// of its points in u; none where too few points are there.
+struct Fit {
+  double c0, c1, c2;
+  double lo, hi;
+  [[nodiscard]] double at(double u) const { return c0 + c1 * u + c2 * u * u; }
+};
+std::optional<Fit> fitAbout(const BodySweep& sweep, const Eigen::Vector3d& centre, int side) {
   Eigen::Matrix<double, 5, 5> normal = Eigen::Matrix<double, 5, 5>::Zero();
   Eigen::Matrix<double, 5, 1> rhs = Eigen::Matrix<double, 5, 1>::Zero();
   double lo = 0.0, hi = 0.0;  // the reach of the points in u
@@ -32,23 +39,29 @@ std::optional<Eigen::Vector2d> apexAbout(const BodySweep& sweep, const Eigen::Ve
   }
   if (n < 12 || !(hi - lo > kAcross)) return std::nullopt;
   const Eigen::Matrix<double, 5, 1> c = normal.ldlt().solve(rhs);
-  if (!(c(2) < 0.0)) return std::nullopt;
-  const double u = -c(1) / (2.0 * c(2));
-  if (!(u > lo && u < hi)) return std::nullopt;
-  return Eigen::Vector2d(u, c(0) + c(1) * u + c(2) * u * u);
+  if (!c.allFinite()) return std::nullopt;
+  return Fit{c(0), c(1), c(2), lo, hi};
 }
 
 }  // namespace
 
 Eigen::Vector3d bustApex(const BodySweep& sweep, const Eigen::Vector3d& peak, int side) {
   // Fitted again about the vertex found: the window about a peak off to one side of a flat
-  // front leans the vertex towards it.
+  // front leans the vertex towards it. Where the front about the point is flat or hollow
+  // across (no vertex inside the window: a man's flat pectoral between its apex and the
+  // sternum, where noise put the most forward point), half the window uphill, and again.
+  // (Stopping there put the small man's bust points 10 mm nearer together under noise.)
   Eigen::Vector3d apex = peak;
-  for (int k = 0; k < 4; ++k) {
-    const auto a = apexAbout(sweep, apex, side);
-    if (!a) break;
-    apex.x() += a->x(), apex.z() = a->y();
-    if (std::abs(a->x()) < 0.5) break;
+  for (int k = 0; k < kSteps; ++k) {
+    const auto f = fitAbout(sweep, apex, side);
+    if (!f) break;
+    double u = f->c2 < 0.0 ? -f->c1 / (2.0 * f->c2) : 1e300;
+    if (!(u > f->lo && u < f->hi)) {
+      if (f->c1 == 0.0) break;
+      u = (f->c1 > 0.0 ? 0.5 : -0.5) * kAcross;
+    }
+    apex.x() += u, apex.z() = f->at(u);
+    if (std::abs(u) < 0.5) break;
   }
   return apex;
 }

@@ -12,9 +12,10 @@ namespace sartor::geom {
 /// its x on that side (`side`: +1 the body's left, −1 its right) and 20 mm of its z. A
 /// breast's front is flat across, so the single most forward point of a level moved by up to
 /// 10 mm under 1 mm of vertex noise; the fitted vertex stands on all of them. Fitted again
-/// about each vertex found, up to four times. On a breast steeper on one side than the other
-/// (the parametric mannequin's) the vertex lies towards the gentler side of the most forward
-/// point (by 10 mm there). `peak` where the front does not bend back within that reach.
+/// about each vertex found, up to four times; where the front there is flat or hollow across
+/// (no vertex within the reach), 17.5 mm uphill instead. On a breast steeper on one side than
+/// the other (the parametric mannequin's) the vertex lies towards the gentler side of the most
+/// forward point (by 10 mm there). `peak` where too few points are within that reach.
 [[nodiscard]] Eigen::Vector3d bustApex(const BodySweep& sweep, const Eigen::Vector3d& peak, int side);
 
 }  // namespace sartor::geom

@@ -36,11 +36,10 @@ struct GridBody {
 // mm apart, the surface lengths over the noisy surface, the ankle and the arm length. With holes: the thigh's fold beside the crotch hole and the small woman's
 // crotch (4.7 mm).
 // The noise is drawn vertex by vertex in the mesh's order; with the mannequin's order now
-// fixed, what is over for that one realisation is listed: among them the small man's bust
-// points (10 mm apart more).
+// fixed, what is over for that one realisation is listed.
 // Another order of the same vertices had the large man's cervicale 14 mm off instead.
 const std::set<std::tuple<std::string, std::string, std::string>> kKnownGaps{
-    {"Fsmall", "noise", "ankle_right"}, {"Fsmall", "noise", "gluteal_fold_right"}, {"Fsmall", "holes", "gluteal_fold_right"}, {"Fsmall", "noise", "ankle_girth"}, {"Fsmall", "holes", "crotch_height"}, {"Fsmall", "holes", "inside_leg_length"}, {"Fsmall", "noise", "outside_leg_length"}, {"Fsmall", "holes", "thigh_girth"}, {"Fsmall", "noise", "total_crotch_length"}, {"Flarge", "holes", "gluteal_fold_right"}, {"Flarge", "noise", "arm_length"}, {"Flarge", "noise", "outside_leg_length"}, {"Flarge", "holes", "thigh_girth"}, {"Msmall", "noise", "bust_point_to_bust_point"}, {"Msmall", "noise", "outside_leg_length"}, {"Msmall", "noise", "thigh_girth"}, {"Msmall", "holes", "thigh_girth"}, {"Msmall", "noise", "total_crotch_length"}, {"Mlarge", "holes", "gluteal_fold_right"}, {"Mlarge", "noise", "outside_leg_length"}, {"Mlarge", "noise", "thigh_girth"}, {"Mlarge", "holes", "thigh_girth"}};
+    {"Fsmall", "noise", "ankle_right"}, {"Fsmall", "noise", "gluteal_fold_right"}, {"Fsmall", "holes", "gluteal_fold_right"}, {"Fsmall", "noise", "ankle_girth"}, {"Fsmall", "holes", "crotch_height"}, {"Fsmall", "holes", "inside_leg_length"}, {"Fsmall", "noise", "outside_leg_length"}, {"Fsmall", "holes", "thigh_girth"}, {"Fsmall", "noise", "total_crotch_length"}, {"Flarge", "holes", "gluteal_fold_right"}, {"Flarge", "noise", "arm_length"}, {"Flarge", "noise", "outside_leg_length"}, {"Flarge", "holes", "thigh_girth"}, {"Msmall", "noise", "outside_leg_length"}, {"Msmall", "noise", "thigh_girth"}, {"Msmall", "holes", "thigh_girth"}, {"Msmall", "noise", "total_crotch_length"}, {"Mlarge", "holes", "gluteal_fold_right"}, {"Mlarge", "noise", "outside_leg_length"}, {"Mlarge", "noise", "thigh_girth"}, {"Mlarge", "holes", "thigh_girth"}};
 
 std::string nameOf(const GridBody& b) {
   char s[64];
