@@ -14,8 +14,11 @@ namespace {
 constexpr int kRight = -1;
 // Farther than this from a limb's axis (mm) a cut square to it meets other parts of the body.
 constexpr double kLimbRadius = 120.0;
-// The neck's levels: raw hulls up to this many times the least.
+// The neck's levels: raw hulls up to this many times the least, their fitted girths'
+// envelopes over this many samples of the curve (to choose the level, the full count is
+// not needed: the envelope's length changes by 0.01 mm).
 constexpr double kNeckHulls = 4.0 / 3.0;
+constexpr int kNeckEnvelopeSamples = 256;
 
 // The loop of `section` that encloses `point` (a limb's section round its axis, not a finger
 // beside it), with its girth in the plane (tape, convex).
@@ -140,11 +143,13 @@ std::vector<NeckLevel> neckLevels(const BodyInputs& body) {
   std::vector<NeckLevel> out;
   if (hulls.empty()) return out;
   const double least = *std::min_element(hulls.begin(), hulls.end());
+  GirthOptions options = body.girth;
+  options.envelopeSamples = std::min(options.envelopeSamples, kNeckEnvelopeSamples);
   for (size_t i = 0; i < loops.size(); ++i) {
     if (hulls[i] > kNeckHulls * least) continue;
     const Level& level = *loops[i].first;
     const LoopInfo& loop = level.loops[loops[i].second];
-    const Girth g = measureGirth(level.section.contours[loop.contour], level.section.plane, body.girth);
+    const Girth g = measureGirth(level.section.contours[loop.contour], level.section.plane, options);
     double front = -1e300;
     for (const auto& c : g.envelope) front = std::max(front, c.y());
     out.push_back({level.y, g.convexLength, loop.centroid, front});
