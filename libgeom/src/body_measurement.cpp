@@ -745,12 +745,17 @@ class BodyMeasurer {
     // under the first level: there a scan's noise turns the front forward and stopped the
     // descent one level below the bust), then between the levels the vertex of the parabola
     // through the fronts within ±10 mm (the fold's level in the sweep's 5 mm steps moved the
-    // girth by up to 8 mm under noise).
+    // girth by up to 8 mm under noise). The front must stay forward at the next level too:
+    // on a front that only recedes (the grid's mannequins have no fold) 1 mm of noise brought
+    // one level forward by 1.7 mm, and the large woman's underbust went 36 mm down (-30 mm).
     constexpr double kTurn = 1.0, kBelow = 5.0;  // mm
     double least = 1e300, leastY = 0.0;
-    for (const auto& [y, front] : fronts) {  // (not entered without fronts)
-      if (front > least + kTurn && least < fronts.front().second - kBelow) return leastOfParabola(fronts, leastY, 10.0);
-      if (front < least) least = front, leastY = y;
+    for (size_t i = 0; i < fronts.size(); ++i) {
+      const double front = fronts[i].second;
+      if (front > least + kTurn && i + 1 < fronts.size() && fronts[i + 1].second > least + kTurn && least < fronts.front().second - kBelow) {
+        return leastOfParabola(fronts, leastY, 10.0);
+      }
+      if (front < least) least = front, leastY = fronts[i].first;
     }
     return start - 0.035 * stature_;  // no fold: the proportion below the bust
   }
