@@ -382,11 +382,12 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
   const double top = std::min(cervicale ? cervicale->y() - 0.01 * H : 0.845 * H, 0.845 * H), bottom = 0.785 * H;
   // The front profile z(y), every 1 mm, the mean of five sagittal planes 0.004 of the height
   // apart (as for the shoulders: a scan's noise is correlated over a mesh edge or two).
-  // Each cut reaches from the neck's centre to 0.10 of the height in front of it at the
-  // profile's ends: the chest of the grid's large woman is 0.06 of the height in front of it
-  // at 0.785, where a cut of that radius took in only some of the chest's faces, and under
-  // noise a crossing 90 mm behind the front at the profile's end (no notch found).
-  const double reach = std::hypot(0.5 * (top - bottom), 0.10 * H);
+  // Each cut is of the faces round a point 0.05 of the height in front of the neck's centre,
+  // reaching 0.06 of the height from it at the profile's ends: the chest of the grid's large
+  // woman is 0.06 of the height in front of the neck's centre at 0.785, where a cut of that
+  // radius round the neck's centre took in only some of the chest's faces, and under noise a
+  // crossing 90 mm behind the front at the profile's end (no notch found).
+  const double forward = neck.centre.y() + 0.05 * H, reach = std::hypot(0.5 * (top - bottom), 0.06 * H);
   constexpr int kPlanes = 5;
   const double from = bottom;
   const int n = static_cast<int>(std::floor(top - from)) + 1;
@@ -395,7 +396,7 @@ void findFrontNeckPoint(const BodyInputs& body, BodyRecord& record, const Neck& 
   for (int k = 0; k < kPlanes; ++k) {
     const double x = (k - kPlanes / 2) * 0.004 * H;
     const Plane sagittal(Eigen::Vector3d(x, neck.y, neck.centre.y()), Eigen::Vector3d::UnitX());
-    const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {x, 0.5 * (top + bottom), neck.centre.y()}, reach));
+    const Contours2d c = inPlane(body.sweep.slicer().sectionNear(sagittal, {x, 0.5 * (top + bottom), forward}, reach));
     for (int i = 0; i < n; ++i) {
       const double z = frontAt(c, sagittal, from + i);
       if (z < -1e299) continue;

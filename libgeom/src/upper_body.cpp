@@ -14,10 +14,12 @@ namespace {
 constexpr int kRight = -1;
 // Farther than this from a limb's axis (mm) a cut square to it meets other parts of the body.
 constexpr double kLimbRadius = 120.0;
-// The neck's levels: raw hulls up to this many times the least, their fitted girths'
-// envelopes over this many samples of the curve (to choose the level, the full count is
-// not needed: the envelope's length changes by 0.01 mm).
+// The neck's levels: raw hulls up to this many times the least, within kNeckReach (mm) of
+// the raw narrowest (noise moved it by up to 15 mm; the parabola takes ±15 mm round the
+// fitted narrowest), their fitted girths' envelopes over kNeckEnvelopeSamples samples of the
+// curve (to choose the level the full count is not needed: the length changes by 0.01 mm).
 constexpr double kNeckHulls = 4.0 / 3.0;
+constexpr double kNeckReach = 30.0;
 constexpr int kNeckEnvelopeSamples = 256;
 
 // The loop of `section` that encloses `point` (a limb's section round its axis, not a finger
@@ -118,7 +120,8 @@ void findArm(const BodyInputs& body, BodyRecord& record) {
 }
 
 // A level of the neck: the trunk's loop at one of the sweep's levels between 0.80 and 0.90
-// of the height where it is a neck's (its raw hull within a third of the least).
+// of the height where it is a neck's (its raw hull within a third of the least) near its
+// narrowest.
 struct NeckLevel {
   double y;
   double girth;            // the tape girth of the loop's fitted curve
@@ -126,10 +129,10 @@ struct NeckLevel {
   double front;            // the fitted curve's largest z
 };
 
-// Those levels, upwards. The narrowest neck is judged on the fitted girths: the raw loop's
-// hull rides a scan's noise, 20-50 mm longer under 1 mm of vertex noise and by a different
-// amount at each level, which moved the narrowest level by 10 mm (the neck girth +6.8 mm)
-// on the grid's small man.
+// Those levels near the raw narrowest, upwards. The narrowest neck is judged on the fitted
+// girths: the raw loop's hull rides a scan's noise, 20-50 mm longer under 1 mm of vertex
+// noise and by a different amount at each level, which moved the narrowest level by 10 mm
+// (the neck girth +6.8 mm) on the grid's small man.
 std::vector<NeckLevel> neckLevels(const BodyInputs& body) {
   const double H = body.stature;
   // The raw hulls first, to fit the curve only to the neck's loops (not the shoulders' and
@@ -142,11 +145,12 @@ std::vector<NeckLevel> neckLevels(const BodyInputs& body) {
   }
   std::vector<NeckLevel> out;
   if (hulls.empty()) return out;
-  const double least = *std::min_element(hulls.begin(), hulls.end());
+  const size_t narrowest = static_cast<size_t>(std::min_element(hulls.begin(), hulls.end()) - hulls.begin());
+  const double least = hulls[narrowest], near = loops[narrowest].first->y;
   GirthOptions options = body.girth;
   options.envelopeSamples = std::min(options.envelopeSamples, kNeckEnvelopeSamples);
   for (size_t i = 0; i < loops.size(); ++i) {
-    if (hulls[i] > kNeckHulls * least) continue;
+    if (hulls[i] > kNeckHulls * least || std::abs(loops[i].first->y - near) > kNeckReach) continue;
     const Level& level = *loops[i].first;
     const LoopInfo& loop = level.loops[loops[i].second];
     const Girth g = measureGirth(level.section.contours[loop.contour], level.section.plane, options);
