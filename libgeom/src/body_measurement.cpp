@@ -667,6 +667,30 @@ class BodyMeasurer {
     return measureGirth(l.section.contours[l.loops[*leg].contour], l.section.plane, options_.girth).convexLength;
   }
 
+  // The chest girth at y, between the armpits' sides (x). The level is 10-20 mm below the
+  // armpits, inside a scan's holes under the arms: where one breaks the trunk's loop there,
+  // the tape over the trunk's pieces of the section as the mesh gives them (bridging may
+  // join the trunk's open ends to an arm's across the hole, or leave them open), those whose
+  // middle lies between the armpits' sides.
+  std::optional<double> chestGirth(double y, double right, double left) const {
+    const Level l = sweep_.levelAt(y);
+    if (const auto t = sweep_.trunk(l); t && !l.loops[*t].bridged) {
+      return measureGirth(l.section.contours[l.loops[*t].contour], l.section.plane, options_.girth).convexLength;
+    }
+    const Section pieces = sweep_.slicer().section(l.section.plane, {.maxGap = 0.0});
+    std::vector<Eigen::Vector2d> points;
+    double length = 0.0;  // of the pieces kept
+    for (const SectionContour& c : pieces.contours) {
+      const std::vector<Eigen::Vector2d> p = contourInPlane(c, pieces.plane);
+      double x = 0.0;
+      for (const auto& q : p) x += q.x() / static_cast<double>(p.size());
+      if (x > right && x < left) points.insert(points.end(), p.begin(), p.end()), length += contourLength(c);
+    }
+    // (Most of the way round: a hole or two, not a trunk seen from one side only.)
+    if (points.size() < 16 || !(length > 0.8 * convexEnvelope(points).length)) return std::nullopt;
+    return measureGirth2d(orderByAngle(points), options_.girth).convexLength;
+  }
+
   void girthAt(const std::string& key, double y, std::vector<std::string> landmarks) {
     if (const auto g = trunkGirth(y)) {
       put(key, *g, std::move(landmarks));
@@ -679,7 +703,8 @@ class BodyMeasurer {
     const auto al = at("armpit_left"), ar = at("armpit_right");
     if (al && ar) {
       // At the armpits, under the arms: just below where they leave the trunk.
-      girthAt("chest_girth", 0.5 * (al->y() + ar->y()) - 15.0, {"armpit_left", "armpit_right"});
+      if (const auto g = chestGirth(0.5 * (al->y() + ar->y()) - 15.0, ar->x(), al->x())) put("chest_girth", *g, {"armpit_left", "armpit_right"});
+      else cannot("chest_girth", "no trunk section at its level");
     } else {
       cannot("chest_girth", "needs both armpits");
     }
@@ -746,12 +771,17 @@ class BodyMeasurer {
     // under the first level: there a scan's noise turns the front forward and stopped the
     // descent one level below the bust), then between the levels the vertex of the parabola
     // through the fronts within ±10 mm (the fold's level in the sweep's 5 mm steps moved the
-    // girth by up to 8 mm under noise).
+    // girth by up to 8 mm under noise). The front must stay forward at the next level too:
+    // on a front that only recedes (the grid's mannequins have no fold) 1 mm of noise brought
+    // one level forward by 1.7 mm, and the large woman's underbust went 36 mm down (-30 mm).
     constexpr double kTurn = 1.0, kBelow = 5.0;  // mm
     double least = 1e300, leastY = 0.0;
-    for (const auto& [y, front] : fronts) {  // (not entered without fronts)
-      if (front > least + kTurn && least < fronts.front().second - kBelow) return leastOfParabola(fronts, leastY, 10.0);
-      if (front < least) least = front, leastY = y;
+    for (size_t i = 0; i < fronts.size(); ++i) {
+      const double front = fronts[i].second;
+      if (front > least + kTurn && i + 1 < fronts.size() && fronts[i + 1].second > least + kTurn && least < fronts.front().second - kBelow) {
+        return leastOfParabola(fronts, leastY, 10.0);
+      }
+      if (front < least) least = front, leastY = fronts[i].first;
     }
     return start - 0.035 * stature_;  // no fold: the proportion below the bust
   }
