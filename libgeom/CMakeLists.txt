@@ -10,6 +10,7 @@ add_library(sartor_geom
   src/chest_peak.cpp
   src/convex_envelope.cpp
   src/convex_hull_2d.cpp
+  src/flat_least.cpp
   src/girth.cpp
   src/geodesic.cpp
   src/gltf_io.cpp

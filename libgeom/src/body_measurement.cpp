@@ -16,6 +16,7 @@
 #include "body_sweep.hpp"
 #include "bust_apex.hpp"
 #include "chest_peak.hpp"
+#include "flat_least.hpp"
 #include "kneecap.hpp"
 #include "lower_body.hpp"
 #include "shoulder_neck.hpp"
@@ -405,6 +406,7 @@ class BodyMeasurer {
   // The natural waist: the level of the least trunk girth between 0.58 and 0.70 of the height.
   void findWaist() {
     std::vector<std::pair<double, double>> girths;  // (y, convex length) of each level, up the trunk
+    std::vector<std::pair<const Level*, size_t>> loops;  // each level's trunk loop
     size_t least = 0;
     const auto crotch = at("crotch");
     for (const Level& level : sweep_.levels()) {
@@ -413,8 +415,7 @@ class BodyMeasurer {
       const auto t = sweep_.trunk(level);
       if (!t) continue;
       // On a noisy scan, the loop averaged over ±2 of its points: the envelope of a noisy
-      // loop rides the noise's peaks, by a different 1-2 mm at each level, which on a flat
-      // waist moved the least girth's level by up to 19 mm under 1 mm of noise. (A clean
+      // loop rides the noise's peaks, by a different 1-2 mm at each level. (A clean
       // body's loops are kept: averaged, the fit's round trip moved by 0.2 mm over its limit.)
       const auto& raw = level.loops[*t].points;
       const size_t m = raw.size();
@@ -423,22 +424,32 @@ class BodyMeasurer {
         for (size_t i = 0; i < m; ++i) loop[i] = (raw[(i + m - 2) % m] + raw[(i + m - 1) % m] + raw[i] + raw[(i + 1) % m] + raw[(i + 2) % m]) / 5.0;
       }
       girths.emplace_back(level.y, convexEnvelope(loop).length);
+      loops.emplace_back(&level, *t);
       if (girths.back().second < girths[least].second) least = girths.size() - 1;
-    }
-    if (!girths.empty()) {
-      // A flat minimum (a man's waist): the middle of the run of levels within 1 mm of the
-      // least girth, which noise does not move as it moves the least one.
-      size_t lo = least, hi = least;
-      const double bound = girths[least].second + 1.0;
-      while (lo > 0 && girths[lo - 1].second <= bound) --lo;
-      while (hi + 1 < girths.size() && girths[hi + 1].second <= bound) ++hi;
-      least = (lo + hi) / 2;
     }
     if (girths.empty()) {
       missing("waist_side_left", "no trunk between 0.58 and 0.70 of the height"), missing("waist_side_right", "no trunk between 0.58 and 0.70 of the height");
       return;
     }
-    const double y = leastOfParabola(girths, girths[least].first);
+    // A flat minimum (a man's waist): started at the middle of the run of levels within 1 mm
+    // of the least girth, which noise does not move as it moves the least one.
+    size_t lo = least, hi = least;
+    const double bound = girths[least].second + 1.0;
+    while (lo > 0 && girths[lo - 1].second <= bound) --lo;
+    while (hi + 1 < girths.size() && girths[hi + 1].second <= bound) ++hi;
+    // Then the least of the tape girths (the fitted curves' envelopes, as the waist girth is
+    // taken) smoothed over ±35 mm. Noise moves a scan's girths by a different 0.4-0.8 mm at
+    // each row of vertices, a drift over 10-30 mm of height; on a waist whose girth changes by
+    // 1-4 mm over ±25 mm, the least level of a ±20 mm parabola moved by up to 4 mm under 1 mm of
+    // noise (the total crotch length by twice that). Wider, the fit follows a woman's waist,
+    // steep to the hips and gentle to the ribs, up its gentle side (5-9 mm at ±50 mm).
+    std::vector<double> ys;
+    for (const auto& g : girths) ys.push_back(g.first);
+    const auto tape = [&](size_t i) {
+      const Level& l = *loops[i].first;
+      return measureGirth(l.section.contours[l.loops[loops[i].second].contour], l.section.plane, options_.girth).convexLength;
+    };
+    const double y = leastOfFlatProfile(ys, tape, girths[(lo + hi) / 2].first, 35.0);
     const Level level = sweep_.levelAt(y);
     const auto t = sweep_.trunk(level);
     if (!t) {

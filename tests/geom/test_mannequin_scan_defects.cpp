@@ -32,16 +32,13 @@ struct GridBody {
 };
 
 // What this version does not meet yet, by body, defect and landmark or key; every other
-// value is asserted. Under noise: the total crotch length, which runs from the waist level
-// down the front and up the back and so moves by twice the waist level's own noise (the
-// small man's waist 3.7 mm up, his crotch length +8.9 mm; the small woman's is within 0.2 mm
-// of its limit), and the large woman's arm length (her wrist is the smallest cut on a forearm
-// flat round its minimum, which noise moves along the arm).
+// value is asserted. Under noise: the large woman's arm length (her wrist is the smallest cut
+// on a forearm flat round its minimum, which noise moves along the arm).
 // The noise is drawn vertex by vertex in the mesh's order; with the mannequin's order now
 // fixed, what is over for that one realisation is listed.
 // Another order of the same vertices had the large man's cervicale 14 mm off instead.
 const std::set<std::tuple<std::string, std::string, std::string>> kKnownGaps{
-    {"Fsmall", "noise", "total_crotch_length"}, {"Flarge", "noise", "arm_length"}, {"Msmall", "noise", "total_crotch_length"}};
+    {"Flarge", "noise", "arm_length"}};
 
 std::string nameOf(const GridBody& b) {
   char s[64];
