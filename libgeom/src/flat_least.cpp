@@ -30,7 +30,7 @@ double leastOfFlatProfile(const std::vector<double>& ys, const std::function<dou
     if (lo > centre - 0.5 * bandwidth || hi < centre + 0.5 * bandwidth) return iteration == 0 ? y0 : centre;
     const Eigen::Vector3d c = normal.ldlt().solve(rhs);
     if (!(c(2) > 0.0)) return centre;
-    const double step = std::clamp(-c(1) / (2.0 * c(2)), -bandwidth, bandwidth);
+    const double step = std::clamp(-c(1) / (2.0 * c(2)), lo - centre, hi - centre);  // (within the samples)
     centre += step;
     if (std::abs(step) < 0.01) break;
   }
