@@ -274,16 +274,9 @@ std::optional<double> heightAt(const std::vector<Eigen::Vector2d>& profile, doub
 // turn (the earlier rule) wandered by up to 56 mm under 1 mm of vertex noise, and this point
 // moves by at most 4.1 mm (six noise seeds, both shoulders of both bodies). The chord's ends
 // put it where GarmentCode's published shoulder widths put the shoulder points (within
-// 3-4 mm on both bodies). The discrete farthest point, the parabola's centre, is taken on
-// the profile `smooth` (averaged over ±5 mm): on the mannequin the shoulder's top runs
-// parallel to the chord within 0.5 mm for 10 mm and ends in a drop of 30 mm into the arm,
-// and where noise put the raw farthest point at the drop's edge the parabola straddled the
-// drop and its vertex moved 10 mm (the grid's small woman); the averaged profile's top stays
-// back from the edge, where the vertex hardly depends on the centre (within 1 mm of the
-// earlier point on the clean bodies). None where the profile does
+// 3-4 mm on both bodies). None where the profile does
 // not bend down between the two points by at least 0.005 of the height.
-std::optional<Eigen::Vector2d> shoulderCorner(const std::vector<Eigen::Vector2d>& profile, const std::vector<Eigen::Vector2d>& smooth,
-                                              double base, double H) {
+std::optional<Eigen::Vector2d> shoulderCorner(const std::vector<Eigen::Vector2d>& profile, double base, double H) {
   if (profile.empty()) return std::nullopt;
   const double ua = base + 0.035 * H, ub = std::min(base + 0.095 * H, profile.back().x() - 5.0);
   if (!(ub - ua > 0.03 * H)) return std::nullopt;
@@ -292,7 +285,7 @@ std::optional<Eigen::Vector2d> shoulderCorner(const std::vector<Eigen::Vector2d>
   const Eigen::Vector2d a(ua, *ya), e = (Eigen::Vector2d(ub, *yb) - a).normalized();
   const auto above = [&](const Eigen::Vector2d& p) { return e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()); };
   const Eigen::Vector2d* top = nullptr;
-  for (const auto& p : smooth) {
+  for (const auto& p : profile) {
     if (p.x() >= ua && p.x() <= ub && (!top || above(p) > above(*top))) top = &p;
   }
   if (!top || !(above(*top) >= 0.005 * H)) return std::nullopt;
@@ -366,7 +359,7 @@ void findShouldersAndSideNeck(const BodyInputs& body, BodyRecord& record, const 
       continue;
     }
     // The acromion lies above the armpit, out from the side neck point.
-    const auto acromion = shoulderCorner(raw, profile, snp ? snp->x() : neck.halfWidth + 0.02 * H, H);
+    const auto acromion = shoulderCorner(raw, snp ? snp->x() : neck.halfWidth + 0.02 * H, H);
     if (!acromion || !(acromion->y() > armpit->y())) {
       record.missing("acromion_" + side(s), "the " + side(s) + " shoulder's top profile does not turn down into the arm above the armpit");
     } else {
