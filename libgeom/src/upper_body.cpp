@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <utility>
-#include <vector>
 
 #include "sartor/geom/convex_envelope.hpp"
 #include "upper_body.hpp"
@@ -16,10 +14,6 @@ namespace {
 constexpr int kRight = -1;
 // Farther than this from a limb's axis (mm) a cut square to it meets other parts of the body.
 constexpr double kLimbRadius = 120.0;
-// The wrist's search: a section every kWristStep mm down the forearm, the least girth refined
-// on those within kWristWindow mm of it.
-constexpr double kWristStep = 3.0;
-constexpr double kWristWindow = 30.0;
 // The neck's levels: raw hulls up to this many times the least, within kNeckReach (mm) of
 // the raw narrowest (noise moved it by up to 15 mm; the parabola takes ±15 mm round the
 // fitted narrowest), their fitted girths' envelopes over kNeckEnvelopeSamples samples of the
@@ -92,39 +86,6 @@ std::optional<ArmAxis> rightArmAxis(const BodyInputs& body, const Eigen::Vector3
   return ArmAxis{top, d, end};
 }
 
-// Where girths (s, girth) along a limb, s increasing, are least: the vertex s0 of two half
-// parabolas a + b (s - s0)² above it and a + c (s - s0)² below it, fitted within kWristWindow
-// of it (twice: round the least sample, then round the first vertex), i.e. the smallest
-// section of the fitted profile rather than the smallest sample. The forearm narrows slowly
-// into the wrist and the hand widens fast out of it, a V that one parabola's vertex would put
-// up the forearm (4.6 mm on the GarmentCode woman); on the mannequin the girth is flat within
-// 1 mm over 15 mm round its least, and 1 mm of vertex noise moved the least sample by up to
-// 6 mm along the arm.
-double leastOfTwoHalfParabolas(const std::vector<std::pair<double, double>>& girths, double s0) {
-  for (int pass = 0; pass < 2; ++pass) {
-    double bestError = 1e300, bestAt = s0;
-    for (double v = s0 - 0.5 * kWristWindow; v <= s0 + 0.5 * kWristWindow; v += 0.25) {
-      Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-      double gg = 0.0;
-      int n = 0;
-      for (const auto& [s, g] : girths) {
-        const double d = s - s0;
-        if (std::abs(d) > kWristWindow) continue;
-        const double e = s - v;
-        const Eigen::Vector3d row(1.0, e < 0.0 ? e * e : 0.0, e > 0.0 ? e * e : 0.0);
-        normal += row * row.transpose(), rhs += g * row, gg += g * g, n += 1;
-      }
-      if (n < 6) return s0;
-      const Eigen::Vector3d c = normal.ldlt().solve(rhs);
-      const double error = gg - 2.0 * c.dot(rhs) + c.dot(normal * c);  // the squared residuals
-      if (error < bestError) bestError = error, bestAt = v;
-    }
-    s0 = bestAt;
-  }
-  return std::clamp(s0, girths.front().first, girths.back().first);
-}
-
 void findArm(const BodyInputs& body, BodyRecord& record) {
   const auto armpit = record.at("armpit_right");
   const auto axis = armpit ? rightArmAxis(body, *armpit) : std::nullopt;
@@ -134,17 +95,15 @@ void findArm(const BodyInputs& body, BodyRecord& record) {
     return;
   }
   // The wrist: going down the forearm, the smallest section square to the arm before the hand
-  // widens it again (further down, the fingers are thinner still), every kWristStep mm from
-  // the axis's top (not a fraction of the arm's length, which noise changes by 8 mm at the
-  // fingertips), then refined on the girths round the least (leastOfTwoHalfParabolas).
-  std::vector<std::pair<double, double>> girths;  // (distance down the axis, girth)
+  // widens it again (further down, the fingers are thinner still).
+  // Every 0.5 % of the arm's length (3 mm): a wrist level in coarser steps would move the arm
+  // length by as much at once.
   double best = 1e300, at = 0.0;
-  for (double s = kWristStep * std::ceil(0.55 * axis->length / kWristStep); s <= 0.92 * axis->length; s += kWristStep) {
-    const Eigen::Vector3d p = axis->top + s * axis->direction;
+  for (double t = 0.55; t <= 0.92; t += 0.005) {
+    const Eigen::Vector3d p = axis->top + t * axis->length * axis->direction;
     const auto g = girthAround(body.sweep.slicer().sectionNear(Plane(p, axis->direction), p, kLimbRadius), p, body.girth);
     if (!g) continue;
-    girths.emplace_back(s, g->convexLength);
-    if (g->convexLength < best) best = g->convexLength, at = s;
+    if (g->convexLength < best) best = g->convexLength, at = t;
     if (g->convexLength > best + 10.0) break;  // the hand
   }
   if (best > 1e299) {
@@ -152,7 +111,7 @@ void findArm(const BodyInputs& body, BodyRecord& record) {
     record.missing("elbow_right", "no section of the forearm");
     return;
   }
-  const Eigen::Vector3d wrist = axis->top + leastOfTwoHalfParabolas(girths, at) * axis->direction;
+  const Eigen::Vector3d wrist = axis->top + at * axis->length * axis->direction;
   record.found("wrist_right", wrist, 0.5);
   // The elbow at 55 % of the shoulder-to-wrist path (ANSUR II, MEASUREMENTS.md); the armpit
   // lies about a tenth of that path below the shoulder point, so 45 % of armpit-to-wrist.
