@@ -27,6 +27,14 @@ inline std::filesystem::path testFolder() {
   return dir;
 }
 
+/// `name` in the running test's folder, removed if an earlier run left it: the folder a
+/// command is to write afresh.
+inline std::filesystem::path emptyTestFolder(const std::string& name) {
+  const std::filesystem::path dir = testFolder() / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
 /// Runs sartor-cli with `args` (shell words), capturing stdout and stderr.
 inline CliRun cli(const std::string& args) {
   const std::filesystem::path errFile = testFolder() / "stderr.txt";

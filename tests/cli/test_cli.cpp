@@ -14,6 +14,7 @@
 namespace fs = std::filesystem;
 using sartor::testing::cli;
 using sartor::testing::CliRun;
+using sartor::testing::emptyTestFolder;
 using sartor::testing::testFolder;
 
 namespace {
@@ -21,8 +22,7 @@ namespace {
 
 // The demo's outputs, made afresh in the running test's folder.
 fs::path demoFolder() {
-  const fs::path f = testFolder() / "demo";
-  fs::remove_all(f);
+  const fs::path f = emptyTestFolder("demo");
   const CliRun r = cli("demo -o " + f.string());
   EXPECT_EQ(r.exitCode, 0) << r.err;
   return f;
@@ -62,8 +62,7 @@ TEST(Cli, AMissingInputFileFailsWithOneAndNamesIt) {
 }
 
 TEST(Cli, DemoWritesItsOutputsAndNamesTheFolder) {
-  const fs::path folder = testFolder() / "demo_json";
-  fs::remove_all(folder);
+  const fs::path folder = emptyTestFolder("demo_json");
   const CliRun r = cli("demo -o " + folder.string() + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);

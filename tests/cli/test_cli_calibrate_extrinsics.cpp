@@ -21,6 +21,7 @@
 namespace fs = std::filesystem;
 using sartor::testing::cli;
 using sartor::testing::CliRun;
+using sartor::testing::emptyTestFolder;
 using sartor::testing::testFolder;
 using namespace sartor::scan;
 
@@ -159,8 +160,7 @@ TEST(CliCalibrateTurntable, ADeviceSessionTakesItsPosesFromTheCalibration) {
   t.sensorUri = "synth://0";
   const fs::path file = testFolder() / "turntable.yml";
   saveTurntableCalibration(file, t);
-  const fs::path folder = testFolder() / "session";
-  fs::remove_all(folder);
+  const fs::path folder = emptyTestFolder("session");
   const CliRun r = cli("scan record --device synth://0 --turntable 3 --turntable-calibration " + file.string() + " -o " + folder.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;

@@ -17,11 +17,11 @@
 
 using sartor::testing::cli;
 using sartor::testing::readPlyPoints;
+using sartor::testing::emptyTestFolder;
 using sartor::testing::testFolder;
 
 TEST(CliScanRecord, TheMannequinOnATurntableIsCapturedIntoASession) {
-  const auto folder = testFolder() / "session";
-  std::filesystem::remove_all(folder);
+  const auto folder = emptyTestFolder("session");
   const auto run = cli("scan record --synthetic mannequin --turntable 3 --frames 2 -o " + folder.string() + " --format json");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
@@ -69,8 +69,7 @@ TEST(CliScanRecord, WithoutASourceOrACameraItSaysWhy) {
 
 TEST(CliScanRecord, AnOpenNIDeviceIsRecordedFrameByFrameWithAnOniBeside) {
   // The synthetic sensor's OpenNI2 driver stands in for a camera.
-  const auto folder = testFolder() / "device";
-  std::filesystem::remove_all(folder);
+  const auto folder = emptyTestFolder("device");
   const auto run = cli("scan record --device synth://0 --turntable 2 --frames 2 --oni -o " + folder.string() + " --format json");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
@@ -100,8 +99,7 @@ TEST(CliScanCloud, TheViewsOfATurntableSessionMergeOntoTheSubject) {
   both.faces << a.faces, (b.faces.array() + static_cast<int>(a.nVertices())).matrix();
   const auto mesh = testFolder() / "balls.ply";
   sartor::geom::writeMesh(mesh, both);
-  const auto folder = testFolder() / "balls";
-  std::filesystem::remove_all(folder);
+  const auto folder = emptyTestFolder("balls");
   ASSERT_EQ(cli("scan record --synthetic " + mesh.string() + " --turntable 6 --frames 3 --distance 1500 -o " + folder.string()).exitCode, 0);
 
   const auto cloudFile = testFolder() / "balls_cloud.ply";
@@ -152,8 +150,7 @@ TEST(CliScanCloud, AFrameOfARealOniRecordingInTheCameraFrame) {
 TEST(CliScanRecord, ACameraOnATurntableTurnedByHandIsAskedForEachTurn) {
   // Each view after the first is asked for on the terminal and answered with Enter; with no
   // answer the capture stops, keeping the views taken (exit 1).
-  const auto folder = testFolder() / "by_hand";
-  std::filesystem::remove_all(folder);
+  const auto folder = emptyTestFolder("by_hand");
   const auto answers = testFolder() / "enter.txt";
   std::ofstream(answers) << "\n\n";
   const auto run = cli("scan record --device synth://0 --turntable 3 --turn prompt -o " + folder.string() + " --format json < " + answers.string());
@@ -162,8 +159,7 @@ TEST(CliScanRecord, ACameraOnATurntableTurnedByHandIsAskedForEachTurn) {
   EXPECT_NE(run.err.find("view 3 of 3 (240°)"), std::string::npos) << run.err;
   EXPECT_EQ(nlohmann::json::parse(run.out)["views"], 3);
 
-  const auto unanswered = testFolder() / "unanswered";
-  std::filesystem::remove_all(unanswered);
+  const auto unanswered = emptyTestFolder("unanswered");
   const auto stopped = cli("scan record --device synth://0 --turntable 3 --turn prompt -o " + unanswered.string() + " --format json < /dev/null");
   EXPECT_EQ(stopped.exitCode, 1) << stopped.err;
   const auto j = nlohmann::json::parse(stopped.out);
@@ -172,8 +168,7 @@ TEST(CliScanRecord, ACameraOnATurntableTurnedByHandIsAskedForEachTurn) {
   EXPECT_EQ(sartor::scan::readSession(unanswered).nFrames(), 1u);
 
   // A motorised turntable: a wait between views; a wait that is not a time is bad usage.
-  const auto motor = testFolder() / "motor";
-  std::filesystem::remove_all(motor);
+  const auto motor = emptyTestFolder("motor");
   EXPECT_EQ(cli("scan record --device synth://0 --turntable 2 --turn 100ms -o " + motor.string() + " < /dev/null").exitCode, 0);
   EXPECT_EQ(cli("scan record --device synth://0 --turn 3x -o " + (testFolder() / "bad").string()).exitCode, 2);
   EXPECT_EQ(cli("scan record --synthetic mannequin --turn prompt -o " + (testFolder() / "bad").string()).exitCode, 2);
