@@ -25,6 +25,7 @@ add_library(sartor_geom
   src/mesh.cpp
   src/measurement_set.cpp
   src/mesh_io.cpp
+  src/mesh_patches.cpp
   src/mesh_union.cpp
   src/mesh_validation.cpp
   src/nurbs/approximation.cpp
@@ -54,6 +55,7 @@ add_library(sartor_geom
   src/nurbs/surface_of_revolution.cpp
   src/nurbs/surface_tessellation.cpp
   src/obj_io.cpp
+  src/overlap_cells.cpp
   src/off_io.cpp
   src/placeholder_body.cpp
   src/plane.cpp

@@ -16,8 +16,10 @@ enum class SelfIntersectionCheck {
 /// The boolean union of closed, self-intersection-free, outward-oriented triangle meshes
 /// (exact predicates, corefinement): one watertight, manifold mesh of their outer surface.
 /// Throws sartor::InvalidInput naming the mesh (by index) that is not closed or intersects
-/// itself, or when the union fails. Cost: O(#F log #F) per pair, in practice seconds for
-/// a few hundred thousand faces.
+/// itself, or when the union fails. Only the faces of each mesh near the next one are
+/// corefined (the parts of a body meet over a small share of their surfaces); where faces lie
+/// on each other, the whole meshes are. Cost: O(#F) per pair, and O(#F log #F) over the
+/// faces near the overlap.
 [[nodiscard]] TriangleMesh meshUnion(const std::vector<TriangleMesh>& meshes,
                                      SelfIntersectionCheck check = SelfIntersectionCheck::WholeInputs);
 
