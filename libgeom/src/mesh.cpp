@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "edge_faces.hpp"
 #include "sartor/geom/error.hpp"
 
 namespace sartor::geom {
@@ -38,26 +39,12 @@ double enclosedVolume(const TriangleMesh& mesh) {
 }
 
 EdgeCounts countEdges(const TriangleMesh& mesh) {
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(static_cast<size_t>(mesh.nFaces()) * 3);
-  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.faces(f, k);
-      const int b = mesh.faces(f, (k + 1) % 3);
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
   EdgeCounts counts;
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    const size_t uses = j - i;
+  forEachEdge(mesh, [&](int, int, const int*, int uses) {
     ++counts.total;
     if (uses == 1) ++counts.boundary;
     if (uses > 2) ++counts.nonManifold;
-    i = j;
-  }
+  });
   return counts;
 }
 

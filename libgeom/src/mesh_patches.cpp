@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "edge_faces.hpp"
+#include "edge_nodes.hpp"
+
 namespace sartor::geom {
 namespace {
 
@@ -15,12 +18,6 @@ int root(std::vector<int>& parent, int i) {
   return i;
 }
 
-// An undirected edge as one 64-bit number, smaller vertex first.
-std::uint64_t edgeKey(int a, int b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b)), hi = static_cast<std::uint64_t>(std::max(a, b));
-  return lo << 32 | hi;
-}
-
 }  // namespace
 
 MeshPatches patchesBetweenCuts(const TriangleMesh& mesh, const std::vector<std::pair<int, int>>& cuts) {
@@ -28,23 +25,12 @@ MeshPatches patchesBetweenCuts(const TriangleMesh& mesh, const std::vector<std::
   cut.reserve(cuts.size());
   for (const auto& [a, b] : cuts) cut.push_back(edgeKey(a, b));
   std::sort(cut.begin(), cut.end());
-  // Every face edge with its face, sorted: the faces either side of an edge are neighbours.
-  std::vector<std::pair<std::uint64_t, int>> edges;
-  edges.reserve(static_cast<size_t>(mesh.nFaces()) * 3);
-  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
-    for (int k = 0; k < 3; ++k) edges.emplace_back(edgeKey(mesh.faces(f, k), mesh.faces(f, (k + 1) % 3)), static_cast<int>(f));
-  }
-  std::sort(edges.begin(), edges.end());
   std::vector<int> parent(static_cast<size_t>(mesh.nFaces()));
   std::iota(parent.begin(), parent.end(), 0);
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i + 1;
-    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-    if (!std::binary_search(cut.begin(), cut.end(), edges[i].first)) {
-      for (size_t k = i + 1; k < j; ++k) parent[static_cast<size_t>(root(parent, edges[k].second))] = root(parent, edges[i].second);
-    }
-    i = j;
-  }
+  forEachEdge(mesh, [&](int lo, int hi, const int* faces, int count) {
+    if (std::binary_search(cut.begin(), cut.end(), edgeKey(lo, hi))) return;
+    for (int k = 1; k < count; ++k) parent[static_cast<size_t>(root(parent, faces[k]))] = root(parent, faces[0]);
+  });
   MeshPatches out;
   out.ofFace.assign(parent.size(), -1);
   std::vector<int> number(parent.size(), -1);
