@@ -58,11 +58,13 @@ void addMannequinCommand(CLI::App& app, const Output& output, Action& action) {
         text << std::setw(10) << (m.requestedMm ? (std::ostringstream() << std::fixed << std::setprecision(1) << *m.requestedMm).str() : "-");
         text << std::setw(10) << (m.achievedMm ? (std::ostringstream() << std::fixed << std::setprecision(1) << *m.achievedMm).str() : "-");
         if (m.requestedMm && m.achievedMm) text << std::showpos << std::setw(9) << *m.achievedMm - *m.requestedMm << std::noshowpos;
-        if (m.requestedMm && !m.steered) text << "  (not fitted: follows from the others)";
+        if (!m.notMeasured.empty()) text << "  (not measured on the mannequin: " << m.notMeasured << ")";
+        else if (m.requestedMm && !m.steered) text << "  (not fitted: follows from the others)";
         text << '\n';
         if (m.requestedMm) entry["requested_mm"] = *m.requestedMm;
         if (m.achievedMm) entry["value_mm"] = *m.achievedMm;
         entry["fitted"] = m.steered;
+        if (!m.notMeasured.empty()) entry["not_measured"] = m.notMeasured;
         measurements[std::string(d.key)] = entry;
       }
       output.result(text.str(), {{"units", "mm"},
@@ -73,6 +75,9 @@ void addMannequinCommand(CLI::App& app, const Output& output, Action& action) {
                                  {"triangles", fit.mesh.nFaces()},
                                  {"measurements", measurements}});
       if (!request.empty() && !fit.converged) Output::warning("some fitted measurements are outside their tolerance (2 mm girths, 3 mm lengths): see the table");
+      for (const auto& [key, m] : fit.measurements) {
+        if (!m.notMeasured.empty()) Output::warning(key + " was not fitted: the standard mannequin does not give it (" + m.notMeasured + ")");
+      }
       return 0;
     };
   });

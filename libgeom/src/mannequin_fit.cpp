@@ -518,6 +518,9 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
     if (!steeredFor(sex, key)) return false;
     return std::find(steeredKeys.begin(), steeredKeys.end(), key) != steeredKeys.end();
   };
+  // Requests the engine could not take on the first body: this mannequin's shape does not
+  // give them, and they are reported with the reason instead of holding the fit back.
+  std::map<std::string, std::string> unmeasurable;
   MannequinFit fit;
   fit.parameters = mannequinFromSurveyTable(sex, table);
   Fitter fitter(measurements, options);
@@ -536,12 +539,17 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
     }
     stage.report(0.7, "measuring it");
     fit.measurement = measureBody(fit.mesh);
+    if (build == 1) {
+      for (const auto& [key, why] : fit.measurement.measurements.notMeasured) {
+        if (measurements.count(key)) unmeasurable[key] = why;
+      }
+    }
     fit.builds = build;
     fit.converged = true;
     cost = 0.0;
     std::pair<std::string, double> largest{"", 0.0};
     for (const auto& [key, value] : measurements) {
-      if (!steered(key)) continue;
+      if (!steered(key) || unmeasurable.count(key)) continue;
       const auto achieved = fit.measurement.measurements.valueMm(key);
       const double error = achieved ? *achieved - value : std::numeric_limits<double>::infinity();
       if (!(std::abs(error) <= tolerance(key, options))) fit.converged = false;
@@ -563,7 +571,8 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   progress.report(1.0, "done");
   for (const auto& [key, value] : measurements) fit.measurements[key].requestedMm = value;
   for (const auto& [key, value] : fit.measurement.measurements.values) fit.measurements[key].achievedMm = value.valueMm;
-  for (auto& [key, m] : fit.measurements) m.steered = steered(key) && m.requestedMm.has_value();
+  for (auto& [key, m] : fit.measurements) m.steered = steered(key) && m.requestedMm.has_value() && !unmeasurable.count(key);
+  for (const auto& [key, why] : unmeasurable) fit.measurements[key].notMeasured = why;
   return fit;
 }
 

@@ -27,6 +27,9 @@ struct FittedMeasurement {
   std::optional<double> requestedMm;
   std::optional<double> achievedMm;  ///< none where the fitted body could not be measured for it
   bool steered = false;              ///< the fit adjusts the body for this key
+  /// Why the engine cannot take it on the standard mannequin, where it could not on the
+  /// first body built: a request it cannot steer (empty otherwise).
+  std::string notMeasured;
 };
 
 struct MannequinFit {
