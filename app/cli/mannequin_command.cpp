@@ -59,12 +59,14 @@ void addMannequinCommand(CLI::App& app, const Output& output, Action& action) {
         text << std::setw(10) << (m.achievedMm ? (std::ostringstream() << std::fixed << std::setprecision(1) << *m.achievedMm).str() : "-");
         if (m.requestedMm && m.achievedMm) text << std::showpos << std::setw(9) << *m.achievedMm - *m.requestedMm << std::noshowpos;
         if (!m.notMeasured.empty()) text << "  (not measured on the mannequin: " << m.notMeasured << ")";
+        else if (!m.unreachable.empty()) text << "  (out of the mannequin's reach: " << m.unreachable << ")";
         else if (m.requestedMm && !m.steered) text << "  (not fitted: follows from the others)";
         text << '\n';
         if (m.requestedMm) entry["requested_mm"] = *m.requestedMm;
         if (m.achievedMm) entry["value_mm"] = *m.achievedMm;
         entry["fitted"] = m.steered;
         if (!m.notMeasured.empty()) entry["not_measured"] = m.notMeasured;
+        if (!m.unreachable.empty()) entry["unreachable"] = m.unreachable;
         measurements[std::string(d.key)] = entry;
       }
       output.result(text.str(), {{"units", "mm"},

@@ -279,9 +279,10 @@ void MainWindow::showFit(const geom::MannequinFit& fit, const QString& path) {
     measurementTable_->setItem(row, 1, new QTableWidgetItem(m.requestedMm ? number(*m.requestedMm) : QString()));
     measurementTable_->setItem(row, 2, new QTableWidgetItem(m.achievedMm ? number(*m.achievedMm) : QString()));
     measurementTable_->setItem(row, 3, new QTableWidgetItem(m.requestedMm && m.achievedMm ? QString::asprintf("%+.1f", *m.achievedMm - *m.requestedMm) : QString()));
-    const QString fitted = !m.notMeasured.empty() ? tr("no: not measured on the mannequin (%1)").arg(QString::fromStdString(m.notMeasured))
-                           : m.steered            ? tr("yes")
-                                                  : tr("no: follows from the others");
+    const QString fitted = !m.notMeasured.empty()   ? tr("no: not measured on the mannequin (%1)").arg(QString::fromStdString(m.notMeasured))
+                           : !m.unreachable.empty() ? tr("no: out of the mannequin's reach (%1)").arg(QString::fromStdString(m.unreachable))
+                           : m.steered              ? tr("yes")
+                                                    : tr("no: follows from the others");
     measurementTable_->setItem(row, 4, new QTableWidgetItem(m.requestedMm ? fitted : QString()));
   }
   // Wide enough for every column, the viewport keeping the rest.

@@ -128,7 +128,7 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   t.push_back(armpit);
   // The shoulders: wide enough at the acromion that the arm's top lies inside the trunk.
   t.push_back(section(0.5 * (axillaY + acromialY), chest.halfWidth + 0.6 * (shoulder - chest.halfWidth), 0.8 * chestD, 0.0, -0.05 * chestD));
-  t.back().squareness = 0.3;
+  t.back().squareness = 0.3, t.back().name = "shoulder_blades";
   t.push_back(section(acromialY - 0.01 * h, shoulder + 0.003 * h, 0.55 * chestD, 0.0, -0.1 * chestD));
   t.back().squareness = 0.3, t.back().name = "acromion";
   t.push_back(section(cervicaleY + 0.004 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD)), t.back().name = "neck_root";

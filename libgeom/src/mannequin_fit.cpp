@@ -94,7 +94,7 @@ constexpr SectionControl kControls[] = {
 constexpr const char* kSteeredHeights[] = {"knee_height", "crotch_height", "hip_height", "waist_height", "cervicale_height"};
 // The lengths that the shape sets (adjustShapes), and those that a level sets where the
 // level's own height is not asked for (key, the height that takes its place).
-constexpr const char* kSteeredLengths[] = {"bust_point_to_bust_point", "shoulder_length"};
+constexpr const char* kSteeredLengths[] = {"bust_point_to_bust_point", "shoulder_length", "across_back_width", "across_front_width"};
 constexpr std::pair<const char*, const char*> kLevelLengths[] = {{"outside_leg_length", "waist_height"}, {"back_neck_to_waist", "cervicale_height"}};
 
 // A man's bust points are the peaks of flat pectorals, which move by steps as the chest
@@ -126,6 +126,9 @@ double hat(const std::vector<double>& nodes, size_t j, double y) {
 constexpr double kLargestStep = 1.0 / 6.0;  // relative change of a section's size per step
 constexpr double kLargestShift = 40.0;      // of a level per step (mm)
 constexpr double kDeadband = 0.3;           // of a key's tolerance: a residual inside it is not stepped on
+// The depth of a side of the trunk that the across widths set, of the first body's: a flatter
+// or rounder back or front than this is no longer a human one.
+constexpr double kFlattest = 0.55, kRoundest = 1.5;
 
 class Fitter {
  public:
@@ -141,6 +144,46 @@ class Fitter {
     keepArmsApart(p);
   }
 
+  // The requests that the body `m` shows this mannequin cannot reach, with the reason: an
+  // across width asked shorter than the straight line between its armpit folds, which the
+  // arms' place sets (the shoulder width puts the arms out), once the depth that the width
+  // is steered by is down to 0.8 of the first body's: flattening the side only shortens the
+  // curve towards that line (and moves the folds a little).
+  // Or one whose side of the trunk is already as flat (or as round) as the fit makes it,
+  // kFlattest (kRoundest) of the first body's depth there, and still short (long).
+  std::map<std::string, std::string> unreachable(const BodyMeasurement& m) const {
+    std::map<std::string, std::string> out;
+    for (const char* key : {"across_back_width", "across_front_width"}) {
+      const auto target = requested(key), measured = m.measurements.valueMm(key), line = foldLine(key, m);
+      if (!target || !measured) continue;
+      const std::string side = key == std::string("across_back_width") ? "back" : "front";
+      std::ostringstream why;
+      why.precision(0);
+      if (line && *target < *line && deepened(key) < 0.8) {
+        why << std::fixed << "asked shorter than the straight line between the armpit folds, " << *line
+            << " mm, where this mannequin's arms stand for the shoulder width";
+      } else if (const double r = *target - *measured; std::abs(r) > tolerance(key, options_) &&
+                                                        (r < 0.0 ? deepened(key) <= kFlattest + 1e-9 : deepened(key) >= kRoundest - 1e-9)) {
+        why.precision(1);
+        why << std::fixed << "the " << side << " of the trunk at the armpit folds would have to be " << (r < 0.0 ? "flatter" : "rounder")
+            << " than " << (r < 0.0 ? kFlattest : kRoundest) << " of the survey body's depth there";
+      } else {
+        continue;
+      }
+      out[key] = why.str();
+    }
+    return out;
+  }
+
+  // The straight line across between the armpit folds of an across width's side (mm).
+  static std::optional<double> foldLine(const std::string& key, const BodyMeasurement& m) {
+    const std::string side = key == "across_back_width" ? "back" : "front";
+    const Landmark* l = m.landmarks.find("armpit_fold_" + side + "_left");
+    const Landmark* r = m.landmarks.find("armpit_fold_" + side + "_right");
+    if (!l || !r) return std::nullopt;
+    return std::abs(l->position.x() - r->position.x());
+  }
+
  private:
   // Where a landmark's level moves with the girths (a man's bust on his pectorals) a girth
   // changes more or less than its section: each row of the Jacobian is scaled by what the
@@ -153,6 +196,10 @@ class Fitter {
       if (ratio > 0.1 && ratio < 10.0) gain_[key] = std::clamp(gain(key) * ratio, 0.25, 4.0);
     }
     pending_.clear();
+  }
+  double deepened(const std::string& key) const {
+    const auto it = deepened_.find(key);
+    return it == deepened_.end() ? 1.0 : it->second;
   }
   double gain(const std::string& key) const {
     const auto it = gain_.find(key);
@@ -313,13 +360,40 @@ class Fitter {
     }
   }
 
+  // The across widths, over the back and the front between the armpit folds: that side's
+  // depth of the two sections round the folds' level (the armpit's and the shoulder blades'),
+  // the other side's as it is. A deeper back is a longer curve between the folds: 0.7 of the
+  // width per relative change on the standard bodies, the front 0.6; the chest girth below
+  // moves by a sixth as much, which its own section makes good.
+  void acrossWidths(MannequinParameters& p, const BodyMeasurement& m) {
+    for (const bool front : {false, true}) {
+      const char* key = front ? "across_front_width" : "across_back_width";
+      const auto target = requested(key), measured = m.measurements.valueMm(key);
+      if (!target || !measured) continue;
+      // Out of reach (unreachable), the width is left as it is: flattening that side further
+      // only bends the trunk for nothing.
+      if (const auto line = foldLine(key, m); line && *target < *line && deepened(key) < 0.8) continue;
+      const double d = (front ? 0.6 : 0.7) * gain(key) * *measured;
+      double change = std::clamp(settled(key, *target - *measured) / d, -kLargestStep, kLargestStep);
+      change = std::clamp(deepened(key) * (1.0 + change), kFlattest, kRoundest) / deepened(key) - 1.0;
+      pending_[key] = {*measured, d * change};
+      deepened_[key] = deepened(key) * (1.0 + change);
+      for (const char* name : {"armpit", "shoulder_blades"}) {
+        MannequinSection& s = sectionNamed(p.trunk, name);
+        double f = s.halfDepth * (1.0 + s.asymmetry), b = s.halfDepth * (1.0 - s.asymmetry);
+        (front ? f : b) *= 1.0 + change;
+        s.halfDepth = 0.5 * (f + b), s.asymmetry = (f - b) / (f + b);
+      }
+    }
+  }
+
   // The shapes that no girth sets, each by one relative change of a few sections: the
   // bust section's width at the same girth (the bust-point breadth) and the width of the neck's root (the
   // shoulder length, from the side neck point in the fillet above it). Each slope, d key /
   // d change of the key, was measured on the standard bodies; it is learnt as a girth's gain
-  // is. (The across widths by the depth under the arms, the armscye by the arm's top and the
-  // crotch length by the depth below the hip were tried the same way: the armpit fold points
-  // and the hip level they move jump between bends, and the fits did not converge.)
+  // is; and the across widths (acrossWidths). (The armscye by the arm's top and the crotch
+  // length by the depth below the hip were tried the same way: the armpit fold points and
+  // the hip level they move jump between bends, and the fits did not converge.)
   void adjustShapes(MannequinParameters& p, const BodyMeasurement& m) {
     const auto shape = [&](const char* key, double slope, const auto& apply) {
       const auto target = requested(key), measured = m.measurements.valueMm(key);
@@ -338,6 +412,7 @@ class Fitter {
       const double w = bust.halfWidth;
       bust.halfWidth *= 1.0 + c, bust.halfDepth -= 0.9 * w * c;
     });
+    acrossWidths(p, m);
     shape("shoulder_length", -0.54, [&](double c) {
       // Between the neck's base and the shoulder: the side neck point must stay on a fillet.
       MannequinSection& root = named("neck_root");
@@ -420,6 +495,7 @@ class Fitter {
   const std::map<std::string, double>& requests_;
   const MannequinFitOptions& options_;
   std::map<std::string, double> gain_;                        // by key, 1 until a step says otherwise
+  std::map<std::string, double> deepened_;                    // across widths: their side's depth, of the first body's
   std::map<std::string, std::pair<double, double>> pending_;  // by key: measured, predicted change
 };
 
@@ -545,11 +621,12 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
       }
     }
     fit.builds = build;
+    const std::map<std::string, std::string> held = fitter.unreachable(fit.measurement);
     fit.converged = true;
     cost = 0.0;
     std::pair<std::string, double> largest{"", 0.0};
     for (const auto& [key, value] : measurements) {
-      if (!steered(key) || unmeasurable.count(key)) continue;
+      if (!steered(key) || unmeasurable.count(key) || held.count(key)) continue;
       const auto achieved = fit.measurement.measurements.valueMm(key);
       const double error = achieved ? *achieved - value : std::numeric_limits<double>::infinity();
       if (!(std::abs(error) <= tolerance(key, options))) fit.converged = false;
@@ -573,6 +650,7 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   for (const auto& [key, value] : fit.measurement.measurements.values) fit.measurements[key].achievedMm = value.valueMm;
   for (auto& [key, m] : fit.measurements) m.steered = steered(key) && m.requestedMm.has_value() && !unmeasurable.count(key);
   for (const auto& [key, why] : unmeasurable) fit.measurements[key].notMeasured = why;
+  for (const auto& [key, why] : fitter.unreachable(fit.measurement)) fit.measurements[key].unreachable = why, fit.converged = false;
   return fit;
 }
 

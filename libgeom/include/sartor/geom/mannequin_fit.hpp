@@ -30,6 +30,10 @@ struct FittedMeasurement {
   /// Why the engine cannot take it on the standard mannequin, where it could not on the
   /// first body built: a request it cannot steer (empty otherwise).
   std::string notMeasured;
+  /// Why the fitted body shows the request out of this mannequin's reach (an across width
+  /// shorter than the line between its armpit folds): the fit no longer steers it, and is
+  /// not converged (empty otherwise).
+  std::string unreachable;
 };
 
 struct MannequinFit {
