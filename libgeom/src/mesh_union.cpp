@@ -33,8 +33,9 @@ using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 // The faces of `mesh` where `take` says, as a CGAL mesh, with the original index of each of
-// its vertices (vertex i of the result is original[i]).
-SurfaceMesh surfaceMeshOf(const TriangleMesh& mesh, const std::vector<char>& take, std::vector<int>& original) {
+// its vertices (vertex i of the result is original[i]); none where a face cannot be added (a
+// vertex whose faces there form two fans, which a halfedge mesh cannot hold).
+std::optional<SurfaceMesh> surfaceMeshOf(const TriangleMesh& mesh, const std::vector<char>& take, std::vector<int>& original) {
   SurfaceMesh out;
   std::vector<SurfaceMesh::Vertex_index> v(static_cast<size_t>(mesh.nVertices()));
   std::vector<char> added(static_cast<size_t>(mesh.nVertices()), 0);
@@ -51,16 +52,16 @@ SurfaceMesh surfaceMeshOf(const TriangleMesh& mesh, const std::vector<char>& tak
       }
       corner[static_cast<size_t>(k)] = v[static_cast<size_t>(i)];
     }
-    if (out.add_face(corner[0], corner[1], corner[2]) == SurfaceMesh::null_face()) {
-      throw InvalidInput("mesh union: a mesh is not manifold at face " + std::to_string(f));
-    }
+    if (out.add_face(corner[0], corner[1], corner[2]) == SurfaceMesh::null_face()) return std::nullopt;
   }
   return out;
 }
 
-SurfaceMesh wholeSurfaceMesh(const TriangleMesh& mesh) {
+SurfaceMesh wholeSurfaceMesh(const TriangleMesh& mesh, const std::string& name) {
   std::vector<int> original;
-  return surfaceMeshOf(mesh, std::vector<char>(static_cast<size_t>(mesh.nFaces()), 1), original);
+  std::optional<SurfaceMesh> out = surfaceMeshOf(mesh, std::vector<char>(static_cast<size_t>(mesh.nFaces()), 1), original);
+  if (!out) throw InvalidInput("mesh union: " + name + " is not manifold at a vertex");
+  return std::move(*out);
 }
 
 TriangleMesh toTriangleMesh(const SurfaceMesh& mesh) {
@@ -92,7 +93,7 @@ void checkInput(const TriangleMesh& mesh, size_t index, SelfIntersectionCheck ch
   if (edges.boundary > 0) throw InvalidInput(name + " is not closed");
   if (edges.nonManifold > 0) throw InvalidInput(name + " is not manifold");
   if (!(enclosedVolume(mesh) > 0.0)) throw InvalidInput(name + " faces inwards");
-  if (check == SelfIntersectionCheck::WholeInputs && PMP::does_self_intersect(wholeSurfaceMesh(mesh))) {
+  if (check == SelfIntersectionCheck::WholeInputs && PMP::does_self_intersect(wholeSurfaceMesh(mesh, "input " + std::to_string(index)))) {
     throw InvalidInput(name + " intersects itself");
   }
 }
@@ -226,7 +227,10 @@ std::optional<TriangleMesh> unionNearTheOverlap(const TriangleMesh& a, const Tri
   if (!(cell > 0.0)) return std::nullopt;
   const FacesNearEachOther near = facesNearEachOther(a, b, cell);
   std::vector<int> originalA, originalB;
-  SurfaceMesh nearA = surfaceMeshOf(a, near.inA, originalA), nearB = surfaceMeshOf(b, near.inB, originalB);
+  std::optional<SurfaceMesh> subsetA = surfaceMeshOf(a, near.inA, originalA), subsetB = surfaceMeshOf(b, near.inB, originalB);
+  if (!subsetA || !subsetB) return std::nullopt;
+  SurfaceMesh& nearA = *subsetA;
+  SurfaceMesh& nearB = *subsetB;
   auto cutA = nearA.add_property_map<SurfaceMesh::Edge_index, bool>("e:cut", false).first;
   auto cutB = nearB.add_property_map<SurfaceMesh::Edge_index, bool>("e:cut", false).first;
   try {
@@ -248,7 +252,7 @@ namespace {
 
 // CGAL's boolean union of the whole meshes.
 TriangleMesh wholeUnion(const TriangleMesh& a, const TriangleMesh& b, size_t index) {
-  SurfaceMesh ma = wholeSurfaceMesh(a), mb = wholeSurfaceMesh(b), out;
+  SurfaceMesh ma = wholeSurfaceMesh(a, "the union before input " + std::to_string(index)), mb = wholeSurfaceMesh(b, "input " + std::to_string(index)), out;
   bool closed = false;
   try {
     closed = PMP::corefine_and_compute_union(ma, mb, out, PMP::parameters::throw_on_self_intersection(true));
