@@ -41,13 +41,9 @@ inline void fixedBasis(int span, double u, const double* U, double* N) {
   }
 }
 
+// Σ_k N_k(u) Σ_l N_l(v) (w·P, w)_kl in homogeneous coordinates, then the division by w.
 template <int P, int Q>
-inline Eigen::Vector3d fixedPoint(const double* H, int nV, int spanU, int spanV, double u, double v, const double* knotsU,
-                                  const double* knotsV) {
-  double Nu[P + 1];
-  double Nv[Q + 1];
-  fixedBasis<P>(spanU, u, knotsU, Nu);
-  fixedBasis<Q>(spanV, v, knotsV, Nv);
+inline Eigen::Vector3d fixedSum(const double* H, int nV, int spanU, int spanV, const double* Nu, const double* Nv) {
   double x = 0.0, y = 0.0, z = 0.0, w = 0.0;
   for (int k = 0; k <= P; ++k) {
     const double* row = H + 4 * (static_cast<ptrdiff_t>(spanU - P + k) * nV + (spanV - Q));
@@ -66,7 +62,19 @@ inline Eigen::Vector3d fixedPoint(const double* H, int nV, int spanU, int spanV,
   return {x / w, y / w, z / w};
 }
 
+template <int P, int Q>
+inline Eigen::Vector3d fixedPoint(const double* H, int nV, int spanU, int spanV, double u, double v, const double* knotsU,
+                                  const double* knotsV) {
+  double Nu[P + 1];
+  double Nv[Q + 1];
+  fixedBasis<P>(spanU, u, knotsU, Nu);
+  fixedBasis<Q>(spanV, v, knotsV, Nv);
+  return fixedSum<P, Q>(H, nV, spanU, spanV, Nu, Nv);
+}
+
 using FixedPoint = Eigen::Vector3d (*)(const double*, int, int, int, double, double, const double*, const double*);
+using FixedSum = Eigen::Vector3d (*)(const double*, int, int, int, const double*, const double*);
+using FixedBasis = void (*)(int, double, const double*, double*);
 
 template <int P>
 FixedPoint fixedPointFor(int q) {
@@ -85,6 +93,58 @@ FixedPoint fixedPointFor(int p, int q) {
     case 3: return fixedPointFor<3>(q);
     default: return nullptr;
   }
+}
+
+template <int P>
+FixedSum fixedSumFor(int q) {
+  switch (q) {
+    case 1: return &fixedSum<P, 1>;
+    case 2: return &fixedSum<P, 2>;
+    case 3: return &fixedSum<P, 3>;
+    default: return nullptr;
+  }
+}
+
+FixedSum fixedSumFor(int p, int q) {
+  switch (p) {
+    case 1: return fixedSumFor<1>(q);
+    case 2: return fixedSumFor<2>(q);
+    case 3: return fixedSumFor<3>(q);
+    default: return nullptr;
+  }
+}
+
+FixedBasis fixedBasisFor(int p) {
+  switch (p) {
+    case 1: return &fixedBasis<1>;
+    case 2: return &fixedBasis<2>;
+    case 3: return &fixedBasis<3>;
+    default: return nullptr;
+  }
+}
+
+// The general path's sum (any degree): Σ_k N_k(u) Σ_l N_l(v) w_kl (P_kl, 1).
+Eigen::Vector3d generalSum(const double* P, const double* W, int nV, int p, int q, int spanU, int spanV,
+                           std::span<const double> Nu, std::span<const double> Nv) {
+  double x = 0.0, y = 0.0, z = 0.0, w = 0.0;
+  for (int k = 0; k <= p; ++k) {
+    const int row = (spanU - p + k) * nV + (spanV - q);
+    double rx = 0.0, ry = 0.0, rz = 0.0, rw = 0.0;
+    for (int l = 0; l <= q; ++l) {
+      const double nw = Nv[static_cast<size_t>(l)] * W[row + l];
+      const double* c = P + 3 * static_cast<ptrdiff_t>(row + l);
+      rx += nw * c[0];
+      ry += nw * c[1];
+      rz += nw * c[2];
+      rw += nw;
+    }
+    const double nu = Nu[static_cast<size_t>(k)];
+    x += nu * rx;
+    y += nu * ry;
+    z += nu * rz;
+    w += nu * rw;
+  }
+  return {x / w, y / w, z / w};
 }
 
 double binomial(int n, int k) {
@@ -173,28 +233,40 @@ Eigen::Vector3d Surface::point(double u, double v) const {
   basisFunctions(spanU, u, p, knotsU_, Nu);
   basisFunctions(spanV, v, q, knotsV_, Nv);
 
-  // Σ_k Σ_l N_k(u) N_l(v) w_kl (P_kl, 1) in homogeneous coordinates.
-  double x = 0.0, y = 0.0, z = 0.0, w = 0.0;
-  const double* P = controlPoints_.data();
-  const double* W = weights_.data();
-  for (int k = 0; k <= p; ++k) {
-    const int row = (spanU - p + k) * nPointsV_ + (spanV - q);
-    double rx = 0.0, ry = 0.0, rz = 0.0, rw = 0.0;
-    for (int l = 0; l <= q; ++l) {
-      const double nw = Nv[static_cast<size_t>(l)] * W[row + l];
-      const double* c = P + 3 * static_cast<ptrdiff_t>(row + l);
-      rx += nw * c[0];
-      ry += nw * c[1];
-      rz += nw * c[2];
-      rw += nw;
-    }
-    const double nu = Nu[static_cast<size_t>(k)];
-    x += nu * rx;
-    y += nu * ry;
-    z += nu * rz;
-    w += nu * rw;
+  return generalSum(controlPoints_.data(), weights_.data(), nPointsV_, p, q, spanU, spanV, Nu, Nv);
+}
+
+namespace {
+
+// basisU() and basisV(): the span and basis of point(), which takes the unrolled basis only
+// when both degrees are unrolled.
+int parameterBasis(double t, int degree, int nPoints, const Knots& knots, std::array<double, 2> domain, bool unrolled,
+                   std::span<double> N) {
+  t = std::clamp(t, domain[0], domain[1]);
+  const int span = findSpan(nPoints - 1, degree, t, knots);
+  if (unrolled) {
+    fixedBasisFor(degree)(span, t, knots.data(), N.data());
+  } else {
+    basisFunctions(span, t, degree, knots, N);
   }
-  return {x / w, y / w, z / w};
+  return span;
+}
+
+}  // namespace
+
+int Surface::basisU(double u, std::span<double> N) const {
+  return parameterBasis(u, degreeU_, nPointsU_, knotsU_, domainU(), fixedPointFor(degreeU_, degreeV_) != nullptr, N);
+}
+
+int Surface::basisV(double v, std::span<double> N) const {
+  return parameterBasis(v, degreeV_, nPointsV_, knotsV_, domainV(), fixedPointFor(degreeU_, degreeV_) != nullptr, N);
+}
+
+Eigen::Vector3d Surface::point(int spanU, std::span<const double> Nu, int spanV, std::span<const double> Nv) const {
+  if (const FixedSum fixed = fixedSumFor(degreeU_, degreeV_)) {
+    return fixed(homogeneous_.data(), nPointsV_, spanU, spanV, Nu.data(), Nv.data());
+  }
+  return generalSum(controlPoints_.data(), weights_.data(), nPointsV_, degreeU_, degreeV_, spanU, spanV, Nu, Nv);
 }
 
 std::vector<std::vector<Eigen::Vector3d>> Surface::derivatives(double u, double v, int order) const {

@@ -1,6 +1,8 @@
 #include "sartor/geom/nurbs/surface_tessellation.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <span>
 #include <string>
 
 #include "sartor/geom/error.hpp"
@@ -22,28 +24,86 @@ std::vector<double> initialGrid(const Knots& knots, double lo, double hi, int pe
   return grid;
 }
 
+// The knot span and basis functions at each value of a grid (index 2i) and at each of its
+// intervals' midpoints 0.5·(grid[i] + grid[i+1]) (index 2i + 1), computed once per pass: a
+// point of the refinement is then only the sum over the control net, bit for bit what
+// Surface::point(u, v) gives (the grids' values repeat along every line of the other direction).
+class GridBasis {
+ public:
+  GridBasis(const Surface& s, const std::vector<double>& grid, bool alongU)
+      : width_(static_cast<size_t>(alongU ? s.degreeU() : s.degreeV()) + 1), spans_(2 * grid.size() - 1),
+        basis_(spans_.size() * width_) {
+    for (size_t k = 0; k < spans_.size(); ++k) {
+      const double t = k % 2 == 0 ? grid[k / 2] : 0.5 * (grid[k / 2] + grid[k / 2 + 1]);
+      spans_[k] = alongU ? s.basisU(t, basis(k)) : s.basisV(t, basis(k));
+    }
+  }
+  [[nodiscard]] size_t size() const { return spans_.size(); }
+  [[nodiscard]] int span(size_t k) const { return spans_[k]; }
+  [[nodiscard]] std::span<const double> basis(size_t k) const { return {basis_.data() + k * width_, width_}; }
+
+ private:
+  std::span<double> basis(size_t k) { return {basis_.data() + k * width_, width_}; }
+  size_t width_;
+  std::vector<int> spans_;
+  std::vector<double> basis_;
+};
+
+// S at index ku of the u grid's values and midpoints and kv of the v grid's.
+Eigen::Vector3d pointAt(const Surface& s, const GridBasis& u, size_t ku, const GridBasis& v, size_t kv) {
+  return s.point(u.span(ku), u.basis(ku), v.span(kv), v.basis(kv));
+}
+
+// The points of one grid line at every value and midpoint of the other direction's grid,
+// each evaluated when first asked for: the line is the end of one interval and the start of
+// the next, and an interval's check may stop early.
+class LazyLine {
+ public:
+  explicit LazyLine(size_t size) : points_(size), known_(size, 0) {}
+  template <typename Evaluate>
+  const Eigen::Vector3d& at(size_t k, const Evaluate& evaluate) {
+    if (!known_[k]) points_[k] = evaluate(k), known_[k] = 1;
+    return points_[k];
+  }
+  void forget() { std::fill(known_.begin(), known_.end(), 0); }
+  void swap(LazyLine& other) { points_.swap(other.points_), known_.swap(other.known_); }
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<char> known_;
+};
+
 // Splits intervals of `grid` (in the direction `alongU`) until the midpoint sag along every
 // line of `other` is within tolerance.
 bool refine(const Surface& s, std::vector<double>& grid, const std::vector<double>& other, bool alongU,
             double tolerance, double maxEdge, int maxSegments) {
+  const GridBasis along(s, grid, alongU);
+  const GridBasis across(s, other, !alongU);
+  // k along, m across (both: 2 × the grid index, + 1 for a midpoint).
+  const auto point = [&](size_t k, size_t m) { return alongU ? pointAt(s, along, k, across, m) : pointAt(s, across, m, along, k); };
+  LazyLine start(across.size()), end(across.size());
   std::vector<double> next{grid.front()};
   bool split = false;
   for (size_t i = 0; i + 1 < grid.size(); ++i) {
     const double a = grid[i];
     const double b = grid[i + 1];
     const double mid = 0.5 * (a + b);
+    if (i > 0) start.swap(end), end.forget();
+    const auto at = [&](LazyLine& line, size_t k, size_t m) -> const Eigen::Vector3d& {
+      return line.at(m, [&](size_t mm) { return point(k, mm); });
+    };
     double sag = 0.0;
     bool tooLong = false;
     // Also between the other direction's lines, where a triangle's diagonal runs.
     for (size_t j = 0; j < other.size() && sag <= tolerance && !tooLong; ++j) {
-      const double t = other[j];
-      const auto at = [&](double x) { return alongU ? s.point(x, t) : s.point(t, x); };
-      sag = std::max(sag, (at(mid) - 0.5 * (at(a) + at(b))).norm());
-      tooLong = maxEdge > 0.0 && (at(b) - at(a)).norm() > maxEdge;
+      const Eigen::Vector3d& pa = at(start, 2 * i, 2 * j);
+      const Eigen::Vector3d& pb = at(end, 2 * i + 2, 2 * j);
+      sag = std::max(sag, (point(2 * i + 1, 2 * j) - 0.5 * (pa + pb)).norm());
+      tooLong = maxEdge > 0.0 && (pb - pa).norm() > maxEdge;
       if (j + 1 < other.size()) {
-        const double tm = 0.5 * (other[j] + other[j + 1]);
-        const auto atm = [&](double x) { return alongU ? s.point(x, tm) : s.point(tm, x); };
-        sag = std::max(sag, (atm(mid) - 0.5 * (atm(a) + atm(b))).norm());
+        const Eigen::Vector3d& ma = at(start, 2 * i, 2 * j + 1);
+        const Eigen::Vector3d& mb = at(end, 2 * i + 2, 2 * j + 1);
+        sag = std::max(sag, (point(2 * i + 1, 2 * j + 1) - 0.5 * (ma + mb)).norm());
       }
     }
     if ((sag > tolerance || tooLong) && static_cast<int>(grid.size()) + static_cast<int>(i) < maxSegments) {
@@ -56,17 +116,29 @@ bool refine(const Surface& s, std::vector<double>& grid, const std::vector<doubl
   return split;
 }
 
+// S at every node of the grid us × vs, row i·|vs| + j: the tessellation's vertices.
+Vertices gridPoints(const Surface& s, const GridBasis& u, const GridBasis& v) {
+  const size_t nu = (u.size() + 1) / 2;
+  const size_t nv = (v.size() + 1) / 2;
+  Vertices points(static_cast<Eigen::Index>(nu * nv), 3);
+  for (size_t i = 0; i < nu; ++i) {
+    for (size_t j = 0; j < nv; ++j) points.row(static_cast<Eigen::Index>(i * nv + j)) = pointAt(s, u, 2 * i, v, 2 * j);
+  }
+  return points;
+}
+
 // Splits both intervals of every cell whose diagonal (the triangles' shared edge) strays from
-// the surface by more than the tolerance.
-bool refineDiagonals(const Surface& s, std::vector<double>& us, std::vector<double>& vs, double tolerance,
-                     int maxSegments) {
+// the surface by more than the tolerance. `nodes`: gridPoints() of us × vs, as they were.
+bool refineDiagonals(const Surface& s, std::vector<double>& us, std::vector<double>& vs, const GridBasis& ub,
+                     const GridBasis& vb, const Vertices& nodes, double tolerance, int maxSegments) {
   std::vector<char> splitU(us.size(), 0);
   std::vector<char> splitV(vs.size(), 0);
   bool any = false;
+  const auto node = [&](size_t i, size_t j) -> Eigen::Vector3d { return nodes.row(static_cast<Eigen::Index>(i * vs.size() + j)); };
   for (size_t i = 0; i + 1 < us.size(); ++i) {
     for (size_t j = 0; j + 1 < vs.size(); ++j) {
-      const Eigen::Vector3d mid = s.point(0.5 * (us[i] + us[i + 1]), 0.5 * (vs[j] + vs[j + 1]));
-      const Eigen::Vector3d chord = 0.5 * (s.point(us[i], vs[j]) + s.point(us[i + 1], vs[j + 1]));
+      const Eigen::Vector3d mid = pointAt(s, ub, 2 * i + 1, vb, 2 * j + 1);
+      const Eigen::Vector3d chord = 0.5 * (node(i, j) + node(i + 1, j + 1));
       if ((mid - chord).norm() > tolerance) splitU[i] = splitV[j] = 1, any = true;
     }
   }
@@ -94,24 +166,34 @@ SurfaceTessellation tessellate(const Surface& surface, const TessellationOptions
   const auto [v0, v1] = surface.domainV();
   std::vector<double> us = initialGrid(surface.knotsU(), u0, u1, surface.degreeU() > 1 ? 2 : 1);
   std::vector<double> vs = initialGrid(surface.knotsV(), v0, v1, surface.degreeV() > 1 ? 2 : 1);
+  // The grid's points once nothing splits any more: the tessellation's vertices.
+  std::optional<Vertices> vertices;
   for (int pass = 0; pass < 32; ++pass) {
     const bool splitU = refine(surface, us, vs, true, options.chordalTolerance, options.maxEdgeLength, options.maxSegmentsPerDirection);
     const bool splitV = refine(surface, vs, us, false, options.chordalTolerance, options.maxEdgeLength, options.maxSegmentsPerDirection);
     if (splitU || splitV) continue;
-    if (!refineDiagonals(surface, us, vs, options.chordalTolerance, options.maxSegmentsPerDirection)) break;
+    const GridBasis ub(surface, us, true);
+    const GridBasis vb(surface, vs, false);
+    Vertices nodes = gridPoints(surface, ub, vb);
+    if (!refineDiagonals(surface, us, vs, ub, vb, nodes, options.chordalTolerance, options.maxSegmentsPerDirection)) {
+      vertices = std::move(nodes);
+      break;
+    }
   }
+  if (!vertices) vertices = gridPoints(surface, GridBasis(surface, us, true), GridBasis(surface, vs, false));
 
   SurfaceTessellation out;
   out.segmentsU = static_cast<int>(us.size()) - 1;
   out.segmentsV = static_cast<int>(vs.size()) - 1;
   const auto nu = static_cast<Eigen::Index>(us.size());
   const auto nv = static_cast<Eigen::Index>(vs.size());
-  out.mesh.vertices.resize(nu * nv, 3);
+  out.mesh.vertices = std::move(*vertices);
   out.normals.resize(options.normals ? nu * nv : 0, 3);
-  for (Eigen::Index i = 0; i < nu; ++i) {
-    for (Eigen::Index j = 0; j < nv; ++j) {
-      out.mesh.vertices.row(i * nv + j) = surface.point(us[static_cast<size_t>(i)], vs[static_cast<size_t>(j)]);
-      if (options.normals) out.normals.row(i * nv + j) = surface.normal(us[static_cast<size_t>(i)], vs[static_cast<size_t>(j)]);
+  if (options.normals) {
+    for (Eigen::Index i = 0; i < nu; ++i) {
+      for (Eigen::Index j = 0; j < nv; ++j) {
+        out.normals.row(i * nv + j) = surface.normal(us[static_cast<size_t>(i)], vs[static_cast<size_t>(j)]);
+      }
     }
   }
   out.mesh.faces.resize(2 * (nu - 1) * (nv - 1), 3);

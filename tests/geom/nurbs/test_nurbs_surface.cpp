@@ -14,6 +14,8 @@
 #include <random>
 
 #include "sartor/geom/error.hpp"
+#include "sartor/geom/nurbs/interpolation.hpp"
+#include "sartor/geom/nurbs/skinning.hpp"
 #include "sartor/geom/nurbs/surface.hpp"
 #include "sartor/geom/nurbs/surface_boundary.hpp"
 #include "sartor/geom/nurbs/surface_tessellation.hpp"
@@ -237,6 +239,201 @@ TEST(NurbsSurface, TessellationMeetsTheChordalTolerance) {
     const Eigen::Vector3d b = t.mesh.vertices.row(t.mesh.faces(t.mesh.nFaces() / 2, 1));
     const Eigen::Vector3d c = t.mesh.vertices.row(t.mesh.faces(t.mesh.nFaces() / 2, 2));
     EXPECT_GT((b - a).cross(c - a).dot(a), 0.0);
+  }
+}
+
+namespace {
+
+namespace reference {
+
+// The tessellation as it was before its points were shared between the checks, with
+// Surface::point(u, v) for every point: the oracle that the faster one gives the same grids
+// and the same vertices, bit for bit.
+std::vector<double> initialGrid(const Knots& knots, double lo, double hi, int perSpan) {
+  std::vector<double> distinct;
+  for (double k : knots) {
+    if (k >= lo && k <= hi && (distinct.empty() || k > distinct.back())) distinct.push_back(k);
+  }
+  std::vector<double> grid;
+  for (size_t i = 0; i + 1 < distinct.size(); ++i) {
+    for (int s = 0; s < perSpan; ++s) grid.push_back(distinct[i] + (distinct[i + 1] - distinct[i]) * s / perSpan);
+  }
+  grid.push_back(distinct.back());
+  return grid;
+}
+
+bool refine(const Surface& s, std::vector<double>& grid, const std::vector<double>& other, bool alongU,
+            double tolerance, double maxEdge, int maxSegments) {
+  std::vector<double> next{grid.front()};
+  bool split = false;
+  for (size_t i = 0; i + 1 < grid.size(); ++i) {
+    const double a = grid[i];
+    const double b = grid[i + 1];
+    const double mid = 0.5 * (a + b);
+    double sag = 0.0;
+    bool tooLong = false;
+    for (size_t j = 0; j < other.size() && sag <= tolerance && !tooLong; ++j) {
+      const double t = other[j];
+      const auto at = [&](double x) { return alongU ? s.point(x, t) : s.point(t, x); };
+      sag = std::max(sag, (at(mid) - 0.5 * (at(a) + at(b))).norm());
+      tooLong = maxEdge > 0.0 && (at(b) - at(a)).norm() > maxEdge;
+      if (j + 1 < other.size()) {
+        const double tm = 0.5 * (other[j] + other[j + 1]);
+        const auto atm = [&](double x) { return alongU ? s.point(x, tm) : s.point(tm, x); };
+        sag = std::max(sag, (atm(mid) - 0.5 * (atm(a) + atm(b))).norm());
+      }
+    }
+    if ((sag > tolerance || tooLong) && static_cast<int>(grid.size()) + static_cast<int>(i) < maxSegments) {
+      next.push_back(mid);
+      split = true;
+    }
+    next.push_back(b);
+  }
+  grid = std::move(next);
+  return split;
+}
+
+bool refineDiagonals(const Surface& s, std::vector<double>& us, std::vector<double>& vs, double tolerance,
+                     int maxSegments) {
+  std::vector<char> splitU(us.size(), 0);
+  std::vector<char> splitV(vs.size(), 0);
+  bool any = false;
+  for (size_t i = 0; i + 1 < us.size(); ++i) {
+    for (size_t j = 0; j + 1 < vs.size(); ++j) {
+      const Eigen::Vector3d mid = s.point(0.5 * (us[i] + us[i + 1]), 0.5 * (vs[j] + vs[j + 1]));
+      const Eigen::Vector3d chord = 0.5 * (s.point(us[i], vs[j]) + s.point(us[i + 1], vs[j + 1]));
+      if ((mid - chord).norm() > tolerance) splitU[i] = splitV[j] = 1, any = true;
+    }
+  }
+  const auto apply = [maxSegments](std::vector<double>& grid, const std::vector<char>& split) {
+    std::vector<double> next{grid.front()};
+    for (size_t i = 0; i + 1 < grid.size(); ++i) {
+      if (split[i] && static_cast<int>(grid.size() + next.size()) < 2 * maxSegments) next.push_back(0.5 * (grid[i] + grid[i + 1]));
+      next.push_back(grid[i + 1]);
+    }
+    grid = std::move(next);
+  };
+  apply(us, splitU);
+  apply(vs, splitV);
+  return any;
+}
+
+struct Grid {
+  std::vector<double> us, vs;
+  Vertices vertices;
+};
+
+Grid tessellate(const Surface& surface, const TessellationOptions& options) {
+  const auto [u0, u1] = surface.domainU();
+  const auto [v0, v1] = surface.domainV();
+  Grid g;
+  g.us = initialGrid(surface.knotsU(), u0, u1, surface.degreeU() > 1 ? 2 : 1);
+  g.vs = initialGrid(surface.knotsV(), v0, v1, surface.degreeV() > 1 ? 2 : 1);
+  for (int pass = 0; pass < 32; ++pass) {
+    const bool splitU = refine(surface, g.us, g.vs, true, options.chordalTolerance, options.maxEdgeLength, options.maxSegmentsPerDirection);
+    const bool splitV = refine(surface, g.vs, g.us, false, options.chordalTolerance, options.maxEdgeLength, options.maxSegmentsPerDirection);
+    if (splitU || splitV) continue;
+    if (!refineDiagonals(surface, g.us, g.vs, options.chordalTolerance, options.maxSegmentsPerDirection)) break;
+  }
+  const size_t nv = g.vs.size();
+  g.vertices.resize(static_cast<Eigen::Index>(g.us.size() * nv), 3);
+  for (size_t i = 0; i < g.us.size(); ++i) {
+    for (size_t j = 0; j < nv; ++j) g.vertices.row(static_cast<Eigen::Index>(i * nv + j)) = surface.point(g.us[i], g.vs[j]);
+  }
+  return g;
+}
+
+}  // namespace reference
+
+// A closed loft of ellipse-like sections (a wobbly tube), each interpolated with centripetal
+// parameters so the sections' knots differ and the merged u knots are uneven, as are the
+// centripetal v knots across the unevenly spaced sections.
+Surface wobblyTube() {
+  std::vector<Curve> sections;
+  const std::vector<double> heights{0.0, 35.0, 60.0, 130.0, 150.0, 260.0};
+  for (size_t k = 0; k < heights.size(); ++k) {
+    const int n = 14 + static_cast<int>(k % 3) * 3;
+    Eigen::MatrixXd points(n, 3);
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * std::numbers::pi * (i + 0.3 * std::sin(i * 1.7 + k)) / n;
+      const double a = 80.0 + 15.0 * std::sin(0.02 * heights[k]);
+      const double b = 45.0 + 10.0 * std::cos(0.03 * heights[k]);
+      points.row(i) << a * std::cos(t) * (1.0 + 0.08 * std::cos(3 * t)), heights[k], b * std::sin(t) + 4.0 * k;
+    }
+    sections.push_back(interpolateClosed(points, 3, Parameterization::Centripetal).curve);
+  }
+  return skin(sections).surface;
+}
+
+// A twisted bilinear patch (a hyperbolic paraboloid), 300 mm × 200 mm.
+Surface bilinearPatch() {
+  Vertices net(4, 3);
+  net << 0, 0, 0, 0, 200, 40, 300, 0, 60, 300, 200, -20;
+  return Surface(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, net);
+}
+
+}  // namespace
+
+TEST(NurbsSurface, TessellationIsTheSameAsPointByPoint) {
+  std::mt19937 random(7);
+  const std::vector<std::pair<const char*, Surface>> surfaces{
+      {"sphere", sphere(100.0)},
+      {"wobbly tube", wobblyTube()},
+      {"bilinear patch", bilinearPatch()},
+      {"random (2, 3)", randomSurface(2, 3, 7, 9, random)},
+      {"random (3, 1)", randomSurface(3, 1, 6, 4, random)},
+      {"random (4, 2)", randomSurface(4, 2, 8, 5, random)}};  // beyond the unrolled degrees
+  for (const auto& [name, surface] : surfaces) {
+    for (double tolerance : {0.5, 1.0, 2.0}) {
+      for (double maxEdge : {0.0, 15.0}) {
+        for (int maxSegments : {4096, 40}) {  // 40: where the cap on the segments stops a split
+          if (maxSegments == 40 && tolerance != 1.0) continue;
+          const TessellationOptions options{.chordalTolerance = tolerance, .maxSegmentsPerDirection = maxSegments,
+                                            .maxEdgeLength = maxEdge, .normals = false};
+          const SurfaceTessellation t = tessellate(surface, options);
+          const reference::Grid r = reference::tessellate(surface, options);
+          SCOPED_TRACE(std::string(name) + " at " + std::to_string(tolerance) + " mm, longest edge " + std::to_string(maxEdge) +
+                       " mm, " + std::to_string(maxSegments) + " segments");
+          ASSERT_EQ(t.segmentsU, static_cast<int>(r.us.size()) - 1);
+          ASSERT_EQ(t.segmentsV, static_cast<int>(r.vs.size()) - 1);
+          ASSERT_EQ(t.mesh.vertices.rows(), r.vertices.rows());
+          Eigen::Index differing = 0;
+          for (Eigen::Index k = 0; k < r.vertices.rows(); ++k) {
+            for (int c = 0; c < 3; ++c) differing += t.mesh.vertices(k, c) != r.vertices(k, c);
+          }
+          EXPECT_EQ(differing, 0);
+          const Eigen::Index nv = static_cast<Eigen::Index>(r.vs.size());
+          ASSERT_EQ(t.mesh.faces.rows(), 2 * (t.segmentsU) * (t.segmentsV));
+          EXPECT_EQ(t.mesh.faces.row(0), Eigen::RowVector3i(0, static_cast<int>(nv), static_cast<int>(nv) + 1));
+        }
+      }
+    }
+  }
+  // With normals: the same vertices, and the normal of each grid point.
+  const Surface s = sphere(100.0);
+  const SurfaceTessellation t = tessellate(s, {.chordalTolerance = 0.5});
+  const reference::Grid r = reference::tessellate(s, {.chordalTolerance = 0.5});
+  EXPECT_TRUE(t.mesh.vertices == r.vertices);
+  for (size_t i = 0; i < r.us.size(); ++i) {
+    for (size_t j = 0; j < r.vs.size(); ++j) {
+      EXPECT_TRUE(Eigen::Vector3d(t.normals.row(static_cast<Eigen::Index>(i * r.vs.size() + j))) == s.normal(r.us[i], r.vs[j]));
+    }
+  }
+}
+
+TEST(NurbsSurface, PointFromBasisIsBitForBitPoint) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-0.1, 1.1);  // past the ends too: clamped
+  for (const auto& [p, q] : std::vector<std::pair<int, int>>{{1, 1}, {2, 3}, {3, 3}, {3, 2}, {4, 2}, {2, 5}}) {
+    const Surface s = randomSurface(p, q, p + 5, q + 4, random);
+    std::vector<double> Nu(static_cast<size_t>(p) + 1), Nv(static_cast<size_t>(q) + 1);
+    for (int k = 0; k < 200; ++k) {
+      const double u = k == 0 ? 1.0 : unit(random);
+      const double v = k == 0 ? 1.0 : unit(random);
+      const int spanU = s.basisU(u, Nu);
+      const int spanV = s.basisV(v, Nv);
+      EXPECT_TRUE(s.point(spanU, Nu, spanV, Nv) == s.point(u, v)) << "degrees (" << p << ", " << q << ") at " << u << ", " << v;
+    }
   }
 }
 

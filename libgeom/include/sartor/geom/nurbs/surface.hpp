@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <span>
 #include <vector>
 
 #include "sartor/geom/mesh.hpp"
@@ -37,6 +38,16 @@ class Surface {
 
   /// S(u, v), parameters clamped to the domain. Allocates nothing for degrees ≤ 15 (A4.3).
   [[nodiscard]] Eigen::Vector3d point(double u, double v) const;
+
+  /// The knot span of u (clamped to the domain) and, into N (p + 1 values), the non-zero basis
+  /// functions there, exactly as point(u, v) computes them; basisV() likewise for v (q + 1
+  /// values). With point(spanU, Nu, spanV, Nv) a grid of points costs one basis per parameter
+  /// value instead of one per point.
+  [[nodiscard]] int basisU(double u, std::span<double> N) const;
+  [[nodiscard]] int basisV(double v, std::span<double> N) const;
+
+  /// S(u, v) from basisU(u)'s and basisV(v)'s results: bit for bit point(u, v).
+  [[nodiscard]] Eigen::Vector3d point(int spanU, std::span<const double> Nu, int spanV, std::span<const double> Nv) const;
 
   /// All partial derivatives ∂^(k+l)S/∂u^k∂v^l for k + l ≤ order: result(k, l), zero where
   /// k + l > order (A3.6 on the homogeneous net, then the rational rule A4.4).
