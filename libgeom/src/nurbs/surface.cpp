@@ -41,25 +41,56 @@ inline void fixedBasis(int span, double u, const double* U, double* N) {
   }
 }
 
-// Σ_k N_k(u) Σ_l N_l(v) (w·P, w)_kl in homogeneous coordinates, then the division by w.
-template <int P, int Q>
-inline Eigen::Vector3d fixedSum(const double* H, int nV, int spanU, int spanV, const double* Nu, const double* Nv) {
+// A point is Σ_k N_k(u) Σ_l N_l(v) (w·P, w)_kl in homogeneous coordinates, then divided by w:
+// first the sum across each of the p + 1 rows of the net (rowSum), then their combination
+// (combine). Surface::rowSum() and the point from row sums are these very steps, which is what
+// keeps a tessellation's points bit for bit point(u, v)'s.
+template <int Q>
+inline void fixedRowSum(const double* row, const double* Nv, double* r) {
+  double rx = 0.0, ry = 0.0, rz = 0.0, rw = 0.0;
+  for (int l = 0; l <= Q; ++l) {
+    rx += Nv[l] * row[4 * l];
+    ry += Nv[l] * row[4 * l + 1];
+    rz += Nv[l] * row[4 * l + 2];
+    rw += Nv[l] * row[4 * l + 3];
+  }
+  r[0] = rx, r[1] = ry, r[2] = rz, r[3] = rw;
+}
+
+// The general path's row sum (any degree): Σ_l N_l(v) w_il (P_il, 1) for the net's entries
+// from `first` on.
+void generalRowSum(const double* P, const double* W, int first, int q, std::span<const double> Nv, double* r) {
+  double rx = 0.0, ry = 0.0, rz = 0.0, rw = 0.0;
+  for (int l = 0; l <= q; ++l) {
+    const double nw = Nv[static_cast<size_t>(l)] * W[first + l];
+    const double* c = P + 3 * static_cast<ptrdiff_t>(first + l);
+    rx += nw * c[0];
+    ry += nw * c[1];
+    rz += nw * c[2];
+    rw += nw;
+  }
+  r[0] = rx, r[1] = ry, r[2] = rz, r[3] = rw;
+}
+
+// Σ_k N_k(u) r_k over p + 1 row sums (4 values each), divided by the weight; P < 0: p at run time.
+template <int P>
+inline Eigen::Vector3d combine(const double* Nu, const double* rows, int p = P) {
   double x = 0.0, y = 0.0, z = 0.0, w = 0.0;
-  for (int k = 0; k <= P; ++k) {
-    const double* row = H + 4 * (static_cast<ptrdiff_t>(spanU - P + k) * nV + (spanV - Q));
-    double rx = 0.0, ry = 0.0, rz = 0.0, rw = 0.0;
-    for (int l = 0; l <= Q; ++l) {
-      rx += Nv[l] * row[4 * l];
-      ry += Nv[l] * row[4 * l + 1];
-      rz += Nv[l] * row[4 * l + 2];
-      rw += Nv[l] * row[4 * l + 3];
-    }
-    x += Nu[k] * rx;
-    y += Nu[k] * ry;
-    z += Nu[k] * rz;
-    w += Nu[k] * rw;
+  for (int k = 0; k <= (P < 0 ? p : P); ++k) {
+    const double nu = Nu[k];
+    x += nu * rows[4 * k];
+    y += nu * rows[4 * k + 1];
+    z += nu * rows[4 * k + 2];
+    w += nu * rows[4 * k + 3];
   }
   return {x / w, y / w, z / w};
+}
+
+template <int P, int Q>
+inline Eigen::Vector3d fixedSum(const double* H, int nV, int spanU, int spanV, const double* Nu, const double* Nv) {
+  double rows[4 * (P + 1)];
+  for (int k = 0; k <= P; ++k) fixedRowSum<Q>(H + 4 * (static_cast<ptrdiff_t>(spanU - P + k) * nV + (spanV - Q)), Nv, rows + 4 * k);
+  return combine<P>(Nu, rows);
 }
 
 template <int P, int Q>
@@ -73,7 +104,6 @@ inline Eigen::Vector3d fixedPoint(const double* H, int nV, int spanU, int spanV,
 }
 
 using FixedPoint = Eigen::Vector3d (*)(const double*, int, int, int, double, double, const double*, const double*);
-using FixedSum = Eigen::Vector3d (*)(const double*, int, int, int, const double*, const double*);
 using FixedBasis = void (*)(int, double, const double*, double*);
 
 template <int P>
@@ -95,22 +125,24 @@ FixedPoint fixedPointFor(int p, int q) {
   }
 }
 
-template <int P>
-FixedSum fixedSumFor(int q) {
+using FixedRowSum = void (*)(const double*, const double*, double*);
+using Combine = Eigen::Vector3d (*)(const double*, const double*, int);
+
+FixedRowSum fixedRowSumFor(int q) {
   switch (q) {
-    case 1: return &fixedSum<P, 1>;
-    case 2: return &fixedSum<P, 2>;
-    case 3: return &fixedSum<P, 3>;
+    case 1: return &fixedRowSum<1>;
+    case 2: return &fixedRowSum<2>;
+    case 3: return &fixedRowSum<3>;
     default: return nullptr;
   }
 }
 
-FixedSum fixedSumFor(int p, int q) {
+Combine combineFor(int p) {
   switch (p) {
-    case 1: return fixedSumFor<1>(q);
-    case 2: return fixedSumFor<2>(q);
-    case 3: return fixedSumFor<3>(q);
-    default: return nullptr;
+    case 1: return &combine<1>;
+    case 2: return &combine<2>;
+    case 3: return &combine<3>;
+    default: return &combine<-1>;
   }
 }
 
@@ -126,25 +158,12 @@ FixedBasis fixedBasisFor(int p) {
 // The general path's sum (any degree): Σ_k N_k(u) Σ_l N_l(v) w_kl (P_kl, 1).
 Eigen::Vector3d generalSum(const double* P, const double* W, int nV, int p, int q, int spanU, int spanV,
                            std::span<const double> Nu, std::span<const double> Nv) {
-  double x = 0.0, y = 0.0, z = 0.0, w = 0.0;
-  for (int k = 0; k <= p; ++k) {
-    const int row = (spanU - p + k) * nV + (spanV - q);
-    double rx = 0.0, ry = 0.0, rz = 0.0, rw = 0.0;
-    for (int l = 0; l <= q; ++l) {
-      const double nw = Nv[static_cast<size_t>(l)] * W[row + l];
-      const double* c = P + 3 * static_cast<ptrdiff_t>(row + l);
-      rx += nw * c[0];
-      ry += nw * c[1];
-      rz += nw * c[2];
-      rw += nw;
-    }
-    const double nu = Nu[static_cast<size_t>(k)];
-    x += nu * rx;
-    y += nu * ry;
-    z += nu * rz;
-    w += nu * rw;
-  }
-  return {x / w, y / w, z / w};
+  std::array<double, 4 * (kStackDegree + 1)> stack{};
+  std::vector<double> heap;
+  double* rows = stack.data();
+  if (p > kStackDegree) heap.resize(4 * (static_cast<size_t>(p) + 1)), rows = heap.data();
+  for (int k = 0; k <= p; ++k) generalRowSum(P, W, (spanU - p + k) * nV + (spanV - q), q, Nv, rows + 4 * k);
+  return combine<-1>(Nu.data(), rows, p);
 }
 
 double binomial(int n, int k) {
@@ -262,11 +281,17 @@ int Surface::basisV(double v, std::span<double> N) const {
   return parameterBasis(v, degreeV_, nPointsV_, knotsV_, domainV(), fixedPointFor(degreeU_, degreeV_) != nullptr, N);
 }
 
-Eigen::Vector3d Surface::point(int spanU, std::span<const double> Nu, int spanV, std::span<const double> Nv) const {
-  if (const FixedSum fixed = fixedSumFor(degreeU_, degreeV_)) {
-    return fixed(homogeneous_.data(), nPointsV_, spanU, spanV, Nu.data(), Nv.data());
+void Surface::rowSum(int i, int spanV, std::span<const double> Nv, double* out) const {
+  const int first = i * nPointsV_ + (spanV - degreeV_);
+  if (fixedPointFor(degreeU_, degreeV_)) {
+    fixedRowSumFor(degreeV_)(homogeneous_.data() + 4 * static_cast<ptrdiff_t>(first), Nv.data(), out);
+  } else {
+    generalRowSum(controlPoints_.data(), weights_.data(), first, degreeV_, Nv, out);
   }
-  return generalSum(controlPoints_.data(), weights_.data(), nPointsV_, degreeU_, degreeV_, spanU, spanV, Nu, Nv);
+}
+
+Eigen::Vector3d Surface::point(int spanU, std::span<const double> Nu, const double* rowSums) const {
+  return combineFor(degreeU_)(Nu.data(), rowSums + 4 * static_cast<ptrdiff_t>(spanU - degreeU_), degreeU_);
 }
 
 std::vector<std::vector<Eigen::Vector3d>> Surface::derivatives(double u, double v, int order) const {

@@ -1,6 +1,7 @@
 #include "sartor/geom/nurbs/surface_tessellation.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -49,10 +50,31 @@ class GridBasis {
   std::vector<double> basis_;
 };
 
-// S at index ku of the u grid's values and midpoints and kv of the v grid's.
-Eigen::Vector3d pointAt(const Surface& s, const GridBasis& u, size_t ku, const GridBasis& v, size_t kv) {
-  return s.point(u.span(ku), u.basis(ku), v.span(kv), v.basis(kv));
-}
+// The sums across the net's rows (Surface::rowSum) at each value and midpoint of a v grid,
+// each row's computed when a point first needs it: a point is then only the combination of
+// p + 1 of them, the same sums in the same order as Surface::point(u, v)'s.
+class RowSums {
+ public:
+  RowSums(const Surface& s, const GridBasis& v)
+      : s_(s), v_(v), rows_(static_cast<size_t>(s.nPointsU())), sums_(new double[4 * rows_ * v.size()]),
+        known_(rows_ * v.size(), 0) {}
+  // S at index ku of `u`'s values and midpoints and kv of the v grid's.
+  [[nodiscard]] Eigen::Vector3d point(const GridBasis& u, size_t ku, size_t kv) {
+    const int span = u.span(ku);
+    const size_t line = kv * rows_;
+    for (size_t i = line + static_cast<size_t>(span - s_.degreeU()); i <= line + static_cast<size_t>(span); ++i) {
+      if (!known_[i]) s_.rowSum(static_cast<int>(i - line), v_.span(kv), v_.basis(kv), &sums_[4 * i]), known_[i] = 1;
+    }
+    return s_.point(span, u.basis(ku), &sums_[4 * line]);
+  }
+
+ private:
+  const Surface& s_;
+  const GridBasis& v_;
+  size_t rows_;
+  std::unique_ptr<double[]> sums_;
+  std::vector<char> known_;
+};
 
 // The points of one grid line at every value and midpoint of the other direction's grid,
 // each evaluated when first asked for: the line is the end of one interval and the start of
@@ -79,8 +101,9 @@ bool refine(const Surface& s, std::vector<double>& grid, const std::vector<doubl
             double tolerance, double maxEdge, int maxSegments) {
   const GridBasis along(s, grid, alongU);
   const GridBasis across(s, other, !alongU);
+  RowSums rows(s, alongU ? across : along);
   // k along, m across (both: 2 × the grid index, + 1 for a midpoint).
-  const auto point = [&](size_t k, size_t m) { return alongU ? pointAt(s, along, k, across, m) : pointAt(s, across, m, along, k); };
+  const auto point = [&](size_t k, size_t m) { return alongU ? rows.point(along, k, m) : rows.point(across, m, k); };
   LazyLine start(across.size()), end(across.size());
   std::vector<double> next{grid.front()};
   bool split = false;
@@ -121,8 +144,9 @@ Vertices gridPoints(const Surface& s, const GridBasis& u, const GridBasis& v) {
   const size_t nu = (u.size() + 1) / 2;
   const size_t nv = (v.size() + 1) / 2;
   Vertices points(static_cast<Eigen::Index>(nu * nv), 3);
+  RowSums rows(s, v);
   for (size_t i = 0; i < nu; ++i) {
-    for (size_t j = 0; j < nv; ++j) points.row(static_cast<Eigen::Index>(i * nv + j)) = pointAt(s, u, 2 * i, v, 2 * j);
+    for (size_t j = 0; j < nv; ++j) points.row(static_cast<Eigen::Index>(i * nv + j)) = rows.point(u, 2 * i, 2 * j);
   }
   return points;
 }
@@ -135,9 +159,10 @@ bool refineDiagonals(const Surface& s, std::vector<double>& us, std::vector<doub
   std::vector<char> splitV(vs.size(), 0);
   bool any = false;
   const auto node = [&](size_t i, size_t j) -> Eigen::Vector3d { return nodes.row(static_cast<Eigen::Index>(i * vs.size() + j)); };
+  RowSums rows(s, vb);
   for (size_t i = 0; i + 1 < us.size(); ++i) {
     for (size_t j = 0; j + 1 < vs.size(); ++j) {
-      const Eigen::Vector3d mid = pointAt(s, ub, 2 * i + 1, vb, 2 * j + 1);
+      const Eigen::Vector3d mid = rows.point(ub, 2 * i + 1, 2 * j + 1);
       const Eigen::Vector3d chord = 0.5 * (node(i, j) + node(i + 1, j + 1));
       if ((mid - chord).norm() > tolerance) splitU[i] = splitV[j] = 1, any = true;
     }

@@ -432,7 +432,9 @@ TEST(NurbsSurface, PointFromBasisIsBitForBitPoint) {
       const double v = k == 0 ? 1.0 : unit(random);
       const int spanU = s.basisU(u, Nu);
       const int spanV = s.basisV(v, Nv);
-      EXPECT_TRUE(s.point(spanU, Nu, spanV, Nv) == s.point(u, v)) << "degrees (" << p << ", " << q << ") at " << u << ", " << v;
+      std::vector<double> rows(4 * static_cast<size_t>(s.nPointsU()));
+      for (int i = 0; i < s.nPointsU(); ++i) s.rowSum(i, spanV, Nv, &rows[4 * static_cast<size_t>(i)]);
+      EXPECT_TRUE(s.point(spanU, Nu, rows.data()) == s.point(u, v)) << "degrees (" << p << ", " << q << ") at " << u << ", " << v;
     }
   }
 }

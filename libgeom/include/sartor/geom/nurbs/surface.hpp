@@ -41,13 +41,18 @@ class Surface {
 
   /// The knot span of u (clamped to the domain) and, into N (p + 1 values), the non-zero basis
   /// functions there, exactly as point(u, v) computes them; basisV() likewise for v (q + 1
-  /// values). With point(spanU, Nu, spanV, Nv) a grid of points costs one basis per parameter
-  /// value instead of one per point.
+  /// values). With rowSum() and point(spanU, Nu, rowSums) a grid of points costs one basis per
+  /// parameter value and one sum across the net's rows per v, instead of both per point.
   [[nodiscard]] int basisU(double u, std::span<double> N) const;
   [[nodiscard]] int basisV(double v, std::span<double> N) const;
 
-  /// S(u, v) from basisU(u)'s and basisV(v)'s results: bit for bit point(u, v).
-  [[nodiscard]] Eigen::Vector3d point(int spanU, std::span<const double> Nu, int spanV, std::span<const double> Nv) const;
+  /// Σ_l N_l(v) (w_il P_il, w_il) across row i of the net (its q + 1 entries from spanV − q)
+  /// into out[0..3], from basisV(v)'s results: the first half of point(u, v)'s sum.
+  void rowSum(int i, int spanV, std::span<const double> Nv, double* out) const;
+
+  /// S(u, v) from basisU(u)'s results and the rowSum()s at v of rows spanU − p .. spanU (row i's
+  /// at rowSums[4 i]): bit for bit point(u, v).
+  [[nodiscard]] Eigen::Vector3d point(int spanU, std::span<const double> Nu, const double* rowSums) const;
 
   /// All partial derivatives ∂^(k+l)S/∂u^k∂v^l for k + l ≤ order: result(k, l), zero where
   /// k + l > order (A3.6 on the homogeneous net, then the rational rule A4.4).
