@@ -279,18 +279,26 @@ void MainWindow::showFit(const geom::MannequinFit& fit, const QString& path) {
     measurementTable_->setItem(row, 1, new QTableWidgetItem(m.requestedMm ? number(*m.requestedMm) : QString()));
     measurementTable_->setItem(row, 2, new QTableWidgetItem(m.achievedMm ? number(*m.achievedMm) : QString()));
     measurementTable_->setItem(row, 3, new QTableWidgetItem(m.requestedMm && m.achievedMm ? QString::asprintf("%+.1f", *m.achievedMm - *m.requestedMm) : QString()));
-    const QString fitted = !m.notMeasured.empty()   ? tr("no: not measured on the mannequin (%1)").arg(QString::fromStdString(m.notMeasured))
-                           : !m.unreachable.empty() ? tr("no: out of the mannequin's reach (%1)").arg(QString::fromStdString(m.unreachable))
+    // The reason a request was not fitted in the cell's tooltip: the column stays narrow.
+    const QString fitted = !m.notMeasured.empty()   ? tr("no: not measured on the mannequin")
+                           : !m.unreachable.empty() ? tr("no: out of the mannequin's reach")
                            : m.steered              ? tr("yes")
                                                     : tr("no: follows from the others");
-    measurementTable_->setItem(row, 4, new QTableWidgetItem(m.requestedMm ? fitted : QString()));
+    auto* cell = new QTableWidgetItem(m.requestedMm ? fitted : QString());
+    cell->setToolTip(QString::fromStdString(!m.notMeasured.empty() ? m.notMeasured : m.unreachable));
+    measurementTable_->setItem(row, 4, cell);
   }
   // Wide enough for every column, the viewport keeping the rest.
   measurementTable_->resizeColumnsToContents();
   measurementDock_->setMinimumWidth(std::min(width() / 2, measurementTable_->horizontalHeader()->length() + 30));
-  statusBar()->showMessage(fit.converged ? tr("Mannequin fitted (%1 bodies built and measured): every fitted measurement within tolerance").arg(fit.builds)
-                                         : tr("Mannequin fitted, but not every fitted measurement is within tolerance: see Measurements"),
-                           10000);
+  QStringList notFitted;  // asked for, but not measured on the mannequin or out of its reach
+  for (const auto& [key, m] : fit.measurements) {
+    if (!m.notMeasured.empty() || !m.unreachable.empty()) notFitted << QString::fromStdString(key);
+  }
+  QString message = !notFitted.isEmpty() ? tr("Mannequin fitted (%1 builds); not fitted: %2").arg(fit.builds).arg(notFitted.join(QStringLiteral(", ")))
+                    : fit.converged     ? tr("Mannequin fitted (%1 bodies built and measured): every fitted measurement within tolerance").arg(fit.builds)
+                                        : tr("Mannequin fitted, but not every fitted measurement is within tolerance: see Measurements");
+  statusBar()->showMessage(message, 10000);
   emit mannequinFitted(true);
 }
 
