@@ -47,11 +47,10 @@ TEST(MannequinFit, AWomanOfGivenStatureAndTrunkGirths) {
 TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
   std::printf("%-7s %3s %-18s %9s %9s %7s\n", "sex", "#", "key", "asked", "got", "diff");
   // What this version does not reach yet, by body: every other value is asserted.
-  // - the tall, slim man with broad shoulders (8): his across back, asked shorter than the
+  // - the tall, slim man with broad shoulders (4): his across back, asked shorter than the
   //   line between his armpit folds, which stand out with his arms for his shoulder width (the
-  //   fit reports it out of reach), and his bust, taken at the level of his flat chest's
-  //   pectoral peak, which steps by a sweep level (5 mm) as the back flattens before that.
-  const std::set<std::tuple<Sex, int, std::string>> knownGaps{{Sex::Male, 4, "across_back_width"}, {Sex::Male, 4, "bust_girth"}};
+  //   fit reports it out of reach).
+  const std::set<std::tuple<Sex, int, std::string>> knownGaps{{Sex::Male, 4, "across_back_width"}};
   int failures = 0;
   double worstGirth = 0.0, worstLength = 0.0;
   for (const Sex sex : {Sex::Female, Sex::Male}) {
