@@ -79,6 +79,7 @@ void addMannequinCommand(CLI::App& app, const Output& output, Action& action) {
       if (!request.empty() && !fit.converged) Output::warning("some fitted measurements are outside their tolerance (2 mm girths, 3 mm lengths): see the table");
       for (const auto& [key, m] : fit.measurements) {
         if (!m.notMeasured.empty()) Output::warning(key + " was not fitted: the standard mannequin does not give it (" + m.notMeasured + ")");
+        if (!m.unreachable.empty()) Output::warning(key + " is out of the mannequin's reach: " + m.unreachable);
       }
       return 0;
     };

@@ -86,3 +86,20 @@ TEST(CliMannequin, AKeyTheMannequinDoesNotGiveIsReportedNotChased) {
   EXPECT_LT(json["builds"].get<int>(), 10);  // not every build spent on what no build gives
   EXPECT_NEAR(json["measurements"]["waist_girth"]["value_mm"].get<double>(), 760.0, 2.0);
 }
+
+TEST(CliMannequin, AnAcrossWidthOutOfReachIsReportedWithTheReason) {
+  // An across back far narrower than the standard woman's shoulders leave room for.
+  const fs::path request = testFolder() / "narrow_back.json";
+  std::ofstream(request) << R"({"measurements": {"stature": {"value_mm": 1626}, "shoulder_width": {"value_mm": 366},
+                                                  "across_back_width": {"value_mm": 210}}})";
+  const CliRun r = cli("mannequin --sex female --measurements " + request.string() + " -o " + (testFolder() / "narrow_back.ply").string() + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(json["converged"].get<bool>());
+  const auto& back = json["measurements"]["across_back_width"];
+  ASSERT_TRUE(back.contains("unreachable")) << r.out;
+  EXPECT_NE(back["unreachable"].get<std::string>().find("armpit folds"), std::string::npos);
+  EXPECT_GT(back["value_mm"].get<double>(), 220.0);
+  EXPECT_NE(r.err.find("across_back_width is out of the mannequin's reach"), std::string::npos) << r.err;
+  EXPECT_NEAR(json["measurements"]["shoulder_width"]["value_mm"].get<double>(), 366.0, 3.0);
+}
