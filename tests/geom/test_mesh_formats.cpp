@@ -55,6 +55,24 @@ TEST(MeshFormats, HandWrittenTextPlyWithColoursAndAQuad) {
   EXPECT_EQ(read.mesh.colours(1, 1), 255);
 }
 
+TEST(MeshFormats, PlyKeepsVertexColoursAndExactCoordinates) {
+  // A scan's texture, one colour a vertex, written and read back with the coordinates bit for bit.
+  TriangleMesh body = makePlaceholderBody();
+  body.colours.resize(body.nVertices(), 3);
+  for (Eigen::Index i = 0; i < body.nVertices(); ++i) body.colours.row(i) << i % 256, (7 * i) % 256, (13 * i + 5) % 256;
+  writeMesh(scratch("coloured.ply"), body);
+  const TriangleMesh back = readMesh(scratch("coloured.ply")).mesh;
+  ASSERT_EQ(back.nVertices(), body.nVertices());
+  EXPECT_TRUE(back.vertices == body.vertices);
+  EXPECT_TRUE(back.faces == body.faces);
+  ASSERT_EQ(back.colours.rows(), body.nVertices());
+  EXPECT_TRUE(back.colours == body.colours);
+  // Without colours, none are written.
+  body.colours.resize(0, 3);
+  writeMesh(scratch("plain.ply"), body);
+  EXPECT_EQ(readMesh(scratch("plain.ply")).mesh.colours.rows(), 0);
+}
+
 TEST(MeshFormats, APlyWhoseHeaderLiesIsRefusedBeforeReading) {
   const fs::path path = scratch("liar.ply");
   writeText(path,
