@@ -169,7 +169,7 @@ class Fitter {
             << " mm, where this mannequin's arms stand for the shoulder width";
       } else if (const double r = *target - *measured; std::abs(r) > tolerance(key, options_) &&
                                                         (r < 0.0 ? deepened(key) <= kFlattest + 1e-9 : deepened(key) >= kRoundest - 1e-9)) {
-        why.precision(1);
+        why.precision(2);
         why << std::fixed << "the " << side << " of the trunk at the armpit folds would have to be " << (r < 0.0 ? "flatter" : "rounder")
             << " than " << (r < 0.0 ? kFlattest : kRoundest) << " of the survey body's depth there";
       } else {
@@ -375,9 +375,9 @@ class Fitter {
       const char* key = front ? "across_front_width" : "across_back_width";
       const auto target = requested(key), measured = m.measurements.valueMm(key);
       if (!target || !measured) continue;
-      // Out of reach (unreachable), the width is left as it is: flattening that side further
-      // only bends the trunk for nothing.
-      if (const auto line = foldLine(key, m); line && *target < *line && deepened(key) < 0.8) continue;
+      // Out of reach, the width is left as it is: flattening that side further only bends the
+      // trunk for nothing.
+      if (unreachable(m).count(key)) continue;
       const double d = (front ? 0.6 : 0.7) * gain(key) * *measured;
       double change = std::clamp(settled(key, *target - *measured) / d, -kLargestStep, kLargestStep);
       change = std::clamp(deepened(key) * (1.0 + change), kFlattest, kRoundest) / deepened(key) - 1.0;

@@ -220,11 +220,25 @@ double meanEdgeLength(const TriangleMesh& m) {
   throw InvalidInput("mesh union: input " + std::to_string(index) + " or the union before it intersects itself where they meet");
 }
 
+// CGAL's boolean union of the whole meshes.
+TriangleMesh wholeUnion(const TriangleMesh& a, const TriangleMesh& b, size_t index) {
+  SurfaceMesh ma = wholeSurfaceMesh(a, "the union before input " + std::to_string(index)), mb = wholeSurfaceMesh(b, "input " + std::to_string(index)), out;
+  bool closed = false;
+  try {
+    closed = PMP::corefine_and_compute_union(ma, mb, out, PMP::parameters::throw_on_self_intersection(true));
+  } catch (const PMP::Corefinement::Self_intersection_exception&) {
+    selfIntersecting(index);
+  }
+  if (!closed) throw InvalidInput("mesh union: the union with input " + std::to_string(index) + " is not a closed manifold surface");
+  out.collect_garbage();
+  return toTriangleMesh(out);
+}
+
 }  // namespace
 
 std::optional<TriangleMesh> unionNearTheOverlap(const TriangleMesh& a, const TriangleMesh& b, size_t index) {
-  // Cells of twice the mean edge: a face covers a few of them.
-  const double cell = 1.0 * std::max(meanEdgeLength(a), meanEdgeLength(b));
+  // Cells of the longer mean edge: a face covers a few of them.
+  const double cell = std::max(meanEdgeLength(a), meanEdgeLength(b));
   if (!(cell > 0.0)) return std::nullopt;
   const FacesNearEachOther near = facesNearEachOther(a, b, cell);
   std::vector<int> originalA, originalB;
@@ -248,24 +262,6 @@ std::optional<TriangleMesh> unionNearTheOverlap(const TriangleMesh& a, const Tri
   if (edges.boundary > 0 || edges.nonManifold > 0 || out.nFaces() == 0) return std::nullopt;
   return out;
 }
-
-namespace {
-
-// CGAL's boolean union of the whole meshes.
-TriangleMesh wholeUnion(const TriangleMesh& a, const TriangleMesh& b, size_t index) {
-  SurfaceMesh ma = wholeSurfaceMesh(a, "the union before input " + std::to_string(index)), mb = wholeSurfaceMesh(b, "input " + std::to_string(index)), out;
-  bool closed = false;
-  try {
-    closed = PMP::corefine_and_compute_union(ma, mb, out, PMP::parameters::throw_on_self_intersection(true));
-  } catch (const PMP::Corefinement::Self_intersection_exception&) {
-    selfIntersecting(index);
-  }
-  if (!closed) throw InvalidInput("mesh union: the union with input " + std::to_string(index) + " is not a closed manifold surface");
-  out.collect_garbage();
-  return toTriangleMesh(out);
-}
-
-}  // namespace
 
 TriangleMesh meshUnion(const std::vector<TriangleMesh>& meshes, SelfIntersectionCheck check) {
   if (meshes.empty()) return {};

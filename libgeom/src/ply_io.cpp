@@ -1,6 +1,6 @@
-// PLY through CGAL's polygon-soup reader and writer; the only translation unit that
-// includes CGAL's PLY I/O. CGAL 5.5 reserves memory from the header's element counts, so the
-// header is checked against the file's size first.
+// PLY read through CGAL's polygon-soup reader (the only translation unit that includes CGAL's
+// PLY I/O) and written by writePly below. CGAL 5.5 reserves memory from the header's element
+// counts, so the header is checked against the file's size first.
 #include <CGAL/IO/PLY.h>
 #include <CGAL/Simple_cartesian.h>
 

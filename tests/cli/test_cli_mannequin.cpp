@@ -14,6 +14,18 @@ using sartor::testing::cli;
 using sartor::testing::CliRun;
 using sartor::testing::testFolder;
 
+namespace {
+
+// `mannequin --sex female --json` fitted to the request `measurements` (the JSON that measure
+// prints), written under `name`: the run, its exit code asserted 0 by the caller.
+CliRun fitWoman(const std::string& name, const std::string& measurements) {
+  const fs::path request = testFolder() / (name + ".json");
+  std::ofstream(request) << R"({"measurements": )" << measurements << "}";
+  return cli("mannequin --sex female --measurements " + request.string() + " -o " + (testFolder() / (name + ".ply")).string() + " --json");
+}
+
+}  // namespace
+
 TEST(CliMannequin, FitsARequestGivenAsMeasureJsonAndWritesTheBody) {
   const fs::path request = testFolder() / "request.json";
   std::ofstream(request) << R"({"measurements": {"stature": {"value_mm": 1700}, "waist_girth": {"value_mm": 800},
@@ -70,10 +82,7 @@ TEST(CliMannequin, AKeyTheMannequinDoesNotGiveIsReportedNotChased) {
   // The standard mannequin's neck flares into its shoulders with no fillet that the neck
   // base's plane stays above, so the engine takes no neck base girth on it: asked for, it is
   // reported with the engine's reason, and the rest of the request is fitted as usual.
-  const fs::path request = testFolder() / "neck_base.json";
-  std::ofstream(request) << R"({"measurements": {"stature": {"value_mm": 1650}, "waist_girth": {"value_mm": 760},
-                                                  "neck_base_girth": {"value_mm": 380}}})";
-  const CliRun r = cli("mannequin --sex female --measurements " + request.string() + " -o " + (testFolder() / "neck_base.ply").string() + " --json");
+  const CliRun r = fitWoman("neck_base", R"({"stature": {"value_mm": 1650}, "waist_girth": {"value_mm": 760}, "neck_base_girth": {"value_mm": 380}})");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   const auto& neckBase = json["measurements"]["neck_base_girth"];
@@ -89,10 +98,7 @@ TEST(CliMannequin, AKeyTheMannequinDoesNotGiveIsReportedNotChased) {
 
 TEST(CliMannequin, AnAcrossWidthOutOfReachIsReportedWithTheReason) {
   // An across back far narrower than the standard woman's shoulders leave room for.
-  const fs::path request = testFolder() / "narrow_back.json";
-  std::ofstream(request) << R"({"measurements": {"stature": {"value_mm": 1626}, "shoulder_width": {"value_mm": 366},
-                                                  "across_back_width": {"value_mm": 210}}})";
-  const CliRun r = cli("mannequin --sex female --measurements " + request.string() + " -o " + (testFolder() / "narrow_back.ply").string() + " --json");
+  const CliRun r = fitWoman("narrow_back", R"({"stature": {"value_mm": 1626}, "shoulder_width": {"value_mm": 366}, "across_back_width": {"value_mm": 210}})");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   EXPECT_FALSE(json["converged"].get<bool>());

@@ -197,8 +197,9 @@ TEST(MannequinFit, AnAcrossBackNarrowerThanTheArmsAllowIsReportedOutOfReach) {
     request[key] = base.measurement.measurements.valueMm(key).value();
   }
   request["across_back_width"] *= 0.7;
+  const auto start = std::chrono::steady_clock::now();
   const MannequinFit fit = fitMannequin(Sex::Female, request);
-  printFit("female", fit, 0.0);
+  printFit("female", fit, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   EXPECT_FALSE(fit.converged);
   const FittedMeasurement& back = fit.measurements.at("across_back_width");
   EXPECT_NE(back.unreachable.find("armpit folds"), std::string::npos) << back.unreachable;
