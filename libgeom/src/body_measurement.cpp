@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -334,10 +335,12 @@ class BodyMeasurer {
     }
     const double top = std::min(l->y(), r->y()) - 0.01 * stature_;
     const double bottom = top - 0.12 * stature_;
+    // The most forward point of each level's trunk on each side; the bust point is at the
+    // middle of the heights where it is within kPeakBand of the most forward of all (a
+    // breast's front is flat in height, its single highest sample is not a stable level),
+    // and across the front at that level the apex of the breast (bustApex).
+    std::map<int, Eigen::Vector3d> peaks;  // by side
     for (int s : {kLeft, kRight}) {
-      // The most forward point of each level's trunk on this side; the bust point is at the
-      // middle of the heights where it is within kPeakBand of the most forward of all (a
-      // breast's front is flat in height, its single highest sample is not a stable level).
       std::vector<Eigen::Vector3d> front;
       for (const Level& level : sweep_.levels()) {
         if (level.y > top || level.y < bottom) continue;
@@ -349,12 +352,25 @@ class BodyMeasurer {
         }
         if (best) front.push_back(*best);
       }
-      if (front.empty()) {
+      if (!front.empty()) peaks[s] = bustApex(sweep_, peakCentre(front, +1), s);
+    }
+    // A chest flat across its front: a scan's noise can bring one side's most forward run in
+    // to the midline while the other's stays on its pectoral (1 mm of noise did on a short
+    // man, whose underbust then went 28 mm down by the flat chest's rule). The sides are
+    // each other's mirror image: that side's apex is looked for again from the other's.
+    const auto outOnItsSide = [&](int s) { return peaks.count(s) && std::abs(peaks.at(s).x()) >= 0.03 * stature_; };
+    for (int s : {kLeft, kRight}) {
+      if (peaks.count(s) && !outOnItsSide(s) && outOnItsSide(-s)) {
+        const Eigen::Vector3d& other = peaks.at(-s);
+        peaks[s] = bustApex(sweep_, Eigen::Vector3d(-other.x(), other.y(), other.z()), s);
+      }
+    }
+    for (int s : {kLeft, kRight}) {
+      if (!peaks.count(s)) {
         missing("bust_point_" + side(s), "no trunk section below the armpits");
         continue;
       }
-      // Across the front at that level, the apex of the breast (bustApex).
-      const Eigen::Vector3d peak = bustApex(sweep_, peakCentre(front, +1), s);
+      const Eigen::Vector3d peak = peaks.at(s);
       if (std::abs(peak.x()) >= 0.03 * stature_) {
         found("bust_point_" + side(s), peak, 0.7);
         continue;

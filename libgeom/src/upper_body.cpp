@@ -200,7 +200,8 @@ void measureUpperBody(const BodyInputs& body, BodyRecord& record) {
     }
     // The level it is taken at, on the front of the neck.
     record.found("neck_front", {neckCentre.x(), neckCentre.y(), front}, 0.6);
-    record.put("neck_girth", best, {"neck_front"});
+    if (best < 1e299) record.put("neck_girth", best, {"neck_front"});
+    else record.cannot("neck_girth", "no loop round the neck at its narrowest level, in planes within 15° of level");
   } else {
     record.missing("neck_front", "no neck between 0.80 and 0.90 of the height");
     record.cannot("neck_girth", "no neck between 0.80 and 0.90 of the height");

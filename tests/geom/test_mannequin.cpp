@@ -215,3 +215,36 @@ TEST(MannequinDefaults, AMissingResourceDirectoryIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/resources/mannequin/female.json"), std::string::npos) << e.what();
   }
 }
+
+// A man's chest is flat across its front: a bump beside the midline on one side (as a scan's
+// noise can raise there) must not turn that side's search for its pectoral into a flat
+// chest's, which puts the underbust halfway down to the waist. The other side, and the
+// mirror image, are the truth: the bust points stay symmetric and the underbust level stays.
+TEST(MannequinBustPoints, ABumpBesideTheMidlineOnOneSideLeavesTheBustPointsSymmetric) {
+  const TriangleMesh& clean = body(Sex::Male);
+  const BodyMeasurement before = measureBody(clean);
+  const Landmark* left = before.landmarks.find("bust_point_left");
+  const Landmark* right = before.landmarks.find("bust_point_right");
+  const Landmark* under = before.landmarks.find("underbust_front");
+  ASSERT_TRUE(left && right && under);
+  // 8 mm forward, 20 mm out from the midline on the left, at the bust points' level (σ 12 mm
+  // across and 25 mm in height): the left side's most forward run is then at the midline.
+  TriangleMesh bumped = clean;
+  const double y0 = 0.5 * (left->position.y() + right->position.y());
+  for (Eigen::Index v = 0; v < bumped.nVertices(); ++v) {
+    const double x = bumped.vertices(v, 0), y = bumped.vertices(v, 1), z = bumped.vertices(v, 2);
+    if (z <= 0.0) continue;
+    bumped.vertices(v, 2) += 8.0 * std::exp(-0.5 * (std::pow((x - 20.0) / 12.0, 2) + std::pow((y - y0) / 25.0, 2)));
+  }
+  const BodyMeasurement after = measureBody(bumped);
+  const Landmark* l = after.landmarks.find("bust_point_left");
+  const Landmark* r = after.landmarks.find("bust_point_right");
+  const Landmark* u = after.landmarks.find("underbust_front");
+  ASSERT_TRUE(l && r && u);
+  std::printf("bust points: left %.1f %.1f (clean %.1f %.1f), right %.1f %.1f; underbust %.1f (clean %.1f)\n", l->position.x(), l->position.y(),
+              left->position.x(), left->position.y(), r->position.x(), r->position.y(), u->position.y(), under->position.y());
+  EXPECT_NEAR(l->position.x(), -r->position.x(), 5.0);
+  EXPECT_NEAR(l->position.y(), r->position.y(), 10.0);
+  EXPECT_NEAR(u->position.y(), under->position.y(), 5.0);
+  EXPECT_NEAR(after.measurements.valueMm("underbust_girth").value_or(NAN), before.measurements.valueMm("underbust_girth").value_or(NAN), 5.0);
+}
