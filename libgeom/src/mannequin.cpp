@@ -33,7 +33,9 @@ nurbs::Curve sectionCurve(const MannequinLimb& frame, MannequinSection s) {
   const Eigen::MatrixX2d outline = sectionOutline(s, kSectionPoints);
   Eigen::MatrixXd points(kSectionPoints, 3);
   for (int k = 0; k < kSectionPoints; ++k) {
-    const Eigen::Vector3d p = frame.origin + s.height * frame.axis + outline(k, 0) * frame.widthAxis + outline(k, 1) * frame.depthAxis;
+    const double across = (outline(k, 0) - s.centreX) / s.halfWidth;
+    const double along = s.height - std::tan(s.tilt) * (outline(k, 1) - s.centreZ) - s.sag * across * across;
+    const Eigen::Vector3d p = frame.origin + along * frame.axis + outline(k, 0) * frame.widthAxis + outline(k, 1) * frame.depthAxis;
     points.row(k) = p.transpose();
   }
   // Uniform parameters: every section then has the same knots, and the loft no more spans

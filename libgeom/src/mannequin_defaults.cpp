@@ -67,6 +67,7 @@ MannequinSection lerp(const MannequinSection& a, const MannequinSection& b, doub
   s.centreX = mix(a.centreX, b.centreX), s.centreZ = mix(a.centreZ, b.centreZ);
   s.halfWidth = mix(a.halfWidth, b.halfWidth), s.halfDepth = mix(a.halfDepth, b.halfDepth);
   s.asymmetry = mix(a.asymmetry, b.asymmetry), s.squareness = mix(a.squareness, b.squareness);
+  s.tilt = mix(a.tilt, b.tilt), s.sag = mix(a.sag, b.sag);
   return s;
 }
 
@@ -129,18 +130,66 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   // The shoulders: wide enough at the acromion that the arm's top lies inside the trunk.
   t.push_back(section(0.5 * (axillaY + acromialY), chest.halfWidth + 0.6 * (shoulder - chest.halfWidth), 0.8 * chestD, 0.0, -0.05 * chestD));
   t.back().squareness = 0.3, t.back().name = "shoulder_blades";
+  // The upper back leans forward in a straight line from the shoulder blades to the neck's
+  // base (alignUpperBack), whose back is the nape, where the neck stands up from it.
+  const double nape = -0.5 * chestD;
   t.push_back(section(acromialY - 0.01 * h, shoulder + 0.003 * h, 0.55 * chestD, 0.0, -0.1 * chestD));
   t.back().squareness = 0.3, t.back().name = "acromion";
-  t.push_back(section(cervicaleY + 0.004 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD)), t.back().name = "neck_root";
+  // The neck's base is a tilted loop, high at the cervicale and low at the front neck point,
+  // and the side neck points lie between, low in their fillets (ANSUR II's median woman:
+  // cervicale 1393 mm, suprasternale 1327 mm; on the GarmentCode woman the side neck points
+  // are 14 mm below the line between those two and the shoulders fall 18° from them). The
+  // shoulders' top beside the neck and the neck's base are turned about the width axis so,
+  // and their sides sag. (Lofted level, the neck met the shoulders at one height all round,
+  // the side neck points 20 mm above the cervicale, no tilted loop ran round the neck there
+  // and the shoulders fell 32°.) Each tilt is set by the levels its ends stand at, not by an
+  // angle, so that a shorter body of the same girths keeps the notch under its neck.
+  const double suprasternaleY = m("suprasternaleheight", cervicaleY - 0.041 * h), sag = 0.012 * h;
+  const auto tiltTo = [](MannequinSection& s, double rise, double depth) { s.tilt = std::atan2(rise, depth); };
+  // The neck upright above the cervicale, a little forward of the line: the nape's hollow
+  // above it is then clearly the back's most forward point, under which the engine looks for
+  // the cervicale.
+  MannequinSection neck = oval(cervicaleY + 0.026 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.03 * chestD);
+  neck.name = "neck", neck.tilt = 0.2;
+  moveBack(neck, nape + 0.03 * chestD);
+  // The neck base's and the shoulders' fronts stand a little behind the neck's front, which
+  // leans out over them to the throat; the front neck point's notch is where they meet the
+  // top of the chest.
+  const double neckFront = neck.centreZ + neck.halfDepth * (1.0 + neck.asymmetry) - 0.06 * chestD;
+  // The top of the chest stands out 0.2 of the chest's half-depth in front of that, so that
+  // its front bends into the neck at a notch: on the men, whose chest top stood no further
+  // forward than the neck, the neck base's plane through the front neck point lay along the
+  // top of the chest and took in 30-50 mm of it.
+  {
+    MannequinSection& top = t.back();
+    const double front = neckFront + 0.2 * chestD;
+    if (top.centreZ + top.halfDepth * (1.0 + top.asymmetry) < front) moveFront(top, front);
+  }
+  // The shoulders' top beside the neck: its front in line with the neck base's, the notch's
+  // (a front behind that, or standing out of it, made a second notch or a bump, and the
+  // front neck point jumped between them); just under the suprasternale.
+  t.push_back(section(cervicaleY - 0.024 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD)), t.back().name = "neck_root";
+  t.back().sag = sag;
+  moveFront(t.back(), neckFront);
+  tiltTo(t.back(), t.back().height - (suprasternaleY - 0.004 * h), t.back().halfDepth * (1.0 + t.back().asymmetry));
   // Neck and head: the head proportions (breadth, length, girth) of the female medians.
   const double headHeight = 0.13 * h, chin = h - headHeight;
   const double headBreadth = m("headbreadth", 0.0904 * h), headLength = m("headlength", 0.1168 * h);
   const double headGirth = m("headcircumference", 0.3444 * h);
-  t.push_back(oval(cervicaleY + 0.014 * h, m("neckcircumferencebase"), 0.9, 0.0, 0.0, -0.1 * chestD)), t.back().name = "neck_base";
-  // The neck a little forward of its base: the nape's hollow above it is then clearly the
-  // back's most forward point, under which the engine looks for the cervicale (3 mm further
-  // back and a hollow lower down competed with it, and the cervicale jumped 25 mm).
-  t.push_back(oval(cervicaleY + 0.026 * h, m("neckcircumference"), 0.95, 0.0, 0.0, -0.03 * chestD)), t.back().name = "neck";
+  // The neck's base from the nape, at the cervicale's level, to that front; its width gives
+  // the tilted loop 0.96 of the survey's girth (the loop's depth is the section's over
+  // cos(tilt); the engine's loop, through the notch below, is the rest). An oval of the
+  // girth at the nape had its front recessed behind the neck's: a second notch, to which the
+  // front neck point jumped.
+  MannequinSection base = section(cervicaleY - 0.012 * h, 0.0, 0.0);
+  base.name = "neck_base", base.sag = sag;
+  {
+    base.halfDepth = 0.5 * (neckFront - nape), base.centreZ = 0.5 * (neckFront + nape);
+    tiltBackTo(base, cervicaleY + 0.004 * h);
+    base.halfWidth = semiAxisForGirth(0.96 * m("neckcircumferencebase"), base.halfDepth / std::cos(base.tilt));
+  }
+  t.push_back(base);
+  t.push_back(neck);
   const double jawY = std::max(chin + 0.12 * headHeight, cervicaleY + 0.04 * h);
   const double front = 0.475 * headLength, back = 0.3 * headLength;
   t.push_back(section(jawY, 0.42 * headBreadth, 0.5 * (front + back), (front - back) / (front + back), 0.0)), t.back().name = "jaw";
@@ -152,6 +201,7 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   t.back().centreZ *= 0.5;
   t.push_back(head), t.back().height = h - 0.002 * h, t.back().halfWidth *= 0.2, t.back().halfDepth *= 0.2;
   t.back().centreZ *= 0.3;
+  alignUpperBack(t);
   return t;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "mannequin_sections.hpp"
 #include "sartor/geom/error.hpp"
 
 namespace sartor::geom {
@@ -131,6 +132,8 @@ constexpr double kLateReach = 0.6;          // of each residual, for a damped st
 // The depth of a side of the trunk that the across widths set, of the first body's: a flatter
 // or rounder back or front than this is no longer a human one.
 constexpr double kFlattest = 0.55, kRoundest = 1.5;
+// The neck base's girth changes 0.4 of its width's relative change and 0.6 of its depth's.
+constexpr double kNeckBaseDepthPerWidth = 0.67;
 
 class Fitter {
  public:
@@ -147,6 +150,7 @@ class Fitter {
     adjustShapes(p, m);
     moveHeights(p, m);
     keepArmsApart(p);
+    alignUpperBack(p.trunk);
   }
 
   // The requests that the body `m` shows this mannequin cannot reach, with the reason: an
@@ -198,7 +202,11 @@ class Fitter {
       const auto now = m.measurements.valueMm(key);
       if (!now || std::abs(before.second) < 0.5) continue;
       const double ratio = (*now - before.first) / before.second;
-      if (ratio > 0.1 && ratio < 10.0) gain_[key] = std::clamp(gain(key) * ratio, 0.25, 4.0);
+      // At most halved or doubled a step, and halved where the step did nothing: one step
+      // whose landmark jumped (the arm's length, 4 times the prediction) set the gain to 4, and
+      // the steps after it were too small to move the key at all.
+      if (ratio > 0.1 && ratio < 10.0) gain_[key] = std::clamp(gain(key) * std::clamp(ratio, 0.5, 2.0), 0.25, 4.0);
+      else if (std::abs(ratio) <= 0.1) gain_[key] = std::clamp(gain(key) * 0.5, 0.25, 4.0);
     }
     pending_.clear();
   }
@@ -317,10 +325,13 @@ class Fitter {
       p.arm.origin.x() += (factor(shoulder.height) - 1.0) * shoulder.halfWidth;
       for (MannequinSection& s : p.leg.sections) s.centreX *= hipFactor;
     }
-    for (MannequinSection& s : sections) {
-      const double f = factor(s.height), fd = factor(s.height, true);
-      s.halfWidth *= f, s.halfDepth *= fd, s.bust *= fd, s.kneecap *= fd;
-      if (part == Part::Trunk) s.centreZ *= fd;
+    // From the neck's base up, each section grows about its back: the nape stays where it is,
+    // and with it the straight upper back below it and its bend into the neck (the cervicale).
+    const auto neckBase = std::find_if(sections.begin(), sections.end(), [](const MannequinSection& s) { return s.name == "neck_base"; });
+    for (auto s = sections.begin(); s != sections.end(); ++s) {
+      const double f = factor(s->height), fd = factor(s->height, true), back = backOf(*s);
+      s->halfWidth *= f, s->halfDepth *= fd, s->bust *= fd, s->kneecap *= fd;
+      if (part == Part::Trunk) s->centreZ = neckBase != sections.end() && s >= neckBase ? s->centreZ + back - backOf(*s) : s->centreZ * fd;
     }
     if (part == Part::Leg) {
       // The thighs must stay apart, or the crotch is not where the legs join.
@@ -393,8 +404,8 @@ class Fitter {
   }
 
   // The shapes that no girth sets, each by one relative change of a few sections: the
-  // bust section's width at the same girth (the bust-point breadth) and the width of the neck's root (the
-  // shoulder length, from the side neck point in the fillet above it). Each slope, d key /
+  // bust section's width at the same girth (the bust-point breadth) and the width of the neck's base (the
+  // shoulder length, from the side neck point at its side). Each slope, d key /
   // d change of the key, was measured on the standard bodies; it is learnt as a girth's gain
   // is; and the across widths (acrossWidths). (The armscye by the arm's top and the crotch
   // length by the depth below the hip were tried the same way: the armpit fold points and
@@ -418,10 +429,20 @@ class Fitter {
       bust.halfWidth *= 1.0 + c, bust.halfDepth -= 0.9 * w * c;
     });
     acrossWidths(p, m);
-    shape("shoulder_length", -0.54, [&](double c) {
-      // Between the neck's base and the shoulder: the side neck point must stay on a fillet.
-      MannequinSection& root = named("neck_root");
-      root.halfWidth = std::clamp(root.halfWidth * (1.0 + c), 1.2 * named("neck_base").halfWidth, 0.8 * named("acromion").halfWidth);
+    shape("shoulder_length", -0.38, [&](double c) {
+      // The side neck points stand at the sides of the neck's base, where it meets the
+      // shoulders: a wider base puts them further out. Its depth (from the nape, which stays)
+      // goes the other way by 2/3 as much, which keeps its girth (the girth's own step, on the
+      // same section, was undone otherwise). Never narrower than the neck above it, where the
+      // side neck points are the neck's own sides and stay (a short man's base went on
+      // narrowing to 40 mm, 90 deep), nor wider than 0.8 of the shoulders' top beside it.
+      MannequinSection& base = named("neck_base");
+      const double lo = 1.05 * named("neck").halfWidth, hi = 0.8 * named("neck_root").halfWidth;
+      const double width = std::clamp(base.halfWidth * (1.0 + c), std::min(lo, base.halfWidth), std::max(hi, base.halfWidth));
+      c = width / base.halfWidth - 1.0;
+      const double back = backOf(base), front = back + 2.0 * base.halfDepth * (1.0 - kNeckBaseDepthPerWidth * c);
+      base.halfWidth = width;
+      moveFront(base, front);
     });
   }
 
@@ -487,7 +508,13 @@ class Fitter {
       const auto& [x1, y1] = points[k];
       return y0 + (y - x0) * (y1 - y0) / (x1 - x0);
     };
-    for (MannequinSection& s : p.trunk) s.height = map(s.height);
+    // A tilted section's back moves with the map too, so that its tilt stays the body's (a
+    // taller neck over the same girths is turned less).
+    for (MannequinSection& s : p.trunk) {
+      const double back = backLevelOf(s);
+      s.height = map(s.height);
+      if (s.tilt != 0.0) tiltBackTo(s, map(back));
+    }
     for (MannequinSection& s : p.leg.sections) s.height = map(s.height);
     p.arm.origin.y() = map(p.arm.origin.y());
     p.stature = points.back().second;

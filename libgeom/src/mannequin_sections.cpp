@@ -73,4 +73,50 @@ Eigen::Vector2d ellipseAxesForGirth(double girth, double aspect) {
   return {scale * a, scale * b};
 }
 
+double semiAxisForGirth(double girth, double b) {
+  const auto perimeter = [](double a, double b) {
+    const double h = (a - b) * (a - b) / ((a + b) * (a + b));
+    return std::numbers::pi * (a + b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));
+  };
+  if (!(perimeter(0.0, b) < girth)) return 0.0;
+  double lo = 0.0, hi = girth;  // the perimeter grows with a
+  for (int i = 0; i < 60; ++i) (perimeter(0.5 * (lo + hi), b) < girth ? lo : hi) = 0.5 * (lo + hi);
+  return 0.5 * (lo + hi);
+}
+
+double backOf(const MannequinSection& s) { return s.centreZ - s.halfDepth * (1.0 - s.asymmetry); }
+
+double backLevelOf(const MannequinSection& s) { return s.height + std::tan(s.tilt) * s.halfDepth * (1.0 - s.asymmetry); }
+
+void tiltBackTo(MannequinSection& s, double level) { s.tilt = std::atan2(level - s.height, s.halfDepth * (1.0 - s.asymmetry)); }
+
+void moveBack(MannequinSection& s, double back) {
+  const double front = s.centreZ + s.halfDepth * (1.0 + s.asymmetry);
+  s.halfDepth = 0.5 * (front - back), s.asymmetry = (front + back - 2.0 * s.centreZ) / (front - back);
+}
+
+void moveFront(MannequinSection& s, double front) {
+  const double back = backOf(s);
+  s.halfDepth = 0.5 * (front - back), s.asymmetry = (front + back - 2.0 * s.centreZ) / (front - back);
+}
+
+void alignUpperBack(std::vector<MannequinSection>& trunk) {
+  const auto named = [&](const char* name) {
+    return std::find_if(trunk.begin(), trunk.end(), [&](const MannequinSection& s) { return s.name == name; });
+  };
+  const auto blades = named("shoulder_blades"), base = named("neck_base");
+  if (blades == trunk.end() || base == trunk.end() || base <= blades + 1) return;
+  const double y0 = backLevelOf(*blades), y1 = backLevelOf(*base), z1 = backOf(*base);
+  // Leaning forward by at least kLeast mm a mm (0.35 on the standard bodies): the shoulder
+  // blades' back is what a fit of the across back moves, and a back flattened there must not
+  // straighten the back above into the neck (the cervicale, its sharpest bend, went 100 mm
+  // down with it).
+  constexpr double kLeast = 0.3;
+  const double z0 = std::min(backOf(*blades), z1 - kLeast * (y1 - y0));
+  for (auto s = blades + 1; s != base; ++s) {
+    // A section's back level depends on its depth when it is tilted: two rounds settle it.
+    for (int round = 0; round < 2; ++round) moveBack(*s, z0 + (z1 - z0) * std::clamp((backLevelOf(*s) - y0) / (y1 - y0), 0.0, 1.0));
+  }
+}
+
 }  // namespace sartor::geom

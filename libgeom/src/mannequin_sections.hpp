@@ -21,4 +21,29 @@ constexpr double kKneecapHeight = 0.5;
 /// The semi-axes (a, b) of an ellipse of girth `girth` (mm) with b = aspect·a, squareness 0.
 [[nodiscard]] Eigen::Vector2d ellipseAxesForGirth(double girth, double aspect);
 
+/// The semi-axis a of an ellipse of girth `girth` (mm) whose other semi-axis is b; 0 where
+/// b alone is too long for it.
+[[nodiscard]] double semiAxisForGirth(double girth, double b);
+
+/// The section's back (its most rearward point in the depth axis), and how far along the
+/// part's axis that point lies: its level, raised by its tilt.
+[[nodiscard]] double backOf(const MannequinSection& section);
+[[nodiscard]] double backLevelOf(const MannequinSection& section);
+
+/// The section turned about its width axis (tilt) so that its back stands at `level`.
+void tiltBackTo(MannequinSection& section, double level);
+
+/// The section's back moved to `back` (mm, on the depth axis), its front kept.
+void moveBack(MannequinSection& section, double back);
+/// The section's front moved to `front` (mm, on the depth axis), its back kept.
+void moveFront(MannequinSection& section, double front);
+
+/// The upper back straight from the shoulder blades to the back of the neck's base: the
+/// backs of the trunk's sections between them moved onto that line. The engine's cervicale is
+/// the sharpest bend of the back into the neck, and a section standing out of the line or
+/// short of it bends the back there instead. The standard mannequin is built so, and a fit
+/// keeps it so after each of its steps. Needs sections named "shoulder_blades" and
+/// "neck_base"; a trunk without them is left as it is.
+void alignUpperBack(std::vector<MannequinSection>& trunk);
+
 }  // namespace sartor::geom

@@ -311,6 +311,10 @@ std::optional<Eigen::Vector2d> shoulderCorner(const std::vector<Eigen::Vector2d>
 // steep side of the neck into the shallow shoulder, where the tangent (over chords 8 mm
 // either side) has turned to 45°. The bend's sharpest point is not used: on a smooth
 // mannequin the fillet's curvature is flat and its peak wanders to the fillet's outer end.
+// Where the profile is already shallower than that at its start, the fillet is shorter than
+// the chord, just outside the neck's narrowest width, and its middle is the start. (That
+// case fell back on the sharpest turn, and the point jumped 10-17 mm out along the shoulder
+// as the fillet grew or shrank by a millimetre past the chord's length.)
 std::optional<Eigen::Vector2d> filletMiddle(const std::vector<Eigen::Vector2d>& profile) {
   if (profile.size() < 12) return std::nullopt;
   // Resampled every 1 mm along the profile.
@@ -323,7 +327,6 @@ std::optional<Eigen::Vector2d> filletMiddle(const std::vector<Eigen::Vector2d>& 
   constexpr int w = 8;
   for (size_t i = w; i + w < r.size(); ++i) {
     const Eigen::Vector2d t = r[i + w] - r[i - w];
-    if (i == w && -t.y() <= t.x()) return std::nullopt;  // no steep neck at the start
     if (-t.y() <= t.x()) return r[i];
   }
   return std::nullopt;
@@ -339,8 +342,8 @@ void findShouldersAndSideNeck(const BodyInputs& body, BodyRecord& record, const 
     // turns counter-clockwise (in (|x|, y)) into the shoulder at the side neck point and
     // clockwise into the arm at the acromion.
     const std::vector<Bend> b = bends(profile, 1.0, 20.0);
-    // Where the neck's side is too short to be steep (a coarse mesh), the sharpest turn
-    // into the shoulder instead.
+    // Where the profile is too short for the fillet's chords, or never turns to 45°, the
+    // sharpest turn into the shoulder instead.
     std::optional<Eigen::Vector2d> snp = filletMiddle(profile);
     if (!snp) {
       std::vector<Bend> neckPart;

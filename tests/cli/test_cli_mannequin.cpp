@@ -78,21 +78,17 @@ TEST(CliMannequin, RefusesUnknownKeysAndImpossibleValuesNamingThem) {
   EXPECT_EQ(cli("mannequin").exitCode, 2);  // no -o
 }
 
-TEST(CliMannequin, AKeyTheMannequinDoesNotGiveIsReportedNotChased) {
-  // The standard mannequin's neck flares into its shoulders with no fillet that the neck
-  // base's plane stays above, so the engine takes no neck base girth on it: asked for, it is
-  // reported with the engine's reason, and the rest of the request is fitted as usual.
+TEST(CliMannequin, TheNeckBaseGirthIsFitted) {
+  // Round the tilted base of the neck, over the cervicale, the side neck points and the front
+  // neck point: the mannequin's neck base is such a loop, and its girth is fitted like the others.
   const CliRun r = fitWoman("neck_base", R"({"stature": {"value_mm": 1650}, "waist_girth": {"value_mm": 760}, "neck_base_girth": {"value_mm": 380}})");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   const auto& neckBase = json["measurements"]["neck_base_girth"];
-  ASSERT_TRUE(neckBase.contains("not_measured")) << r.out;
-  EXPECT_FALSE(neckBase["fitted"].get<bool>());
-  EXPECT_FALSE(neckBase.contains("value_mm"));
-  EXPECT_NE(neckBase["not_measured"].get<std::string>().find("neck"), std::string::npos);
-  EXPECT_NE(r.err.find("neck_base_girth was not fitted"), std::string::npos) << r.err;
+  EXPECT_FALSE(neckBase.contains("not_measured")) << r.out;
+  EXPECT_TRUE(neckBase["fitted"].get<bool>());
+  EXPECT_NEAR(neckBase["value_mm"].get<double>(), 380.0, 2.0);
   EXPECT_TRUE(json["converged"].get<bool>());
-  EXPECT_LT(json["builds"].get<int>(), 10);  // not every build spent on what no build gives
   EXPECT_NEAR(json["measurements"]["waist_girth"]["value_mm"].get<double>(), 760.0, 2.0);
 }
 

@@ -110,6 +110,7 @@ TEST_P(MannequinBody, MeasuresNearTheSurveyTable) {
       {"calf_girth", "calfcircumference", true},
       {"ankle_girth", "anklecircumference", true},
       {"neck_girth", "neckcircumference", false},
+      {"neck_base_girth", "neckcircumferencebase", true},
       {"upper_arm_girth", "bicepscircumferenceflexed", false},  // the mannequin's arm is relaxed
       {"wrist_girth", "wristcircumference", false},
   };
@@ -140,6 +141,36 @@ TEST_P(MannequinBody, MeasuresNearTheSurveyTable) {
 // The knee is found, not assumed: the engine finds the kneecap's bump on the leg's front
 // profile at the knee section's level (the construction is the truth), for both sexes and
 // the corners of the fit's grid.
+// The neck's base is a tilted loop: the side neck points lie below the line from the
+// cervicale to the front neck point (14 mm on the GarmentCode woman, 6 mm by the engine's own
+// comment on both GarmentCode bodies, 19 mm on MakeHuman's), so that the neck base's plane
+// runs round the neck and not over the shoulders, and the shoulders fall from them to the
+// shoulder points (18° on the GarmentCode bodies; the mannequin's fell 32° when its neck met
+// the shoulders at one height all round).
+TEST_P(MannequinBody, TheNeckBaseIsATiltedLoopAboveFallingShoulders) {
+  const Sex sex = GetParam();
+  const BodyMeasurement m = measureBody(body(sex));
+  const Landmark* c7 = m.landmarks.find("cervicale");
+  const Landmark* fnp = m.landmarks.find("front_neck_point");
+  ASSERT_TRUE(c7 && fnp);
+  for (const char* side : {"left", "right"}) {
+    const Landmark* snp = m.landmarks.find(std::string("side_neck_point_") + side);
+    const Landmark* acromion = m.landmarks.find(std::string("acromion_") + side);
+    ASSERT_TRUE(snp && acromion) << side;
+    // The line's height at the side neck point's depth.
+    const double t = (snp->position.z() - c7->position.z()) / (fnp->position.z() - c7->position.z());
+    const double line = c7->position.y() + t * (fnp->position.y() - c7->position.y());
+    const double below = line - snp->position.y();
+    const double fall = std::atan2(snp->position.y() - acromion->position.y(), std::abs(acromion->position.x() - snp->position.x())) * 180.0 / M_PI;
+    std::printf("%-7s %-5s side neck point %.1f mm below the cervicale-front neck point line; shoulder falls %.1f°\n", name(sex), side, below, fall);
+    EXPECT_GT(below, 5.0) << side;
+    EXPECT_LT(below, 25.0) << side;
+    EXPECT_GT(fall, 5.0) << side;
+    EXPECT_LT(fall, 25.0) << side;
+  }
+  EXPECT_TRUE(m.measurements.valueMm("neck_base_girth").has_value()) << m.measurements.notMeasured.at("neck_base_girth");
+}
+
 TEST(MannequinKnee, TheKneecapIsFoundAtTheKneeSection) {
   for (const Sex sex : {Sex::Female, Sex::Male}) {
     const std::map<std::string, double> median = surveyTable(sex);

@@ -217,9 +217,9 @@ class MainWindowTest : public QObject {
   // A customer's measurements in, her mannequin shown and the achieved values listed.
   void fitsTheMannequinToAMeasurementFile() {
     QTemporaryDir dir;
-    // (The neck base the engine does not take on the standard mannequin: listed, with why.)
+    // (An across back far narrower than her shoulders leave room for: listed, with why.)
     const QString request = writeRequest(dir, R"({"stature": {"value_mm": 1700}, "waist_girth": {"value_mm": 780}, "hip_girth": {"value_mm": 1060},
-                                                  "neck_base_girth": {"value_mm": 380}})");
+                                                  "neck_base_girth": {"value_mm": 380}, "across_back_width": {"value_mm": 210}})");
     MainWindow window;
     window.resize(1200, 800);
     window.show();
@@ -239,11 +239,14 @@ class MainWindowTest : public QObject {
     QVERIFY(std::abs(table->item(row[QStringLiteral("waist_girth")], 2)->text().toDouble() - 780.0) <= 2.0);
     QVERIFY(std::abs(table->item(row[QStringLiteral("stature")], 2)->text().toDouble() - 1700.0) <= 3.0);
     QVERIFY(row.contains(QStringLiteral("neck_base_girth")));
-    const QString neckBase = table->item(row[QStringLiteral("neck_base_girth")], 4)->text();
-    QVERIFY2(neckBase.startsWith(QStringLiteral("no: not measured on the mannequin")), qPrintable(neckBase));
-    const QString why = table->item(row[QStringLiteral("neck_base_girth")], 4)->toolTip();
-    QVERIFY2(why.contains(QStringLiteral("neck")), qPrintable(why));
-    QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("not fitted: neck_base_girth")), qPrintable(window.statusBar()->currentMessage()));
+    QCOMPARE(table->item(row[QStringLiteral("neck_base_girth")], 4)->text(), QStringLiteral("yes"));
+    QVERIFY(std::abs(table->item(row[QStringLiteral("neck_base_girth")], 2)->text().toDouble() - 380.0) <= 2.0);
+    QVERIFY(row.contains(QStringLiteral("across_back_width")));
+    const QString back = table->item(row[QStringLiteral("across_back_width")], 4)->text();
+    QVERIFY2(back.startsWith(QStringLiteral("no: out of the mannequin's reach")), qPrintable(back));
+    const QString why = table->item(row[QStringLiteral("across_back_width")], 4)->toolTip();
+    QVERIFY2(why.contains(QStringLiteral("armpit folds")), qPrintable(why));
+    QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("not fitted: across_back_width")), qPrintable(window.statusBar()->currentMessage()));
     QTest::qWait(100);
     const QImage image = window.viewport()->grabViewport();
     QVERIFY(image.save(outputPath(QStringLiteral("main_window_fitted.png"))));

@@ -27,6 +27,12 @@ struct MannequinSection {
   double asymmetry = 0.0;
   /// 0 an ellipse; towards 1 a rounded rectangle (superellipse exponent 2 / (1 − squareness)).
   double squareness = 0.0;
+  /// rad: the section turned about its width axis through its centre, its front lower (along
+  /// the part's axis) than its back: the neck's base, high at the nape and low at the throat.
+  double tilt = 0.0;
+  /// mm: how much lower (along the part's axis) the section's sides lie than its middle, as
+  /// (x/halfWidth)²: the neck's base, whose side neck points lie low in their fillets.
+  double sag = 0.0;
   /// mm: how far two breasts stand forward of the section's front, at kBustAngle either side
   /// of the front (0: none). The section is then not convex; its girth is its hull's, the tape's.
   double bust = 0.0;

@@ -15,7 +15,7 @@ namespace sartor::geom {
 struct MannequinFitOptions {
   double girthTolerance = 2.0;   ///< mm: a fitted girth this close to its request is done
   double lengthTolerance = 3.0;  ///< mm: the same for heights, breadths and lengths
-  int maxBuilds = 10;            ///< bodies built and measured at most
+  int maxBuilds = 12;            ///< bodies built and measured at most
   double chordalTolerance = 1.0; ///< of the built body's tessellation (mm)
   double maxEdgeLength = 0.0;    ///< of the built body's lofts (mm; 0: as the tolerance needs)
   std::filesystem::path resourcesDir = defaultResourcesDir();
