@@ -74,8 +74,10 @@ void addMannequinCommand(CLI::App& app, const Output& output, Action& action) {
                                  {"output", args->output},
                                  {"builds", fit.builds},
                                  {"converged", fit.converged},
+                                 {"stopped", fit.stopped.empty() ? nlohmann::json() : nlohmann::json(fit.stopped)},
                                  {"triangles", fit.mesh.nFaces()},
                                  {"measurements", measurements}});
+      if (!fit.stopped.empty()) Output::warning("the fit stopped early, at " + fit.stopped);
       if (!request.empty() && !fit.converged) Output::warning("some fitted measurements are outside their tolerance (2 mm girths, 3 mm lengths): see the table");
       for (const auto& [key, m] : fit.measurements) {
         if (!m.notMeasured.empty()) Output::warning(key + " was not fitted: the standard mannequin does not give it (" + m.notMeasured + ")");

@@ -298,6 +298,7 @@ void MainWindow::showFit(const geom::MannequinFit& fit, const QString& path) {
   QString message = !notFitted.isEmpty() ? tr("Mannequin fitted (%1 builds); not fitted: %2").arg(fit.builds).arg(notFitted.join(QStringLiteral(", ")))
                     : fit.converged     ? tr("Mannequin fitted (%1 bodies built and measured): every fitted measurement within tolerance").arg(fit.builds)
                                         : tr("Mannequin fitted, but not every fitted measurement is within tolerance: see Measurements");
+  if (!fit.stopped.empty()) message += tr(" (stopped early, at %1)").arg(QString::fromStdString(fit.stopped));
   statusBar()->showMessage(message, 10000);
   emit mannequinFitted(true);
 }

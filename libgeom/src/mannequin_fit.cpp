@@ -640,14 +640,32 @@ MannequinFit fitMannequin(Sex sex, const std::map<std::string, double>& measurem
   for (int build = 1;; ++build) {
     const Progress stage = progress.subRange(static_cast<double>(build - 1) / options.maxBuilds, static_cast<double>(build) / options.maxBuilds);
     stage.report(0.0, "building the body");
+    // A step whose body cannot be built (one part run into another, a section shrunk to
+    // nothing) or is no standing body any more ends the fit at the best body built before it:
+    // what was reached is kept, not lost with an error.
+    std::string failed;
     try {
       fit.mesh = buildMannequin(fit.parameters, options.chordalTolerance, options.maxEdgeLength);
     } catch (const InvalidInput& e) {
-      throw InvalidInput(std::string("mannequin: no body of these proportions can be built (") + e.what() +
-                         "): check the requested measurements against each other");
+      failed = std::string("no body of these proportions can be built (") + e.what() + ")";
     }
-    stage.report(0.7, "measuring it");
-    fit.measurement = measureBody(fit.mesh);
+    if (failed.empty()) {
+      stage.report(0.7, "measuring it");
+      try {
+        fit.measurement = measureBody(fit.mesh);
+      } catch (const InvalidInput& e) {
+        failed = std::string("the body built cannot be measured (") + e.what() + ")";
+      }
+    }
+    if (!failed.empty()) {
+      if (!best) throw InvalidInput("mannequin: " + failed + ": check the requested measurements against each other");
+      auto errors = std::move(fit.largestErrors);
+      fit = std::move(*best);
+      fit.builds = build - 1, fit.largestErrors = std::move(errors), fit.converged = false;
+      fit.stopped = "build " + std::to_string(build) + ": " + failed + "; the best body before it is kept";
+      best.reset();
+      break;
+    }
     if (build == 1) {
       for (const auto& [key, why] : fit.measurement.measurements.notMeasured) {
         if (measurements.count(key)) unmeasurable[key] = why;

@@ -105,3 +105,17 @@ TEST(CliMannequin, AnAcrossWidthOutOfReachIsReportedWithTheReason) {
   EXPECT_NE(r.err.find("across_back_width is out of the mannequin's reach"), std::string::npos) << r.err;
   EXPECT_NEAR(json["measurements"]["shoulder_width"]["value_mm"].get<double>(), 366.0, 3.0);
 }
+
+TEST(CliMannequin, AFitThatStopsEarlyWritesTheBestBodyAndSaysWhy) {
+  // A bust-point breadth no woman's bust can be widened to: a later step's body cannot be
+  // built, and the best one before it is written, with a warning and "stopped" in the JSON.
+  const CliRun r = fitWoman("wide_bust", R"({"bust_point_to_bust_point": {"value_mm": 260}})");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(json["converged"].get<bool>());
+  ASSERT_TRUE(json["stopped"].is_string()) << r.out;
+  EXPECT_NE(json["stopped"].get<std::string>().find("can be built"), std::string::npos);
+  EXPECT_NE(r.err.find("the fit stopped early"), std::string::npos) << r.err;
+  EXPECT_GT(fs::file_size(testFolder() / "wide_bust.ply"), 100000u);
+  EXPECT_GT(json["measurements"]["bust_point_to_bust_point"]["value_mm"].get<double>(), 150.0);
+}

@@ -14,6 +14,7 @@
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin_fit.hpp"
 #include "sartor/geom/mesh_io.hpp"
+#include "sartor/geom/mesh_validation.hpp"
 
 using namespace sartor::geom;
 
@@ -224,4 +225,27 @@ TEST(MannequinFit, APartialSetIsCompletedByRegressionOnTheStatureAndTheMainGirth
   EXPECT_THROW((void)completedSurveyTable(Sex::Female, {{"waist_size", 800.0}}), sartor::InvalidInput);
   EXPECT_THROW((void)completedSurveyTable(Sex::Female, {{"waist_girth", -5.0}}), sartor::InvalidInput);
   EXPECT_THROW((void)completedSurveyTable(Sex::Female, {{"hip_height", 1100.0}}), sartor::InvalidInput);  // above the table's waist
+}
+
+// A bust-point breadth far wider than a woman's bust can be made (260 mm against her 156):
+// widening the bust section step by step shrinks its depth to nothing at the sixth build,
+// which cannot be built. The fit ends there with the best body built before it, and says why.
+TEST(MannequinFit, AStepThatCannotBeBuiltEndsTheFitAtTheBestBodyBeforeIt) {
+  const std::map<std::string, double> request{{"bust_point_to_bust_point", 260.0}};
+  const auto start = std::chrono::steady_clock::now();
+  const MannequinFit fit = fitMannequin(Sex::Female, request);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  printFit("female", fit, ms);
+  std::printf("stopped: %s\n", fit.stopped.c_str());
+  EXPECT_FALSE(fit.converged);
+  ASSERT_FALSE(fit.stopped.empty());
+  EXPECT_NE(fit.stopped.find("no body of these proportions can be built"), std::string::npos) << fit.stopped;
+  EXPECT_LT(fit.builds, MannequinFitOptions{}.maxBuilds);
+  EXPECT_EQ(static_cast<int>(fit.largestErrors.size()), fit.builds);
+  // The body kept is a whole one, measured, and the best of those built: no farther from the
+  // request than the first.
+  EXPECT_TRUE(validateMesh(fit.mesh).watertight());
+  const double achieved = fit.measurements.at("bust_point_to_bust_point").achievedMm.value();
+  EXPECT_LE(std::abs(achieved - 260.0), std::abs(fit.largestErrors.front().second) + 1e-9);
+  EXPECT_DOUBLE_EQ(achieved, fit.measurement.measurements.valueMm("bust_point_to_bust_point").value());
 }

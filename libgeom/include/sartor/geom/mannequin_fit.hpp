@@ -45,6 +45,9 @@ struct MannequinFit {
   /// For each build, the steered key farthest from its request and how far (mm, signed).
   std::vector<std::pair<std::string, double>> largestErrors;
   bool converged = false;         ///< every steered request within its tolerance
+  /// Why the fit stopped before its builds were spent (a step's body could not be built: the
+  /// best body before it is the result); empty where it did not.
+  std::string stopped;
 };
 
 /// The measurement keys that fitMannequin steers towards a request; any other given key is
