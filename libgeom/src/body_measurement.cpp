@@ -370,9 +370,8 @@ class BodyMeasurer {
         missing("bust_point_" + side(s), "no trunk section below the armpits");
         continue;
       }
-      const Eigen::Vector3d peak = peaks.at(s);
-      if (std::abs(peak.x()) >= 0.03 * stature_) {
-        found("bust_point_" + side(s), peak, 0.7);
+      if (outOnItsSide(s)) {
+        found("bust_point_" + side(s), peaks.at(s), 0.7);
         continue;
       }
       // A flat chest: "most forward" finds the belly near the midline. Take the pectoral

@@ -145,7 +145,6 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   // and the shoulders fell 32°.) Each tilt is set by the levels its ends stand at, not by an
   // angle, so that a shorter body of the same girths keeps the notch under its neck.
   const double suprasternaleY = m("suprasternaleheight", cervicaleY - 0.041 * h), sag = 0.012 * h;
-  const auto tiltTo = [](MannequinSection& s, double rise, double depth) { s.tilt = std::atan2(rise, depth); };
   // The neck upright above the cervicale, a little forward of the line: the nape's hollow
   // above it is then clearly the back's most forward point, under which the engine looks for
   // the cervicale.
@@ -171,7 +170,7 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   t.push_back(section(cervicaleY - 0.024 * h, 0.56 * shoulder, 0.4 * chestD, 0.0, -0.1 * chestD)), t.back().name = "neck_root";
   t.back().sag = sag;
   moveFront(t.back(), neckFront);
-  tiltTo(t.back(), t.back().height - (suprasternaleY - 0.004 * h), t.back().halfDepth * (1.0 + t.back().asymmetry));
+  t.back().tilt = std::atan2(t.back().height - (suprasternaleY - 0.004 * h), t.back().halfDepth * (1.0 + t.back().asymmetry));
   // Neck and head: the head proportions (breadth, length, girth) of the female medians.
   const double headHeight = 0.13 * h, chin = h - headHeight;
   const double headBreadth = m("headbreadth", 0.0904 * h), headLength = m("headlength", 0.1168 * h);

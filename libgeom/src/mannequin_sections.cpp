@@ -65,22 +65,30 @@ double squarenessForGirth(MannequinSection section, double girth) {
   return 0.5 * (lo + hi);
 }
 
+namespace {
+
+// Ramanujan's second approximation, exact to well under 0.01 % for body sections.
+double ellipsePerimeter(double a, double b) {
+  const double h = (a - b) * (a - b) / ((a + b) * (a + b));
+  return std::numbers::pi * (a + b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));
+}
+
+// The section's depth spanning from `back` to `front` (mm, on the depth axis), its centre kept.
+void spanDepth(MannequinSection& s, double back, double front) {
+  s.halfDepth = 0.5 * (front - back), s.asymmetry = (front + back - 2.0 * s.centreZ) / (front - back);
+}
+
+}  // namespace
+
 Eigen::Vector2d ellipseAxesForGirth(double girth, double aspect) {
-  // Ramanujan's second approximation, exact to well under 0.01 % for body sections.
-  const double a = 1.0, b = aspect, h = (a - b) * (a - b) / ((a + b) * (a + b));
-  const double unit = std::numbers::pi * (a + b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));
-  const double scale = girth / unit;
-  return {scale * a, scale * b};
+  const double scale = girth / ellipsePerimeter(1.0, aspect);
+  return {scale, scale * aspect};
 }
 
 double semiAxisForGirth(double girth, double b) {
-  const auto perimeter = [](double a, double b) {
-    const double h = (a - b) * (a - b) / ((a + b) * (a + b));
-    return std::numbers::pi * (a + b) * (1.0 + 3.0 * h / (10.0 + std::sqrt(4.0 - 3.0 * h)));
-  };
-  if (!(perimeter(0.0, b) < girth)) return 0.0;
+  if (!(ellipsePerimeter(0.0, b) < girth)) return 0.0;
   double lo = 0.0, hi = girth;  // the perimeter grows with a
-  for (int i = 0; i < 60; ++i) (perimeter(0.5 * (lo + hi), b) < girth ? lo : hi) = 0.5 * (lo + hi);
+  for (int i = 0; i < 60; ++i) (ellipsePerimeter(0.5 * (lo + hi), b) < girth ? lo : hi) = 0.5 * (lo + hi);
   return 0.5 * (lo + hi);
 }
 
@@ -90,15 +98,9 @@ double backLevelOf(const MannequinSection& s) { return s.height + std::tan(s.til
 
 void tiltBackTo(MannequinSection& s, double level) { s.tilt = std::atan2(level - s.height, s.halfDepth * (1.0 - s.asymmetry)); }
 
-void moveBack(MannequinSection& s, double back) {
-  const double front = s.centreZ + s.halfDepth * (1.0 + s.asymmetry);
-  s.halfDepth = 0.5 * (front - back), s.asymmetry = (front + back - 2.0 * s.centreZ) / (front - back);
-}
+void moveBack(MannequinSection& s, double back) { spanDepth(s, back, s.centreZ + s.halfDepth * (1.0 + s.asymmetry)); }
 
-void moveFront(MannequinSection& s, double front) {
-  const double back = backOf(s);
-  s.halfDepth = 0.5 * (front - back), s.asymmetry = (front + back - 2.0 * s.centreZ) / (front - back);
-}
+void moveFront(MannequinSection& s, double front) { spanDepth(s, backOf(s), front); }
 
 void alignUpperBack(std::vector<MannequinSection>& trunk) {
   const auto named = [&](const char* name) {

@@ -38,8 +38,9 @@ void moveBack(MannequinSection& section, double back);
 /// The section's front moved to `front` (mm, on the depth axis), its back kept.
 void moveFront(MannequinSection& section, double front);
 
-/// The upper back straight from the shoulder blades to the back of the neck's base: the
-/// backs of the trunk's sections between them moved onto that line. The engine's cervicale is
+/// The upper back straight from the shoulder blades to the back of the neck's base, leaning
+/// forward at least 0.3 mm a mm: the backs of the trunk's sections between them moved onto
+/// that line. The engine's cervicale is
 /// the sharpest bend of the back into the neck, and a section standing out of the line or
 /// short of it bends the back there instead. The standard mannequin is built so, and a fit
 /// keeps it so after each of its steps. Needs sections named "shoulder_blades" and

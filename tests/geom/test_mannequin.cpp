@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <numbers>
 
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
@@ -161,7 +162,7 @@ TEST_P(MannequinBody, TheNeckBaseIsATiltedLoopAboveFallingShoulders) {
     const double t = (snp->position.z() - c7->position.z()) / (fnp->position.z() - c7->position.z());
     const double line = c7->position.y() + t * (fnp->position.y() - c7->position.y());
     const double below = line - snp->position.y();
-    const double fall = std::atan2(snp->position.y() - acromion->position.y(), std::abs(acromion->position.x() - snp->position.x())) * 180.0 / M_PI;
+    const double fall = std::atan2(snp->position.y() - acromion->position.y(), std::abs(acromion->position.x() - snp->position.x())) * 180.0 / std::numbers::pi;
     std::printf("%-7s %-5s side neck point %.1f mm below the cervicale-front neck point line; shoulder falls %.1f°\n", name(sex), side, below, fall);
     EXPECT_GT(below, 5.0) << side;
     EXPECT_LT(below, 25.0) << side;
