@@ -93,9 +93,10 @@ constexpr SectionControl kControls[] = {
 
 // The heights the fit moves: key and the landmark whose y the engine reports for it.
 constexpr const char* kSteeredHeights[] = {"knee_height", "crotch_height", "hip_height", "waist_height", "cervicale_height"};
-// The lengths that the shape sets (adjustShapes), and those that a level sets where the
-// level's own height is not asked for (key, the height that takes its place).
-constexpr const char* kSteeredLengths[] = {"bust_point_to_bust_point", "shoulder_length", "across_back_width", "across_front_width"};
+// The lengths that the shape sets (adjustShapes, adjustLengthsBetweenLevels), and those that a
+// level sets where the level's own height is not asked for (key, the height that takes its place).
+constexpr const char* kSteeredLengths[] = {"bust_point_to_bust_point", "shoulder_length",     "across_back_width",
+                                           "across_front_width",       "total_crotch_length", "front_neck_to_waist"};
 constexpr std::pair<const char*, const char*> kLevelLengths[] = {{"outside_leg_length", "waist_height"}, {"back_neck_to_waist", "cervicale_height"}};
 
 // A man's bust points are the peaks of flat pectorals, which move by steps as the chest
@@ -126,11 +127,12 @@ double hat(const std::vector<double>& nodes, size_t j, double y) {
 
 constexpr double kLargestStep = 1.0 / 6.0;  // relative change of a section's size per step
 constexpr double kLargestShift = 40.0;      // of a level per step (mm)
+constexpr double kDamping = 0.05;           // of JᵀJ's diagonal, added to it
 constexpr double kDeadband = 0.3;           // of a key's tolerance: a residual inside it is not stepped on
 constexpr int kFullSteps = 6;               // builds after which the steps are damped
 constexpr double kLateReach = 0.6;          // of each residual, for a damped step
-// The depth of a side of the trunk that the across widths set, of the first body's: a flatter
-// or rounder back or front than this is no longer a human one.
+// The depth of a side of the trunk that the across widths set, and of the seat that the
+// crotch length sets, of the first body's: a flatter or rounder one is no longer human.
 constexpr double kFlattest = 0.55, kRoundest = 1.5;
 // The neck base's girth changes 0.4 of its width's relative change and 0.6 of its depth's.
 constexpr double kNeckBaseDepthPerWidth = 0.67;
@@ -149,6 +151,7 @@ class Fitter {
     adjustLengths(p, m);
     adjustShapes(p, m);
     moveHeights(p, m);
+    adjustLengthsBetweenLevels(p, m);
     keepArmsApart(p);
     alignUpperBack(p.trunk);
   }
@@ -205,8 +208,12 @@ class Fitter {
       // At most halved or doubled a step, and halved where the step did nothing: one step
       // whose landmark jumped (the arm's length, 4 times the prediction) set the gain to 4, and
       // the steps after it were too small to move the key at all.
-      if (ratio > 0.1 && ratio < 10.0) gain_[key] = std::clamp(gain(key) * std::clamp(ratio, 0.5, 2.0), 0.25, 4.0);
-      else if (std::abs(ratio) <= 0.1) gain_[key] = std::clamp(gain(key) * 0.5, 0.25, 4.0);
+      // An across width's folds move with the arms, which other keys' steps move too: its gain
+      // stays within 1/2–2 (learnt from those moves it went to 3, and its steps to nothing).
+      const bool across = key == "across_back_width" || key == "across_front_width";
+      const double lo = across ? 0.5 : 0.25, hi = across ? 2.0 : 4.0;
+      if (ratio > 0.1 && ratio < 10.0) gain_[key] = std::clamp(gain(key) * std::clamp(ratio, 0.5, 2.0), lo, hi);
+      else if (std::abs(ratio) <= 0.1) gain_[key] = std::clamp(gain(key) * 0.5, lo, hi);
     }
     pending_.clear();
   }
@@ -296,7 +303,13 @@ class Fitter {
       }
       r(i) = settled(key, *requested(key) - measured);
     }
-    Eigen::VectorXd delta = J.colPivHouseholderQr().solve(r);
+    // Levenberg–Marquardt's damping (Marquardt's scaling, the diagonal of JᵀJ): two girths
+    // taken at nearly one level (a man's chest 10 mm above his bust points, where his arms
+    // leave the trunk low) make two nearly equal rows, and the undamped solve grew one section
+    // and shrank its neighbour by a sixth each, the chest girth going 170 mm short.
+    Eigen::MatrixXd A = J.transpose() * J;
+    A.diagonal() *= 1.0 + kDamping;
+    Eigen::VectorXd delta = A.ldlt().solve(J.transpose() * r);
     // A step that changes a section by more than a sixth is the linear model's guess far from
     // where it holds: take it in parts (section by section, so that one ill-conditioned
     // section does not hold back the others).
@@ -407,9 +420,10 @@ class Fitter {
   // bust section's width at the same girth (the bust-point breadth) and the width of the neck's base (the
   // shoulder length, from the side neck point at its side). Each slope, d key /
   // d change of the key, was measured on the standard bodies; it is learnt as a girth's gain
-  // is; and the across widths (acrossWidths). (The armscye by the arm's top and the crotch
-  // length by the depth below the hip were tried the same way: the armpit fold points and
-  // the hip level they move jump between bends, and the fits did not converge.)
+  // is; and the across widths (acrossWidths). (The armscye was tried by the arm's top and
+  // by the arm and the armpit set lower: the armpit, where the arm leaves the trunk, and the
+  // fold points moved by steps of 20–30 mm, the chest girth under them with them, and a
+  // quarter of the grid's fits did not converge.)
   void adjustShapes(MannequinParameters& p, const BodyMeasurement& m) {
     const auto shape = [&](const char* key, double slope, const auto& apply) {
       const auto target = requested(key), measured = m.measurements.valueMm(key);
@@ -443,6 +457,65 @@ class Fitter {
       const double back = backOf(base), front = back + 2.0 * base.halfDepth * (1.0 - kNeckBaseDepthPerWidth * c);
       base.halfWidth = width;
       moveFront(base, front);
+    });
+  }
+
+  // The lengths that run between two levels, steered by a shape once the heights have moved
+  // (moveHeights): what the levels' own moves do to them (the front neck to the waist as the
+  // front neck point's level less the waist's; the crotch length twice the waist's less the
+  // crotch's) is taken off their residuals first, or the first step, which moves the levels
+  // most, overshot by 20–40 mm.
+  void adjustLengthsBetweenLevels(MannequinParameters& p, const BodyMeasurement& m) {
+    const auto level = [&](const char* name) -> std::optional<double> {
+      const Landmark* l = m.landmarks.find(name);
+      return l ? std::optional(l->position.y()) : std::nullopt;
+    };
+    const auto waist = level("waist_side_left"), crotch = level("crotch"), neckFront = level("front_neck_point");
+    const auto shift = [&](const std::optional<double>& y) { return y ? mapHeight(*y) - *y : 0.0; };
+    // Each slope, d key / d change of the key, measured on the standard bodies, learnt as a
+    // girth's gain is.
+    const auto shape = [&](const char* key, double slope, double byLevels, const auto& apply) {
+      const auto target = requested(key), measured = m.measurements.valueMm(key);
+      if (!target || !measured) return;
+      const double d = slope * gain(key) * *measured;
+      const double change = std::clamp(settled(key, *target - *measured - byLevels) / d, -kLargestStep, kLargestStep);
+      pending_[key] = {*measured + byLevels, d * change};
+      apply(change);
+    };
+    const auto named = [&](const char* name) -> MannequinSection& { return sectionNamed(p.trunk, name); };
+    shape("total_crotch_length", 0.6, 2.0 * (shift(waist) - shift(crotch)), [&](double c) {
+      // The seat deeper and narrower at the same girths, from between the thighs up to midway
+      // to the waist: the tape runs down its front and up its back. Deeper, all of it goes
+      // together, so that the greatest protrusion behind (the hip level) stays at the hip
+      // section; shallower, its front alone comes in, three times as far (a flatter back let the
+      // sections above the hip stand out behind it, and the hip level went 140 mm up to them).
+      // Within kFlattest–kRoundest of the first body's depth.
+      const double depth = std::clamp(deepened("total_crotch_length") * (1.0 + c), kFlattest, kRoundest);
+      const double factor = depth / deepened("total_crotch_length");
+      deepened_["total_crotch_length"] = depth;
+      const double limit = 0.5 * (named("hip").height + named("waist").height) + 1.0;
+      for (MannequinSection& s : p.trunk) {
+        if (s.height > limit) continue;
+        const double back = backOf(s), front = s.centreZ + s.halfDepth * (1.0 + s.asymmetry);
+        if (factor >= 1.0) {
+          reshapeKeepingGirth(s, s.centreZ - factor * (s.centreZ - back), s.centreZ + factor * (front - s.centreZ));
+        } else {
+          reshapeKeepingGirth(s, back, s.centreZ + std::max(0.3, 3.0 * factor - 2.0) * (front - s.centreZ));
+        }
+      }
+    });
+    shape("front_neck_to_waist", 0.45, shift(neckFront) - shift(waist), [&](double c) {
+      // The bust forward (or back) with its girths as they are, the sections below and above
+      // it half as far: the tape from the front neck point over the bust to the waist bulges
+      // further out, the neck and the waist staying (the bust and the underbust alone moved
+      // the fold under the bust and a man's pectoral peaks by steps). At most a third of the
+      // bust's half-depth either way; a woman's a tenth back (further back her breasts flatten
+      // and the bust points run in to the midline).
+      const double L = *m.measurements.valueMm("front_neck_to_waist"), most = named("bust").halfDepth / 3.0;
+      const double forward = std::clamp(forward_ + c * L, p.sex == Sex::Female ? -0.3 * most : -most, most);
+      named("bust").centreZ += forward - forward_;
+      for (const char* name : {"underbust", "chest"}) named(name).centreZ += 0.5 * (forward - forward_);
+      forward_ = forward;
     });
   }
 
@@ -501,13 +574,8 @@ class Fitter {
         throw InvalidInput(s.str());
       }
     }
-    const auto map = [&](double y) {
-      size_t k = 1;
-      while (k + 1 < points.size() && y > points[k].first) ++k;
-      const auto& [x0, y0] = points[k - 1];
-      const auto& [x1, y1] = points[k];
-      return y0 + (y - x0) * (y1 - y0) / (x1 - x0);
-    };
+    heightMap_ = points;
+    const auto map = [&](double y) { return mapHeight(y); };
     // A tilted section's back moves with the map too, so that its tilt stays the body's (a
     // taller neck over the same girths is turned less).
     for (MannequinSection& s : p.trunk) {
@@ -520,6 +588,18 @@ class Fitter {
     p.stature = points.back().second;
   }
 
+  // Where the last step's height map puts the level y (mm): piecewise linear through its
+  // points; y itself before any step.
+  double mapHeight(double y) const {
+    const auto& points = heightMap_;
+    if (points.size() < 2) return y;
+    size_t k = 1;
+    while (k + 1 < points.size() && y > points[k].first) ++k;
+    const auto& [x0, y0] = points[k - 1];
+    const auto& [x1, y1] = points[k];
+    return y0 + (y - x0) * (y1 - y0) / (x1 - x0);
+  }
+
   // A residual well inside its tolerance is left alone: a key that is done stays a fixed
   // point for the others' steps instead of being nudged, with them, by its own.
   double settled(const std::string& key, double r) const { return std::abs(r) < kDeadband * tolerance(key, options_) ? 0.0 : reach_ * r; }
@@ -528,7 +608,9 @@ class Fitter {
   const MannequinFitOptions& options_;
   double reach_ = 1.0;                                        // of each residual, for a step
   std::map<std::string, double> gain_;                        // by key, 1 until a step says otherwise
-  std::map<std::string, double> deepened_;                    // across widths: their side's depth, of the first body's
+  std::map<std::string, double> deepened_;                    // across widths, the seat: their depth, of the first body's
+  std::vector<std::pair<double, double>> heightMap_;         // the last step's: (measured, requested) levels
+  double forward_ = 0.0;                                      // mm: the bust moved forward for the front length
   std::map<std::string, std::pair<double, double>> pending_;  // by key: measured, predicted change
 };
 

@@ -92,6 +92,12 @@ double semiAxisForGirth(double girth, double b) {
   return 0.5 * (lo + hi);
 }
 
+void reshapeKeepingGirth(MannequinSection& s, double back, double front) {
+  const double girth = ellipsePerimeter(s.halfWidth, s.halfDepth);
+  spanDepth(s, back, front);
+  if (const double a = semiAxisForGirth(girth, s.halfDepth); a > 0.0) s.halfWidth = a;
+}
+
 double backOf(const MannequinSection& s) { return s.centreZ - s.halfDepth * (1.0 - s.asymmetry); }
 
 double backLevelOf(const MannequinSection& s) { return s.height + std::tan(s.tilt) * s.halfDepth * (1.0 - s.asymmetry); }

@@ -33,6 +33,10 @@ constexpr double kKneecapHeight = 0.5;
 /// The section turned about its width axis (tilt) so that its back stands at `level`.
 void tiltBackTo(MannequinSection& section, double level);
 
+/// The section's depth spanning from `back` to `front` (mm, on the depth axis), its width
+/// changed by what keeps its ellipse's perimeter: the same girth, another shape.
+void reshapeKeepingGirth(MannequinSection& section, double back, double front);
+
 /// The section's back moved to `back` (mm, on the depth axis), its front kept.
 void moveBack(MannequinSection& section, double back);
 /// The section's front moved to `front` (mm, on the depth axis), its back kept.

@@ -2,6 +2,7 @@
 // back what was asked within 2 mm for girths and 3 mm for lengths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +33,11 @@ void printFit(const char* title, const MannequinFit& fit, double ms) {
   }
 }
 
+bool isGirthKey(const std::string& key) {
+  const MeasurementDefinition* d = findMeasurement(key);
+  return d && (d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth);
+}
+
 }  // namespace
 
 TEST(MannequinFit, AWomanOfGivenStatureAndTrunkGirths) {
@@ -60,7 +66,10 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
     for (int i = 0; i < 10; ++i) {
       const double s = 0.92 + 0.04 * (i % 5), g = i < 5 ? 0.9 + 0.02 * i : 1.0 + 0.03 * (i - 5);
       std::map<std::string, double> request;
-      for (const std::string& key : steeredMeasurementKeys()) {
+      // The armscye, which is not steered yet, is asked too and reported.
+      std::vector<std::string> keys = steeredMeasurementKeys();
+      if (std::find(keys.begin(), keys.end(), "armscye_girth") == keys.end()) keys.emplace_back("armscye_girth");
+      for (const std::string& key : keys) {
         const auto v = base.measurement.measurements.valueMm(key);
         if (!v || key == "inside_leg_length") continue;
         const MeasurementDefinition* d = findMeasurement(key);
@@ -71,12 +80,20 @@ TEST(MannequinFit, RoundTripOnAGridOfTwentyBodies) {
         // x biacromial breadth^0.55 (least squares of log interscye I and II over the 1,986,
         // averaged); the front, which the survey lacks, is taken to go as the back does.
         if (key == "across_back_width" || key == "across_front_width") k = std::pow(g, 0.4) * std::pow(s, 0.55);
+        // The crotch length: ANSUR II's women's, from the omphalion, goes as buttock girth^0.50
+        // x stature^0.41 (least squares of the logs over the 1,986).
+        if (key == "total_crotch_length") k = std::pow(g, 0.5) * std::pow(s, 0.41);
         // Shape: a fuller or slimmer waist and hip for the same size.
         if (key == "waist_girth") k *= 1.0 + 0.03 * std::sin(1.7 * i);
         if (key == "hip_girth") k *= 1.0 - 0.03 * std::cos(1.3 * i);
         if (key == "waist_height") k *= 1.0 + 0.005 * std::sin(2.1 * i);
         request[key] = *v * k;
       }
+      // The lengths that run from the waist go with its shift: the front neck to the waist
+      // once, the crotch length (down the front and up the back) twice.
+      const double waistShift = request.at("waist_height") - s * *base.measurement.measurements.valueMm("waist_height");
+      request.at("front_neck_to_waist") -= waistShift;
+      request.at("total_crotch_length") += 2.0 * waistShift;
       // The knee is a landmark of its own (the kneecap), steered as the other heights are.
       ASSERT_TRUE(request.count("knee_height"));
       const auto start = std::chrono::steady_clock::now();
@@ -184,6 +201,32 @@ TEST(MannequinFit, TheAcrossWidthsAreSteeredApartFromTheGirths) {
     for (const auto& [key, value] : request) {
       EXPECT_TRUE(fit.measurements.at(key).steered) << key;
       EXPECT_NEAR(fit.measurements.at(key).achievedMm.value_or(NAN), value, key == std::string("across_back_width") || key == std::string("across_front_width") || key == std::string("stature") ? 3.0 : 2.0) << key;
+    }
+  }
+}
+
+// The lengths between two levels, apart from those levels: a longer or shorter crotch length
+// than the default body's at the same waist and crotch heights and hip girth (the seat deeper
+// or flatter), and a longer or shorter front neck to the waist at the same waist and neck
+// (the bust further forward or back); the heights and girths stay where they were asked.
+TEST(MannequinFit, TheCrotchAndFrontLengthsAreSteeredApartFromTheirLevels) {
+  for (const Sex sex : {Sex::Female, Sex::Male}) {
+    const MannequinFit base = fitMannequin(sex, {});
+    for (const double sign : {1.0, -1.0}) {
+      std::map<std::string, double> request;
+      for (const char* key : {"stature", "cervicale_height", "waist_height", "crotch_height", "hip_girth", "waist_girth", "bust_girth",
+                              "total_crotch_length", "front_neck_to_waist"}) {
+        request[key] = base.measurement.measurements.valueMm(key).value();
+      }
+      request["total_crotch_length"] += sign * 25.0, request["front_neck_to_waist"] += sign * 8.0;
+      const auto start = std::chrono::steady_clock::now();
+      const MannequinFit fit = fitMannequin(sex, request);
+      printFit(sex == Sex::Female ? "female" : "male", fit, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      EXPECT_TRUE(fit.converged);
+      for (const auto& [key, value] : request) {
+        EXPECT_TRUE(fit.measurements.at(key).steered) << key;
+        EXPECT_NEAR(fit.measurements.at(key).achievedMm.value_or(NAN), value, isGirthKey(key) ? 2.0 : 3.0) << key << " asked " << sign;
+      }
     }
   }
 }
