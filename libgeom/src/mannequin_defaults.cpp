@@ -87,7 +87,10 @@ std::vector<MannequinSection> trunkSections(const Table& m, Sex sex) {
   // The survey's chest girth is taken over the bust points: the bust section. A woman's has
   // breasts standing forward of it (GarmentCode's mean woman: underbust 0.83 of the bust).
   MannequinSection chest = section(chestY, 0.5 * m("chestbreadth", 0.285 * chestGirth), chestD, female ? 0.05 : 0.05);
-  chest.bust = (female ? 0.2 : 0.1) * chestD;  // a man's pectorals stand forward a little
+  // A man's pectorals stand forward a little, 0.13 of the chest's half-depth: his bust points
+  // are their peaks and his underbust is taken 0.035 of the stature below them; at 0.1 a fit
+  // of the tall, broad-shouldered man of the grid did not settle his underbust.
+  chest.bust = (female ? 0.2 : 0.13) * chestD;
   chest = withGirth(chest, chestGirth);
   // Above the waist, whose level is the trunk's narrowest.
   const double underbustGirth = m("underbustcircumference", std::max((female ? 0.83 : 0.905) * chestGirth, waistGirth + 0.05 * chestGirth));

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <cstdlib>
 #include <string_view>
 
 #include "mannequin_sections.hpp"
@@ -99,10 +100,10 @@ constexpr const char* kSteeredLengths[] = {"bust_point_to_bust_point", "shoulder
                                            "across_front_width",       "total_crotch_length", "front_neck_to_waist"};
 constexpr std::pair<const char*, const char*> kLevelLengths[] = {{"outside_leg_length", "waist_height"}, {"back_neck_to_waist", "cervicale_height"}};
 
-// A man's bust points are the peaks of flat pectorals, which move by steps as the chest
-// changes, and his underbust level with them (0.035 of the stature below): for him these
-// two are reported, not steered.
-bool steeredFor(Sex sex, std::string_view key) { return !(sex == Sex::Male && (key == "bust_point_to_bust_point" || key == "underbust_girth")); }
+// A man's bust points are the peaks of flat pectorals: on a broad chest they jump between
+// two places 20–30 mm apart as the bust's width changes, so his bust-point breadth is reported,
+// not steered.
+bool steeredFor(Sex sex, std::string_view key) { return !(sex == Sex::Male && key == "bust_point_to_bust_point"); }
 
 double tolerance(const std::string& key, const MannequinFitOptions& o) { return isGirth(key) ? o.girthTolerance : o.lengthTolerance; }
 
