@@ -24,6 +24,7 @@ add_library(sartor_geom
   src/mannequin_sections.cpp
   src/mesh.cpp
   src/measurement_set.cpp
+  src/mesh_components.cpp
   src/mesh_io.cpp
   src/mesh_patches.cpp
   src/mesh_union.cpp

@@ -32,7 +32,10 @@ add_library(sartor_scan
   src/synthetic_scene.cpp
   src/synthetic_source.cpp
   src/temporal_average.cpp
+  src/tsdf_volume.cpp
   src/turntable.cpp)
+# The TSDF's voxel loops: vectorised and without errno on the square root, as the depth-to-points loops.
+set_source_files_properties(src/tsdf_volume.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_scan

@@ -35,3 +35,10 @@ target_link_libraries(bench_synthetic_sensor PRIVATE sartor::scan sartor::geom)
 
 sartor_add_benchmark(bench_depth_points bench_depth_points.cpp)
 target_link_libraries(bench_depth_points PRIVATE sartor::scan sartor::geom)
+
+sartor_add_benchmark(bench_tsdf bench_tsdf.cpp)
+target_link_libraries(bench_tsdf PRIVATE sartor::scan sartor::geom nlohmann_json::nlohmann_json)
+target_include_directories(bench_tsdf PRIVATE ${PROJECT_SOURCE_DIR}/tests/scan)  # the analytic scenes
+target_compile_definitions(bench_tsdf PRIVATE
+  SARTOR_PEERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peers"
+  SARTOR_BENCH_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -17,7 +17,8 @@ sartor_add_gtest(test_scan unit
   test_synthetic_capture.cpp
   test_synthetic_scene.cpp
   test_synthetic_sensor.cpp
-  test_temporal_average.cpp)
+  test_temporal_average.cpp
+  test_tsdf_volume.cpp)
 target_link_libraries(test_scan PRIVATE sartor::scan nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_aruco)
 # OpenNI2 in test_scan loads the build tree's private runtime and its drivers (see
 # cmake/SartorOpenNI2.cmake): the synthetic sensor's driver must be built first.
