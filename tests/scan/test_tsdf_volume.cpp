@@ -13,6 +13,7 @@
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh.hpp"
 #include "sartor/geom/mesh_components.hpp"
+#include "sartor/scan/camera_intrinsics.hpp"
 #include "sartor/scan/synthetic_capture.hpp"
 #include "sartor/scan/tsdf_volume.hpp"
 #include "synthetic_scenes.hpp"
@@ -78,6 +79,35 @@ TEST(TsdfVolume, AWallSeenHeadOnHoldsTheDistanceAlongEachRay) {
   EXPECT_EQ(centre, Eigen::Vector3d(0, 0, 1000));
   EXPECT_NEAR(volume.distance(50, 50, 10), 0.5 * (0.0 + (996.0 - 1000.0) / 8.0), 1e-6);
   EXPECT_EQ(volume.weight(50, 50, 10), 2.0f);
+}
+
+// A lens with strong distortion: each voxel is fused through the pixel OpenCV's projectPoints
+// puts it at. The frame returns on the pixels of one colour of a checkerboard only, so a
+// voxel is seen exactly where its pixel is one of those.
+TEST(TsdfVolume, VoxelsAreProjectedThroughTheLensDistortion) {
+  DepthFrame frame = wallAt(1000);
+  frame.intrinsics.distortion = {-0.25, 0.1, 0.002, -0.001, -0.02};
+  for (int v = 0; v < frame.depth.height; ++v) {
+    for (int u = 0; u < frame.depth.width; ++u) frame.depth.at(u, v) = (u + v) % 2 == 0 ? 1000 : 0;
+  }
+  TsdfVolume volume(Eigen::AlignedBox3d(Eigen::Vector3d(-500, -380, 990), Eigen::Vector3d(500, 380, 994)));
+  volume.integrate(frame, Eigen::Isometry3d::Identity());
+  int checked = 0, wrong = 0;
+  for (int j = 0; j < volume.dimensions().y(); j += 3) {
+    for (int i = 0; i < volume.dimensions().x(); i += 3) {
+      const Eigen::Vector3d p = volume.voxelCentre(i, j, 0);
+      const Eigen::Vector2d px = projectToPixels(frame.intrinsics, std::vector{p}).front();
+      // Away from the rounding's ties, where float and double may round apart.
+      if (std::abs(px.x() - std::floor(px.x()) - 0.5) < 0.01 || std::abs(px.y() - std::floor(px.y()) - 0.5) < 0.01) continue;
+      const long u = std::lround(px.x()), v = std::lround(px.y());
+      if (u < 0 || v < 0 || u >= frame.depth.width || v >= frame.depth.height) continue;
+      ++checked;
+      wrong += (volume.weight(i, j, 0) > 0.0f) != ((u + v) % 2 == 0);
+    }
+  }
+  std::printf("%d voxels checked against cv::projectPoints, %d seen through another pixel\n", checked, wrong);
+  EXPECT_GT(checked, 5000);
+  EXPECT_EQ(wrong, 0);
 }
 
 // A ball of 150 mm on a turntable, 24 views from 1.5 m with the sensor's default error model
