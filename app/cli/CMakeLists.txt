@@ -14,6 +14,7 @@ add_executable(sartor_cli
   mesh_command.cpp
   output.cpp
   scan_cloud_command.cpp
+  scan_reconstruct_command.cpp
   scan_record_command.cpp
   section_command.cpp
   points_csv.cpp

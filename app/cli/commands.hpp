@@ -27,6 +27,8 @@ void addScanCommand(CLI::App& app, const Output& output, Action& action);
 /// `scan record` and `scan cloud` under the `scan` subcommand.
 void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action);
 void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action);
+/// `scan reconstruct` under the `scan` subcommand.
+void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& action);
 
 /// `--version`'s text and JSON.
 void printVersion(const Output& output);

@@ -50,6 +50,7 @@ void addScanCommand(CLI::App& app, const Output& output, Action& action) {
   });
   addScanRecordCommand(*scan, output, action);
   addScanCloudCommand(*scan, output, action);
+  addScanReconstructCommand(*scan, output, action);
 }
 
 }  // namespace sartor::cli

@@ -1,0 +1,79 @@
+// sartor-cli scan reconstruct: a turntable session of a ball, recorded by scan record, fused
+// into one surface on the ball; and sessions that cannot be fused, refused by name.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstdio>
+
+#include "../scan/synthetic_scenes.hpp"
+#include "cli_runner.hpp"
+#include "sartor/geom/mesh_io.hpp"
+#include "sartor/scan/capture_session.hpp"
+#include "sartor/scan/synthetic_sensor.hpp"
+
+using sartor::testing::cli;
+using sartor::testing::emptyTestFolder;
+using sartor::testing::testFolder;
+
+TEST(CliScanReconstruct, ATurntableSessionOfABallFusesOntoTheBall) {
+  const Eigen::Vector3d centre(0.0, 1000.0, 0.0);
+  const auto mesh = testFolder() / "reconstruct_ball.ply";
+  sartor::geom::writeMesh(mesh, sartor::scan::test::icosphere(centre, 150.0, 5));
+  const auto folder = emptyTestFolder("reconstruct_ball");
+  ASSERT_EQ(cli("scan record --synthetic " + mesh.string() + " --turntable 12 --distance 1500 -o " + folder.string()).exitCode, 0);
+
+  const auto surfaceFile = testFolder() / "reconstruct_ball_surface.ply";
+  const auto run = cli("scan reconstruct " + folder.string() + " --voxel 3 -o " + surfaceFile.string() + " --format json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["views_fused"], 12);
+  EXPECT_EQ(j["method"], "tsdf");
+  EXPECT_EQ(j["truncation_mm"], 12.0);
+  for (const char* stage : {"clean_up", "fusion", "surface"}) EXPECT_GT(j["times_ms"][stage].get<double>(), 0.0) << stage;
+  const sartor::geom::TriangleMesh surface = sartor::geom::readMesh(surfaceFile).mesh;
+  ASSERT_EQ(surface.nFaces(), j["faces"].get<long long>());
+  std::vector<double> off;
+  for (Eigen::Index v = 0; v < surface.nVertices(); ++v) off.push_back(std::abs((surface.vertices.row(v).transpose() - centre).norm() - 150.0));
+  std::sort(off.begin(), off.end());
+  double mean = 0.0;
+  for (double d : off) mean += d / static_cast<double>(off.size());
+  std::printf("%zu vertices from 12 views at 1.5 m, 3 mm voxels: distance to the ball mean %.2f mm, 95th percentile %.2f mm; %lld boundary edges\n",
+              off.size(), mean, off[off.size() * 95 / 100], j["boundary_edges"].get<long long>());
+  EXPECT_LT(mean, 1.0);
+  EXPECT_LT(off[off.size() * 95 / 100], 3.0);
+  // The ball's whole girth is there: vertices all round it at its equator.
+  int quadrants[4] = {0, 0, 0, 0};
+  for (Eigen::Index v = 0; v < surface.nVertices(); ++v) {
+    const Eigen::Vector3d d = surface.vertices.row(v).transpose() - centre;
+    if (std::abs(d.y()) < 10.0) ++quadrants[(d.x() > 0.0 ? 1 : 0) + (d.z() > 0.0 ? 2 : 0)];
+  }
+  for (int q : quadrants) EXPECT_GT(q, 100);
+}
+
+TEST(CliScanReconstruct, ASessionWithoutFramesOrReturnsIsRefusedByName) {
+  const auto missing = cli("scan reconstruct " + (testFolder() / "no_such_session").string() + " -o " + (testFolder() / "x.ply").string());
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.err.find("no_such_session"), std::string::npos) << missing.err;
+
+  const auto empty = emptyTestFolder("reconstruct_empty");
+  {
+    sartor::scan::SessionWriter writer(empty, sartor::scan::SessionSensor{"synth://turntable", "nothing", sartor::scan::primeSenseIntrinsics()});
+    (void)writer.addView(sartor::scan::SessionView{});
+  }
+  const auto none = cli("scan reconstruct " + empty.string() + " -o " + (testFolder() / "x.ply").string());
+  EXPECT_EQ(none.exitCode, 1);
+  EXPECT_NE(none.err.find("has no frames to fuse"), std::string::npos) << none.err;
+
+  // A room too far away: every return beyond the depth range.
+  const auto folder = emptyTestFolder("reconstruct_far");
+  const auto mesh = testFolder() / "reconstruct_far_ball.ply";
+  sartor::geom::writeMesh(mesh, sartor::scan::test::icosphere({0.0, 1000.0, 0.0}, 150.0, 3));
+  ASSERT_EQ(cli("scan record --synthetic " + mesh.string() + " --turntable 2 --distance 1500 -o " + folder.string()).exitCode, 0);
+  const auto far = cli("scan reconstruct " + folder.string() + " --max-depth 1000 -o " + (testFolder() / "x.ply").string());
+  EXPECT_EQ(far.exitCode, 1);
+  EXPECT_NE(far.err.find("no view of"), std::string::npos) << far.err;
+  EXPECT_NE(far.err.find("an empty room?"), std::string::npos) << far.err;
+}
