@@ -3,6 +3,7 @@
 // keeps each view's returns within the depth range and above the floor where one is seen,
 // fuses them at the calibrated poses (no ICP refinement yet) and keeps the surface's large
 // components; holes where no view saw the body stay open.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -17,6 +18,7 @@
 #include "sartor/scan/floor_plane.hpp"
 #include "sartor/scan/organised_cloud.hpp"
 #include "sartor/scan/point_cloud.hpp"
+#include "sartor/scan/structured_light_model.hpp"
 #include "sartor/scan/temporal_average.hpp"
 #include "sartor/scan/tsdf_volume.hpp"
 
@@ -51,7 +53,9 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
   command->add_option("session", args->session, "A session folder (scan record)")->required();
   command->add_option("--method", args->method, "tsdf (volumetric fusion of the depth frames)")->check(CLI::IsMember({"tsdf"}))->capture_default_str();
   command->add_option("--voxel", args->voxel, "The fusion grid's spacing (mm)")->check(CLI::Range(0.5, 50.0))->capture_default_str();
-  command->add_option("--truncation", args->truncation, "The band fused either side of the surface (mm; default four voxels)")
+  command->add_option("--truncation", args->truncation,
+                      "The band fused either side of the surface (mm; default four voxels, or three times the sensor's noise at the "
+                      "views' median depth where that is more)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--min-depth", args->minDepth, "Nearer returns are left out (mm)")->capture_default_str();
   command->add_option("--max-depth", args->maxDepth, "Farther returns are left out (mm): the room behind the subject")->capture_default_str();
@@ -68,6 +72,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       scan::OrganisedCloudBuilder builder(cloudOptions);
       scan::OrganisedCloud cloud;
       std::vector<std::pair<scan::DepthFrame, Eigen::Isometry3d>> kept;
+      std::vector<float> depths;  // of every 16th return kept, for the median
       Eigen::AlignedBox3d box;
       int floors = 0;
       const geom::Progress progress = Output::progress();
@@ -93,7 +98,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
             continue;
           }
           box.extend(view.cameraToSubject * p.cast<double>());
-          ++points;
+          if (++points % 16 == 0) depths.push_back(p.z());
         }
         if (points == 0) {
           Output::warning("view " + std::to_string(v) + ": no returns within " + std::to_string(static_cast<int>(args->minDepth)) + "–" +
@@ -107,7 +112,12 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       const double cleanMs = msSince(start);
       // Fusion, in the box of what the views saw and two truncations round it.
       scan::TsdfOptions options;
-      options.voxelSize = args->voxel, options.truncation = args->truncation > 0.0 ? args->truncation : 4.0 * args->voxel;
+      // A band narrower than the noise drops the samples furthest behind the surface and pulls
+      // it in (2.3 m away, σ 8 mm: the mannequin's girths came out 10–15 mm short at 16 mm).
+      std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2), depths.end());
+      const double medianDepth = depths.empty() ? 0.0 : depths[depths.size() / 2];
+      options.voxelSize = args->voxel;
+      options.truncation = args->truncation > 0.0 ? args->truncation : std::max(4.0 * args->voxel, 3.0 * scan::StructuredLightModel{}.sigma(medianDepth));
       options.maxDepth = args->maxDepth;
       box = Eigen::AlignedBox3d(box.min().array() - 2.0 * options.truncation, box.max().array() + 2.0 * options.truncation);
       const auto fuseStart = Clock::now();
@@ -128,7 +138,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       text.precision(0);
       text << std::fixed << "wrote " << args->output << ": " << surface.nVertices() << " vertices, " << surface.nFaces() << " faces from " << kept.size()
            << " of " << s.views.size() << " views (" << floors << " with a floor removed), " << n.x() << "×" << n.y() << "×" << n.z() << " voxels of "
-           << std::setprecision(1) << args->voxel << " mm\n"
+           << std::setprecision(1) << args->voxel << " mm, truncation " << options.truncation << " mm\n"
            << std::setprecision(0) << "times: clean-up " << cleanMs << " ms, fusion " << fuseMs << " ms, surface " << surfaceMs << " ms\n"
            << (edges.boundary > 0 ? "open where no view saw the subject: " + std::to_string(edges.boundary) + " boundary edges\n" : "closed\n");
       output.result(text.str(), {{"output", args->output},
