@@ -8,6 +8,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # CGAL is header-only; its heavy templates live in a few .cpp files of libgeom, never in a header.
 find_package(CGAL 5.5 REQUIRED)
+# Hole fairing solves a sparse system through CGAL's Eigen support.
+include(CGAL_Eigen3_support)
 
 # Debian's tinygltf is a compiled shared library with nlohmann-json and stb inside:
 # never define TINYGLTF_IMPLEMENTATION.

@@ -26,6 +26,7 @@ add_library(sartor_geom
   src/measurement_set.cpp
   src/mesh_components.cpp
   src/mesh_io.cpp
+  src/mesh_repair.cpp
   src/mesh_patches.cpp
   src/mesh_union.cpp
   src/mesh_validation.cpp
@@ -79,7 +80,7 @@ add_library(sartor::geom ALIAS sartor_geom)
 target_include_directories(sartor_geom PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_geom
   PUBLIC Eigen3::Eigen
-  PRIVATE sartor::warnings CGAL::CGAL TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader_double OpenSubdiv::osdCPU
+  PRIVATE sartor::warnings CGAL::CGAL CGAL::Eigen3_support TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader_double OpenSubdiv::osdCPU
           tinyxml2::tinyxml2)
 # The mannequin's proportions are read at run time from the source tree's resources/ by
 # default (defaultResourcesDir()); callers that install elsewhere pass their own directory.

@@ -24,6 +24,7 @@ add_library(sartor_scan
   src/openni_source.cpp
   src/organised_cloud.cpp
   src/point_cloud.cpp
+  src/reconstruction.cpp
   src/session_recording.cpp
   src/structured_light_model.cpp
   src/subject_segmentation.cpp

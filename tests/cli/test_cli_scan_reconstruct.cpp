@@ -1,5 +1,6 @@
 // sartor-cli scan reconstruct: a turntable session of a ball, recorded by scan record, fused
-// into one surface on the ball; and sessions that cannot be fused, refused by name.
+// into one closed surface on the ball, and remeshed; and sessions that cannot be fused,
+// refused by name.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -32,7 +33,11 @@ TEST(CliScanReconstruct, ATurntableSessionOfABallFusesOntoTheBall) {
   EXPECT_EQ(j["views_fused"], 12);
   EXPECT_EQ(j["method"], "tsdf");
   EXPECT_EQ(j["truncation_mm"], 12.0);
-  for (const char* stage : {"clean_up", "fusion", "surface"}) EXPECT_GT(j["times_ms"][stage].get<double>(), 0.0) << stage;
+  for (const char* stage : {"clean_up", "fusion", "surface", "holes"}) EXPECT_GT(j["times_ms"][stage].get<double>(), 0.0) << stage;
+  // The poles, which the sensor level with the ball never sees, are filled: the surface is closed.
+  EXPECT_GE(j["holes"].get<int>(), 2);
+  EXPECT_EQ(j["holes_filled"], j["holes"]);
+  EXPECT_EQ(j["boundary_edges"], 0);
   const sartor::geom::TriangleMesh surface = sartor::geom::readMesh(surfaceFile).mesh;
   ASSERT_EQ(surface.nFaces(), j["faces"].get<long long>());
   std::vector<double> off;
@@ -51,6 +56,19 @@ TEST(CliScanReconstruct, ATurntableSessionOfABallFusesOntoTheBall) {
     if (std::abs(d.y()) < 10.0) ++quadrants[(d.x() > 0.0 ? 1 : 0) + (d.z() > 0.0 ? 2 : 0)];
   }
   for (int q : quadrants) EXPECT_GT(q, 100);
+
+  // Remeshed to 8 mm edges: fewer faces, still closed and on the ball.
+  const auto remeshedFile = testFolder() / "reconstruct_ball_remeshed.ply";
+  const auto remeshed = cli("scan reconstruct " + folder.string() + " --voxel 3 --edge 8 -o " + remeshedFile.string() + " --format json");
+  ASSERT_EQ(remeshed.exitCode, 0) << remeshed.err;
+  const auto r = nlohmann::json::parse(remeshed.out);
+  EXPECT_EQ(r["boundary_edges"], 0);
+  EXPECT_LT(r["faces"].get<double>(), 0.2 * j["faces"].get<double>());
+  const sartor::geom::TriangleMesh coarse = sartor::geom::readMesh(remeshedFile).mesh;
+  double worst = 0.0;
+  for (Eigen::Index v = 0; v < coarse.nVertices(); ++v) worst = std::max(worst, std::abs((coarse.vertices.row(v).transpose() - centre).norm() - 150.0));
+  std::printf("remeshed to 8 mm: %lld faces, worst distance to the ball %.2f mm\n", static_cast<long long>(coarse.nFaces()), worst);
+  EXPECT_LT(worst, 6.0);
 }
 
 TEST(CliScanReconstruct, ASessionWithoutFramesOrReturnsIsRefusedByName) {
@@ -74,6 +92,6 @@ TEST(CliScanReconstruct, ASessionWithoutFramesOrReturnsIsRefusedByName) {
   ASSERT_EQ(cli("scan record --synthetic " + mesh.string() + " --turntable 2 --distance 1500 -o " + folder.string()).exitCode, 0);
   const auto far = cli("scan reconstruct " + folder.string() + " --max-depth 1000 -o " + (testFolder() / "x.ply").string());
   EXPECT_EQ(far.exitCode, 1);
-  EXPECT_NE(far.err.find("no view of"), std::string::npos) << far.err;
-  EXPECT_NE(far.err.find("an empty room?"), std::string::npos) << far.err;
+  EXPECT_NE(far.err.find("none of the 2 views has returns within 500–1000 mm"), std::string::npos) << far.err;
+  EXPECT_NE(far.err.find("an empty room"), std::string::npos) << far.err;
 }

@@ -10,6 +10,7 @@ sartor_add_gtest(test_geom unit
   test_mannequin_scan_defects.cpp
   test_mesh_formats.cpp
   test_mesh_components.cpp
+  test_mesh_repair.cpp
   test_mesh_io.cpp
   test_mesh_union.cpp
   test_mesh_validation.cpp

@@ -10,6 +10,7 @@
 #include <optional>
 #include <utility>
 
+#include "../geom/analytic_shapes.hpp"
 #include "sartor/geom/mesh.hpp"
 #include "sartor/scan/camera_intrinsics.hpp"
 
@@ -29,37 +30,7 @@ inline geom::TriangleMesh rectangle(const Eigen::Vector3d& centre, const Eigen::
   return mesh;
 }
 
-/// An icosphere: the icosahedron subdivided `levels` times, vertices on the sphere, outward.
-inline geom::TriangleMesh icosphere(const Eigen::Vector3d& centre, double radius, int levels) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  for (auto& p : v) p.normalize();
-  std::vector<Eigen::Vector3i> f{{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                                 {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<int, int>, int> middle;
-    const auto mid = [&](int i, int j) {
-      const auto key = std::minmax(i, j);
-      if (const auto it = middle.find(key); it != middle.end()) return it->second;
-      v.push_back((v[i] + v[j]).normalized());
-      return middle[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<Eigen::Vector3i> next;
-    for (const auto& tri : f) {
-      const int a = mid(tri[0], tri[1]), b = mid(tri[1], tri[2]), c = mid(tri[2], tri[0]);
-      next.insert(next.end(), {{tri[0], a, c}, {tri[1], b, a}, {tri[2], c, b}, {a, b, c}});
-    }
-    f = std::move(next);
-  }
-  geom::TriangleMesh mesh;
-  mesh.vertices.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (size_t i = 0; i < v.size(); ++i) mesh.vertices.row(static_cast<Eigen::Index>(i)) = centre + radius * v[i];
-  mesh.faces.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (size_t i = 0; i < f.size(); ++i) mesh.faces.row(static_cast<Eigen::Index>(i)) = f[i];
-  return mesh;
-}
+using sartor::testing::icosphere;  // the analytic ball of the geometry tests
 
 /// The mesh moved by `pose` (e.g. from a camera's frame into the world).
 inline geom::TriangleMesh transformed(geom::TriangleMesh mesh, const Eigen::Isometry3d& pose) {

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+#include "sartor/geom/mesh.hpp"
+#include "sartor/geom/progress.hpp"
+#include "sartor/scan/capture_session.hpp"
+#include "sartor/scan/depth_frame.hpp"
+
+namespace sartor::scan {
+
+/// One view to reconstruct from: its depth frame (several frames of a still pose averaged
+/// first) and the camera's pose in the subject's frame that calibration gave.
+struct ReconstructionView {
+  DepthFrame frame;
+  Eigen::Isometry3d cameraToSubject = Eigen::Isometry3d::Identity();
+};
+
+struct ReconstructionOptions {
+  double voxel = 4.0;       ///< mm, the fusion grid's spacing
+  double truncation = 0.0;  ///< mm; 0: four voxels, or three times the sensor's noise at the views' median depth where that is more
+  double minDepth = 500.0;  ///< mm; nearer returns are left out
+  double maxDepth = 3500.0;  ///< mm; farther returns are left out (the room behind the subject)
+  double edge = 0.0;        ///< mm; the surface remeshed to edges of about this length, 0 to keep the fusion's faces
+  int largestHole = 5000;   ///< edges; a longer boundary loop is left open
+};
+
+/// What reconstruct made, and how.
+struct Reconstruction {
+  geom::TriangleMesh mesh;  ///< subject frame, mm
+  int viewsFused = 0;
+  int floorsRemoved = 0;
+  double truncation = 0.0;  ///< mm, as used
+  Eigen::Vector3i voxels = Eigen::Vector3i::Zero();
+  int holes = 0, holesFilled = 0;
+  struct Times {
+    double cleanUp = 0.0, fusion = 0.0, surface = 0.0, remeshing = 0.0, holes = 0.0;  ///< ms
+  } times;
+  std::vector<std::string> warnings;  ///< views left out and why
+};
+
+/// The views fused into one surface in the subject's frame. Each view's returns within the
+/// depth range and above its floor (where findFloor sees one, up being the subject's +Y) are
+/// fused at the view's pose into a TSDF volume over the box they span (TsdfVolume); its zero
+/// level set without the small components noise leaves; remeshed where options.edge is set;
+/// its holes filled (geom::fillHoles). A view with nothing left is left out with a warning.
+/// Throws sartor::InvalidInput when no view has anything in range, or nothing fuses to a
+/// surface, and for options out of range; sartor::Cancelled through `progress`.
+[[nodiscard]] Reconstruction reconstruct(std::vector<ReconstructionView> views, const ReconstructionOptions& options = {},
+                                         const geom::Progress& progress = {});
+
+/// The same for a capture session: each view's frames averaged per pixel, a view without
+/// frames left out with a warning. Throws sartor::InvalidInput for a session with no frames.
+[[nodiscard]] Reconstruction reconstruct(const CaptureSession& session, const ReconstructionOptions& options = {},
+                                         const geom::Progress& progress = {});
+
+}  // namespace sartor::scan

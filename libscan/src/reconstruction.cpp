@@ -1,0 +1,131 @@
+#include "sartor/scan/reconstruction.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "sartor/geom/error.hpp"
+#include "sartor/geom/mesh_components.hpp"
+#include "sartor/geom/mesh_repair.hpp"
+#include "sartor/scan/floor_plane.hpp"
+#include "sartor/scan/organised_cloud.hpp"
+#include "sartor/scan/structured_light_model.hpp"
+#include "sartor/scan/temporal_average.hpp"
+#include "sartor/scan/tsdf_volume.hpp"
+
+namespace sartor::scan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+}  // namespace
+
+Reconstruction reconstruct(std::vector<ReconstructionView> views, const ReconstructionOptions& options, const geom::Progress& progress) {
+  if (!(options.voxel > 0.0) || !(options.truncation >= 0.0) || !(options.edge >= 0.0) || !(options.maxDepth > options.minDepth)) {
+    throw InvalidInput("reconstruction: the voxel must be positive, the truncation and edge length not negative, the depth range not empty");
+  }
+  Reconstruction out;
+  const auto start = Clock::now();
+  // Clean-up: each view's returns within the depth range, without the floor where one is
+  // seen; their points in the subject's frame give the box to fuse in.
+  CloudOptions cloudOptions;
+  cloudOptions.minDepth = options.minDepth, cloudOptions.maxDepth = options.maxDepth, cloudOptions.normals = false, cloudOptions.colour = false;
+  OrganisedCloudBuilder builder(cloudOptions);
+  OrganisedCloud cloud;
+  std::vector<ReconstructionView> kept;
+  std::vector<float> depths;  // of every 16th return kept, for the median
+  Eigen::AlignedBox3d box;
+  for (size_t v = 0; v < views.size(); ++v) {
+    progress.subRange(0.0, 0.2).report(static_cast<double>(v) / static_cast<double>(views.size()), "cleaning up the views");
+    ReconstructionView& view = views[v];
+    builder.build(view.frame, cloud);
+    FloorOptions floorOptions;
+    floorOptions.up = view.cameraToSubject.linear().transpose() * Eigen::Vector3d::UnitY();
+    std::vector<std::uint8_t> keep;
+    if (const auto floor = findFloor(cloud, floorOptions)) keep = aboveFloor(cloud, floor->plane), ++out.floorsRemoved;
+    std::size_t points = 0;
+    for (size_t i = 0; i < cloud.points.size(); ++i) {
+      const Eigen::Vector3f& p = cloud.points[i];
+      if (!std::isfinite(p.x()) || (!keep.empty() && !keep[i])) {
+        view.frame.depth.data[i] = 0;
+        continue;
+      }
+      box.extend(view.cameraToSubject * p.cast<double>());
+      if (++points % 16 == 0) depths.push_back(p.z());
+    }
+    if (points == 0) {
+      out.warnings.push_back("view " + std::to_string(v) + ": no returns within " + std::to_string(static_cast<int>(options.minDepth)) + "–" +
+                             std::to_string(static_cast<int>(options.maxDepth)) + " mm above the floor (an empty room?): left out");
+      continue;
+    }
+    kept.push_back(std::move(view));
+  }
+  if (kept.empty()) {
+    throw InvalidInput("reconstruction: none of the " + std::to_string(views.size()) + " views has returns within " +
+                       std::to_string(static_cast<int>(options.minDepth)) + "–" + std::to_string(static_cast<int>(options.maxDepth)) +
+                       " mm above the floor (an empty room, or the subject outside the depth range?)");
+  }
+  if (kept.size() == 1) out.warnings.emplace_back("one view only: its surface is what that side of the subject shows, open behind");
+  out.viewsFused = static_cast<int>(kept.size());
+  out.times.cleanUp = msSince(start);
+
+  // Fusion, in the box of what the views saw and two truncations round it. A band narrower
+  // than the noise drops the samples furthest behind the surface and pulls it in (2.7 m away,
+  // σ 11 mm: the mannequin's waist and hip came out 11 and 7 mm short at 16 mm).
+  std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2), depths.end());
+  const double medianDepth = depths.empty() ? 0.0 : depths[depths.size() / 2];
+  TsdfOptions tsdf;
+  tsdf.voxelSize = options.voxel;
+  tsdf.truncation = options.truncation > 0.0 ? options.truncation : std::max(4.0 * options.voxel, 3.0 * StructuredLightModel{}.sigma(medianDepth));
+  tsdf.maxDepth = options.maxDepth;
+  out.truncation = tsdf.truncation;
+  box = Eigen::AlignedBox3d(box.min().array() - 2.0 * tsdf.truncation, box.max().array() + 2.0 * tsdf.truncation);
+  const auto fuseStart = Clock::now();
+  TsdfVolume volume(box, tsdf);
+  out.voxels = volume.dimensions();
+  for (size_t k = 0; k < kept.size(); ++k) {
+    progress.subRange(0.2, 0.8).report(static_cast<double>(k) / static_cast<double>(kept.size()), "fusing the views");
+    volume.integrate(kept[k].frame, kept[k].cameraToSubject);
+  }
+  out.times.fusion = msSince(fuseStart);
+
+  const auto surfaceStart = Clock::now();
+  const geom::TriangleMesh fused = geom::withoutSmallComponents(volume.extractSurface(progress.subRange(0.8, 0.85)));
+  out.times.surface = msSince(surfaceStart);
+  if (fused.nFaces() == 0) throw InvalidInput("reconstruction: the views fused to no surface (too few returns, or the voxel too large)");
+  // Remeshed where asked (the holes' rims kept), then the holes where no view saw the body
+  // closed at the density round them (remeshing a filled surface opened it again here).
+  const auto remeshStart = Clock::now();
+  const geom::TriangleMesh remeshed = options.edge > 0.0 ? geom::remeshIsotropic(fused, options.edge, 3, progress.subRange(0.85, 0.95)) : fused;
+  out.times.remeshing = msSince(remeshStart);
+  const auto holesStart = Clock::now();
+  geom::HoleFilling filling = geom::fillHoles(remeshed, options.largestHole, progress.subRange(0.95, 1.0));
+  out.times.holes = msSince(holesStart);
+  out.holes = filling.holes, out.holesFilled = filling.filled;
+  out.mesh = std::move(filling.mesh);
+  progress.report(1.0, "done");
+  return out;
+}
+
+Reconstruction reconstruct(const CaptureSession& session, const ReconstructionOptions& options, const geom::Progress& progress) {
+  if (session.views.empty() || session.nFrames() == 0) throw InvalidInput("reconstruction: " + session.folder.string() + " has no frames to fuse");
+  std::vector<ReconstructionView> views;
+  std::vector<std::string> warnings;
+  for (int v = 0; v < static_cast<int>(session.views.size()); ++v) {
+    const SessionView& view = session.views[static_cast<size_t>(v)];
+    if (view.frames.empty()) {
+      warnings.push_back("view " + std::to_string(v) + " has no frames: left out");
+      continue;
+    }
+    std::vector<DepthFrame> frames;
+    for (int k = 0; k < static_cast<int>(view.frames.size()); ++k) frames.push_back(loadFrame(session, v, k));
+    views.push_back({frames.size() == 1 ? std::move(frames.front()) : averageFrames(frames), view.cameraToSubject});
+  }
+  Reconstruction out = reconstruct(std::move(views), options, progress);
+  out.warnings.insert(out.warnings.begin(), warnings.begin(), warnings.end());
+  return out;
+}
+
+}  // namespace sartor::scan

@@ -1,0 +1,57 @@
+// The standard mannequin captured on a turntable by the synthetic sensor (24 views, the
+// default error model), reconstructed, and measured by the same engine as the mannequin
+// itself: the girths within the 4 mm, the stature as far as the filled crown gives.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "sartor/geom/body_measurement.hpp"
+#include "sartor/geom/error.hpp"
+#include "sartor/geom/mannequin.hpp"
+#include "sartor/scan/reconstruction.hpp"
+#include "sartor/scan/synthetic_capture.hpp"
+
+using namespace sartor;
+using namespace sartor::scan;
+
+TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
+  const geom::TriangleMesh body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
+  const Eigen::AlignedBox3d box = geom::boundingBox(body);
+  SyntheticSensorOptions sensorOptions;
+  sensorOptions.colour = sensorOptions.infrared = false;
+  SyntheticSensor sensor(sensorOptions);
+  // Far enough that the body's height fills 90 % of the view (2.8 m), as scan record
+  // places the synthetic sensor.
+  const double halfView = 0.5 * sensorOptions.intrinsics.height / sensorOptions.intrinsics.fy;
+  const double distance = 0.5 * box.sizes().y() / 0.9 / halfView + 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
+  const auto captured = captureTurntable(sensor, prepareForRendering(body), Turntable{{box.center().x(), 0, box.center().z()}, 24},
+                                         lookAt(box.center() + Eigen::Vector3d(0, 0, distance), box.center()));
+  std::vector<ReconstructionView> views;
+  for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
+  const auto start = std::chrono::steady_clock::now();
+  const Reconstruction r = reconstruct(std::move(views));
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const geom::EdgeCounts edges = geom::countEdges(r.mesh);
+  std::printf("24 views from %.0f mm: %lld faces in %.0f ms (clean-up %.0f, fusion %.0f, surface %.0f, holes %.0f), truncation %.1f mm, %d of %d holes "
+              "filled, %lld boundary edges\n",
+              distance, static_cast<long long>(r.mesh.nFaces()), ms, r.times.cleanUp, r.times.fusion, r.times.surface, r.times.holes, r.truncation,
+              r.holesFilled, r.holes, static_cast<long long>(edges.boundary));
+  EXPECT_EQ(r.viewsFused, 24);
+  EXPECT_EQ(edges.boundary, 0);
+  EXPECT_EQ(r.holesFilled, r.holes);
+
+  const geom::BodyMeasurement truth = geom::measureBody(body), got = geom::measureBody(r.mesh);
+  std::printf("%-14s %9s %9s %8s %6s\n", "key", "truth", "scan", "diff", "limit");
+  const auto compare = [&](const char* key, double limit) {
+    const double t = truth.measurements.valueMm(key).value(), g = got.measurements.valueMm(key).value_or(NAN);
+    std::printf("%-14s %9.1f %9.1f %+8.2f %6.0f\n", key, t, g, g - t, limit);
+    EXPECT_NEAR(g, t, limit) << key;
+  };
+  // The limits for the trunk's girths.
+  for (const char* key : {"bust_girth", "waist_girth", "hip_girth"}) compare(key, 4.0);
+  // Not yet the 2 mm: no view sees the crown, and the patch that closes it lies
+  // lower than the head's top by about 8 mm.
+  compare("stature", 10.0);
+}
