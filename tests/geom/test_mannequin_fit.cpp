@@ -38,6 +38,19 @@ bool isGirthKey(const std::string& key) {
   return d && (d->method == MeasurementMethod::Girth || d->method == MeasurementMethod::ObliqueGirth);
 }
 
+// Fits `request`, prints the fit, and expects it converged with every key steered and within
+// its tolerance (2 mm for a girth, 3 mm for a length).
+void expectFitted(Sex sex, const std::map<std::string, double>& request, const std::string& what) {
+  const auto start = std::chrono::steady_clock::now();
+  const MannequinFit fit = fitMannequin(sex, request);
+  printFit(what.c_str(), fit, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  EXPECT_TRUE(fit.converged) << what;
+  for (const auto& [key, value] : request) {
+    EXPECT_TRUE(fit.measurements.at(key).steered) << what << " " << key;
+    EXPECT_NEAR(fit.measurements.at(key).achievedMm.value_or(NAN), value, isGirthKey(key) ? 2.0 : 3.0) << what << " " << key;
+  }
+}
+
 }  // namespace
 
 TEST(MannequinFit, AWomanOfGivenStatureAndTrunkGirths) {
@@ -194,14 +207,7 @@ TEST(MannequinFit, TheAcrossWidthsAreSteeredApartFromTheGirths) {
       request[key] = base.measurement.measurements.valueMm(key).value();
     }
     request["across_back_width"] += 15.0, request["across_front_width"] -= 15.0;
-    const auto start = std::chrono::steady_clock::now();
-    const MannequinFit fit = fitMannequin(sex, request);
-    printFit(sex == Sex::Female ? "female" : "male", fit, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    EXPECT_TRUE(fit.converged);
-    for (const auto& [key, value] : request) {
-      EXPECT_TRUE(fit.measurements.at(key).steered) << key;
-      EXPECT_NEAR(fit.measurements.at(key).achievedMm.value_or(NAN), value, key == std::string("across_back_width") || key == std::string("across_front_width") || key == std::string("stature") ? 3.0 : 2.0) << key;
-    }
+    expectFitted(sex, request, sex == Sex::Female ? "female" : "male");
   }
 }
 
@@ -219,14 +225,7 @@ TEST(MannequinFit, TheCrotchAndFrontLengthsAreSteeredApartFromTheirLevels) {
         request[key] = base.measurement.measurements.valueMm(key).value();
       }
       request["total_crotch_length"] += sign * 25.0, request["front_neck_to_waist"] += sign * 8.0;
-      const auto start = std::chrono::steady_clock::now();
-      const MannequinFit fit = fitMannequin(sex, request);
-      printFit(sex == Sex::Female ? "female" : "male", fit, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-      EXPECT_TRUE(fit.converged);
-      for (const auto& [key, value] : request) {
-        EXPECT_TRUE(fit.measurements.at(key).steered) << key;
-        EXPECT_NEAR(fit.measurements.at(key).achievedMm.value_or(NAN), value, isGirthKey(key) ? 2.0 : 3.0) << key << " asked " << sign;
-      }
+      expectFitted(sex, request, std::string(sex == Sex::Female ? "female" : "male") + (sign > 0 ? ", longer" : ", shorter"));
     }
   }
 }
