@@ -13,6 +13,8 @@ include(CGAL_Eigen3_support)
 
 # Debian's tinygltf is a compiled shared library with nlohmann-json and stb inside:
 # never define TINYGLTF_IMPLEMENTATION.
+# nanoflann (header-only): the k-d tree of ICP's nearest neighbours.
+find_package(nanoflann REQUIRED)
 find_package(TinyGLTF REQUIRED)
 # tinyobjloader keeps OBJ groups (CGAL's OBJ reader drops them); the _double target.
 find_package(tinyobjloader REQUIRED)

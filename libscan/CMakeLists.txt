@@ -24,6 +24,7 @@ add_library(sartor_scan
   src/openni_source.cpp
   src/organised_cloud.cpp
   src/point_cloud.cpp
+  src/point_to_plane_icp.cpp
   src/reconstruction.cpp
   src/session_recording.cpp
   src/structured_light_model.cpp
@@ -41,7 +42,7 @@ add_library(sartor::scan ALIAS sartor_scan)
 target_include_directories(sartor_scan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(sartor_scan
   PUBLIC sartor::geom Eigen3::Eigen
-  PRIVATE sartor::warnings nlohmann_json::nlohmann_json sartor::openni2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)
+  PRIVATE sartor::warnings nanoflann::nanoflann nlohmann_json::nlohmann_json sartor::openni2 opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)
 
 # Depth to points: its row loops are written to vectorise, which -O2's cheap cost model leaves undone;
 # -fno-math-errno lets the normals' square roots vectorise (they never take a negative).

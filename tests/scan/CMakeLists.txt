@@ -13,6 +13,7 @@ sartor_add_gtest(test_scan unit
   test_openni_runtime.cpp
   test_openni_source.cpp
   test_organised_cloud.cpp
+  test_point_to_plane_icp.cpp
   test_reconstruction.cpp
   test_subject_segmentation.cpp
   test_synthetic_capture.cpp
