@@ -42,3 +42,9 @@ target_include_directories(bench_tsdf PRIVATE ${PROJECT_SOURCE_DIR}/tests/scan) 
 target_compile_definitions(bench_tsdf PRIVATE
   SARTOR_PEERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peers"
   SARTOR_BENCH_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+sartor_add_benchmark(bench_icp bench_icp.cpp)
+target_link_libraries(bench_icp PRIVATE sartor::scan sartor::geom nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_icp PRIVATE
+  SARTOR_PEERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peers"
+  SARTOR_BENCH_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
