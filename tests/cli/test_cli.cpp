@@ -20,10 +20,10 @@ using sartor::testing::testFolder;
 namespace {
 
 
-// The demo's outputs, made afresh in the running test's folder.
+// The demo's body and sections (without its scan), made afresh in the running test's folder.
 fs::path demoFolder() {
   const fs::path f = emptyTestFolder("demo");
-  const CliRun r = cli("demo -o " + f.string());
+  const CliRun r = cli("demo --no-scan -o " + f.string());
   EXPECT_EQ(r.exitCode, 0) << r.err;
   return f;
 }
@@ -69,6 +69,11 @@ TEST(Cli, DemoWritesItsOutputsAndNamesTheFolder) {
   EXPECT_EQ(fs::path(json["folder"].get<std::string>()), fs::absolute(folder));
   for (const auto& o : json["outputs"]) EXPECT_TRUE(fs::is_regular_file(o["path"].get<std::string>())) << o;
   EXPECT_NE(r.err.find("100%"), std::string::npos) << "no progress on stderr: " << r.err;
+  // The body's capture reconstructed: 24 views, about as tall as the body (its crown filled, not seen).
+  EXPECT_EQ(json["scan"]["views"], 24);
+  EXPECT_NEAR(json["scan"]["stature_mm"].get<double>(), json["body"]["stature_mm"].get<double>(), 10.0);
+  EXPECT_TRUE(fs::is_regular_file(folder / "scan.ply"));
+  EXPECT_TRUE(fs::is_regular_file(folder / "scan_sections.json"));
 }
 
 TEST(Cli, MeshInfoReportsTheBodyInMillimetres) {

@@ -174,7 +174,7 @@ class MainWindowTest : public QObject {
   // ready stays shown.
   void aBodyOpenedWhileTheMannequinIsBuiltStaysShown() {
     QTemporaryDir dir;
-    (void)sartor::core::runDemo(dir.path().toStdString());
+    (void)sartor::core::runDemo(dir.path().toStdString(), {.scan = false});
     MainWindow window;
     window.show();
     QVERIFY(window.sampleBodyPending());
@@ -189,7 +189,7 @@ class MainWindowTest : public QObject {
 
   void openingABodyAddsItToRecentFiles() {
     QTemporaryDir dir;
-    const auto report = sartor::core::runDemo(dir.path().toStdString());
+    const auto report = sartor::core::runDemo(dir.path().toStdString(), {.scan = false});
     const QString off = dir.filePath(QStringLiteral("body.off"));
     MainWindow window;
     window.show();

@@ -1,5 +1,7 @@
 #include "sartor/core/demo.hpp"
 
+#include <chrono>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <system_error>
@@ -10,10 +12,36 @@
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "sartor/geom/mannequin.hpp"
+#include "sartor/scan/reconstruction.hpp"
+#include "sartor/scan/synthetic_capture.hpp"
 
 namespace sartor::core {
 
-DemoReport runDemo(const std::filesystem::path& folder, const geom::Progress& progress) {
+namespace {
+
+// Horizontal sections of `body` every 50 mm from 100 mm up, with their girths, as JSON.
+nlohmann::json sectionsOf(const geom::TriangleMesh& body, double stature, int& count) {
+  nlohmann::json sections = nlohmann::json::array();
+  for (double height = 100.0; height < stature; height += 50.0) {
+    nlohmann::json level = toJson(measureSection(body, geom::Plane::horizontal(height)));
+    level["height_mm"] = height;
+    sections.push_back(std::move(level));
+    ++count;
+  }
+  return sections;
+}
+
+void writeJson(const std::filesystem::path& path, const nlohmann::json& json) {
+  geom::writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary);
+    out << json.dump(2) << '\n';
+    if (!out.flush()) throw FileError(path.string() + ": writing failed");
+  });
+}
+
+}  // namespace
+
+DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& options, const geom::Progress& progress) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   if (ec) throw FileError(folder.string() + ": cannot create the output folder: " + ec.message());
@@ -27,7 +55,7 @@ DemoReport runDemo(const std::filesystem::path& folder, const geom::Progress& pr
   report.nFaces = body.nFaces();
   report.surfaceAreaMm2 = geom::surfaceArea(body);
 
-  progress.report(0.4, "writing the body");
+  progress.report(0.2, "writing the body");
   const auto glb = report.folder / "body.glb";
   geom::writeMesh(glb, body);
   report.outputs.push_back({glb, "the standard mannequin (female, ANSUR II medians), glTF binary (metres, +Y up)"});
@@ -35,23 +63,41 @@ DemoReport runDemo(const std::filesystem::path& folder, const geom::Progress& pr
   geom::writeMesh(off, body);
   report.outputs.push_back({off, "the standard mannequin, OFF (millimetres, +Y up, facing +Z)"});
 
-  progress.report(0.6, "measuring sections");
-  nlohmann::json sections = nlohmann::json::array();
-  for (double height = 100.0; height < report.statureMm; height += 50.0) {
-    nlohmann::json level = toJson(measureSection(body, geom::Plane::horizontal(height)));
-    level["height_mm"] = height;
-    sections.push_back(std::move(level));
-    ++report.nSections;
-  }
+  progress.report(0.3, "measuring sections");
   const auto sectionsPath = report.folder / "sections.json";
-  geom::writeFileAtomically(sectionsPath, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary);
-    out << sections.dump(2) << '\n';
-    if (!out.flush()) throw FileError(sectionsPath.string() + ": writing failed");
-  });
+  writeJson(sectionsPath, sectionsOf(body, report.statureMm, report.nSections));
   report.outputs.push_back({sectionsPath, "horizontal sections every 50 mm with their girths by every method"});
 
-  progress.report(0.8, "writing the report");
+  if (options.scan) {
+    // The body on a turntable before the synthetic sensor, placed as `scan record` places it
+    // (its height filling 90 % of the view), and the views fused back into a body.
+    const auto start = std::chrono::steady_clock::now();
+    progress.report(0.35, "capturing the body on a turntable");
+    const Eigen::AlignedBox3d box = geom::boundingBox(body);
+    scan::SyntheticSensorOptions sensorOptions;
+    sensorOptions.colour = sensorOptions.infrared = false;
+    scan::SyntheticSensor sensor(sensorOptions);
+    const double halfView = 0.5 * sensorOptions.intrinsics.height / sensorOptions.intrinsics.fy;
+    const double distance = 0.5 * box.sizes().y() / 0.9 / halfView + 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
+    const auto captured = scan::captureTurntable(sensor, scan::prepareForRendering(body), scan::Turntable{{box.center().x(), 0, box.center().z()}, 24},
+                                                 scan::lookAt(box.center() + Eigen::Vector3d(0, 0, distance), box.center()));
+    std::vector<scan::ReconstructionView> views;
+    for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
+    const scan::Reconstruction r = scan::reconstruct(std::move(views), {}, progress.subRange(0.4, 0.75));
+    const auto scanPath = report.folder / "scan.ply";
+    geom::writeMesh(scanPath, r.mesh);
+    report.outputs.push_back({scanPath, "the body reconstructed from 24 synthetic turntable views (TSDF), PLY (millimetres)"});
+    report.scan.made = true, report.scan.views = r.viewsFused, report.scan.nFaces = r.mesh.nFaces();
+    report.scan.statureMm = geom::boundingBox(r.mesh).max().y();
+    progress.report(0.75, "measuring the scan's sections");
+    int count = 0;
+    const auto scanSections = report.folder / "scan_sections.json";
+    writeJson(scanSections, sectionsOf(r.mesh, report.scan.statureMm, count));
+    report.outputs.push_back({scanSections, "the reconstruction's sections at the same heights, to compare with sections.json"});
+    report.scan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  progress.report(0.9, "writing the report");
   nlohmann::json json;
   json["sartor"] = build::version;
   json["body"] = {{"stature_mm", report.statureMm},
@@ -59,12 +105,11 @@ DemoReport runDemo(const std::filesystem::path& folder, const geom::Progress& pr
                   {"faces", report.nFaces},
                   {"surface_area_mm2", report.surfaceAreaMm2}};
   for (const DemoOutput& o : report.outputs) json["outputs"].push_back({{"path", o.path.string()}, {"description", o.description}});
+  if (report.scan.made) {
+    json["scan"] = {{"views", report.scan.views}, {"faces", report.scan.nFaces}, {"stature_mm", report.scan.statureMm}, {"seconds", report.scan.seconds}};
+  }
   const auto reportPath = report.folder / "report.json";
-  geom::writeFileAtomically(reportPath, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary);
-    out << json.dump(2) << '\n';
-    if (!out.flush()) throw FileError(reportPath.string() + ": writing failed");
-  });
+  writeJson(reportPath, json);
   report.outputs.push_back({reportPath, "what the demo did, as JSON"});
   progress.report(1.0, "done");
   return report;
