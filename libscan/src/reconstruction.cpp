@@ -56,7 +56,7 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
       if (++points % 16 == 0) depths.push_back(p.z());
     }
     if (points == 0) {
-      out.warnings.push_back("view " + std::to_string(v) + ": no returns within " + std::to_string(static_cast<int>(options.minDepth)) + "–" +
+      out.warnings.push_back("view " + std::to_string(view.number >= 0 ? view.number : static_cast<int>(v)) + ": no returns within " + std::to_string(static_cast<int>(options.minDepth)) + "–" +
                              std::to_string(static_cast<int>(options.maxDepth)) + " mm above the floor (an empty room?): left out");
       continue;
     }
@@ -101,7 +101,8 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   const geom::TriangleMesh remeshed = options.edge > 0.0 ? geom::remeshIsotropic(fused, options.edge, 3, progress.subRange(0.85, 0.95)) : fused;
   out.times.remeshing = msSince(remeshStart);
   const auto holesStart = Clock::now();
-  geom::HoleFilling filling = geom::fillHoles(remeshed, options.largestHole, progress.subRange(0.95, 1.0));
+  // One view shows one side: its rim is no hole, and closing it took 90 s on a ball.
+  geom::HoleFilling filling = geom::fillHoles(remeshed, kept.size() == 1 ? 0 : options.largestHole, progress.subRange(0.95, 1.0));
   out.times.holes = msSince(holesStart);
   out.holes = filling.holes, out.holesFilled = filling.filled;
   out.mesh = std::move(filling.mesh);
@@ -121,7 +122,7 @@ Reconstruction reconstruct(const CaptureSession& session, const ReconstructionOp
     }
     std::vector<DepthFrame> frames;
     for (int k = 0; k < static_cast<int>(view.frames.size()); ++k) frames.push_back(loadFrame(session, v, k));
-    views.push_back({frames.size() == 1 ? std::move(frames.front()) : averageFrames(frames), view.cameraToSubject});
+    views.push_back({frames.size() == 1 ? std::move(frames.front()) : averageFrames(frames), view.cameraToSubject, v});
   }
   Reconstruction out = reconstruct(std::move(views), options, progress);
   out.warnings.insert(out.warnings.begin(), warnings.begin(), warnings.end());

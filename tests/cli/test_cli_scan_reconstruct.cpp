@@ -95,3 +95,32 @@ TEST(CliScanReconstruct, ASessionWithoutFramesOrReturnsIsRefusedByName) {
   EXPECT_NE(far.err.find("none of the 2 views has returns within 500–1000 mm"), std::string::npos) << far.err;
   EXPECT_NE(far.err.find("an empty room"), std::string::npos) << far.err;
 }
+
+// A view without frames and a view that sees nothing are left out, each named by its number in
+// the session, and the rest is fused.
+TEST(CliScanReconstruct, ViewsWithNothingToFuseAreLeftOutByName) {
+  const Eigen::Vector3d centre(0.0, 1000.0, 0.0);
+  const auto folder = emptyTestFolder("reconstruct_gaps");
+  {
+    sartor::scan::SessionWriter writer(folder, sartor::scan::SessionSensor{"synth://turntable", "ball", sartor::scan::primeSenseIntrinsics()});
+    (void)writer.addView(sartor::scan::SessionView{});  // view 0: no frames
+    sartor::scan::SessionView seen;
+    seen.cameraToSubject = sartor::scan::lookAt({0, 1000, 1500}, centre);
+    sartor::scan::SyntheticSensorOptions options;
+    options.colour = options.infrared = false;
+    writer.addFrame(writer.addView(seen), sartor::scan::renderDepthFrame(sartor::scan::test::icosphere(centre, 150.0, 4), seen.cameraToSubject, options));
+    sartor::scan::DepthFrame nothing;
+    nothing.intrinsics = sartor::scan::primeSenseIntrinsics();
+    nothing.depth = sartor::scan::DepthImage::filled(nothing.intrinsics.width, nothing.intrinsics.height, 0);
+    nothing.registered = false;
+    writer.addFrame(writer.addView(seen), nothing);  // view 2: no returns
+  }
+  const auto run = cli("scan reconstruct " + folder.string() + " --voxel 4 -o " + (testFolder() / "gaps.ply").string() + " --format json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["views_fused"], 1);
+  ASSERT_EQ(j["warnings"].size(), 3u) << j["warnings"];  // the two views left out, and one view only
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("view 0 has no frames"), std::string::npos) << j["warnings"];
+  EXPECT_NE(j["warnings"][1].get<std::string>().find("view 2: no returns"), std::string::npos) << j["warnings"];
+  EXPECT_NE(run.err.find("view 2: no returns"), std::string::npos) << run.err;
+}

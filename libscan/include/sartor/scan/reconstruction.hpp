@@ -17,6 +17,7 @@ namespace sartor::scan {
 struct ReconstructionView {
   DepthFrame frame;
   Eigen::Isometry3d cameraToSubject = Eigen::Isometry3d::Identity();
+  int number = -1;  ///< what warnings call it ("view 3": the session's view); its place in the list when negative
 };
 
 struct ReconstructionOptions {
@@ -25,7 +26,7 @@ struct ReconstructionOptions {
   double minDepth = 500.0;  ///< mm; nearer returns are left out
   double maxDepth = 3500.0;  ///< mm; farther returns are left out (the room behind the subject)
   double edge = 0.0;        ///< mm; the surface remeshed to edges of about this length, 0 to keep the fusion's faces
-  int largestHole = 5000;   ///< edges; a longer boundary loop is left open
+  int largestHole = 1500;   ///< edges; a longer boundary loop is left open (the rim of a partial scan)
 };
 
 /// What reconstruct made, and how.
@@ -46,7 +47,8 @@ struct Reconstruction {
 /// depth range and above its floor (where findFloor sees one, up being the subject's +Y) are
 /// fused at the view's pose into a TSDF volume over the box they span (TsdfVolume); its zero
 /// level set without the small components noise leaves; remeshed where options.edge is set;
-/// its holes filled (geom::fillHoles). A view with nothing left is left out with a warning.
+/// its holes filled (geom::fillHoles; not for a single view, whose rim is no hole). A view
+/// with nothing left is left out with a warning.
 /// Throws sartor::InvalidInput when no view has anything in range, or nothing fuses to a
 /// surface, and for options out of range; sartor::Cancelled through `progress`.
 [[nodiscard]] Reconstruction reconstruct(std::vector<ReconstructionView> views, const ReconstructionOptions& options = {},
