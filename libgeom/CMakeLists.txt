@@ -74,6 +74,7 @@ add_library(sartor_geom
   src/straight_length.cpp
   src/subdivision.cpp
   src/surface_curve_length.cpp
+  src/surface_distance.cpp
   src/shoulder_neck.cpp
   src/upper_body.cpp)
 add_library(sartor::geom ALIAS sartor_geom)

@@ -19,6 +19,7 @@ sartor_add_gtest(test_geom unit
   test_seamly_measurements.cpp
   test_section.cpp
   test_subdivision.cpp
+  test_surface_distance.cpp
   test_surface_lengths.cpp
   test_upper_body_measurement.cpp
   test_flat_least.cpp)
