@@ -20,6 +20,7 @@
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/geom/mesh.hpp"
 #include "sartor/geom/mesh_components.hpp"
+#include "sartor/geom/surface_distance.hpp"
 #include "sartor/scan/capture_session.hpp"
 #include "sartor/scan/synthetic_capture.hpp"
 #include "sartor/scan/tsdf_volume.hpp"
@@ -36,6 +37,7 @@ constexpr double kBallRadius = 150.0;
 struct Capture {
   std::vector<scan::TurntableView> views;
   Eigen::AlignedBox3d box;  // what the volume covers
+  geom::TriangleMesh truth;
 };
 
 const Capture& ball() {
@@ -64,6 +66,7 @@ const Capture& mannequin() {
     const double halfView = std::min(0.5 * 480 / 570.3, 0.5 * 640 / 570.3);
     const double distance = 0.5 * box.sizes().y() / 0.9 / halfView + 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
     Capture out;
+    out.truth = body;
     out.views = scan::captureTurntable(sensor, scan::prepareForRendering(body), scan::Turntable{{box.center().x(), 0, box.center().z()}, 24},
                                        scan::lookAt(box.center() + Eigen::Vector3d(0, 0, distance), box.center()));
     const double radius = 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
@@ -128,6 +131,13 @@ void BM_TsdfMannequin24Views(benchmark::State& state) {
     state.counters["fuse_ms"] = r.fuseMs, state.counters["extract_ms"] = r.extractMs, state.counters["voxels"] = r.voxels;
     state.counters["faces"] = static_cast<double>(r.surface.nFaces()), state.counters["voxel_mm"] = voxel;
     state.counters["boundary_edges"] = static_cast<double>(geom::countEdges(r.surface).boundary);
+    // The fused surface (before its holes are filled) against the true one, with the band of
+    // four voxels (scan::reconstruct widens it to the noise: 32 mm here, mean 2.5 mm).
+    std::vector<double> off = geom::distancesToSurface(r.surface.vertices, mannequin().truth);
+    std::sort(off.begin(), off.end());
+    double mean = 0.0;
+    for (double d : off) mean += d / static_cast<double>(off.size());
+    state.counters["mean_mm"] = mean, state.counters["p95_mm"] = off[off.size() * 95 / 100];
   }
 }
 BENCHMARK(BM_TsdfMannequin24Views)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);
