@@ -10,22 +10,8 @@
 #include "sartor/scan/device_error.hpp"
 #include "sartor/scan/openni_source.hpp"
 #include "sartor/scan/point_cloud.hpp"
-#include "sartor/scan/temporal_average.hpp"
 
 namespace sartor::cli {
-namespace {
-
-// The view's frames averaged per pixel (a still pose): less noise than any one of them.
-scan::DepthFrame viewFrame(const scan::CaptureSession& s, int view) {
-  const auto& frames = s.views[static_cast<size_t>(view)].frames;
-  if (frames.empty()) throw InvalidInput("scan cloud: view " + std::to_string(view) + " has no frames");
-  if (frames.size() == 1) return scan::loadFrame(s, view, 0);
-  std::vector<scan::DepthFrame> all;
-  for (int k = 0; k < static_cast<int>(frames.size()); ++k) all.push_back(scan::loadFrame(s, view, k));
-  return scan::averageFrames(all);
-}
-
-}  // namespace
 
 void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action) {
   auto* command = scan.add_subcommand("cloud", "The point cloud of a capture session (merged in the subject's frame) or of an .oni recording");
@@ -59,7 +45,7 @@ void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action) {
         }
         for (int v = 0; v < static_cast<int>(s.views.size()); ++v) {
           if (args->view >= 0 && v != args->view) continue;
-          builder.build(viewFrame(s, v), organised);
+          builder.build(scan::loadViewFrame(s, v), organised);
           scan::appendValidPoints(organised, s.views[static_cast<size_t>(v)].cameraToSubject, cloud);
           ++views;
         }

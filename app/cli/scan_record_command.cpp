@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "sartor/scan/synthetic_capture.hpp"
 #include "input_frame_options.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
@@ -191,18 +192,12 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
       const geom::TriangleMesh subject = args->synthetic == "mannequin" ? geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female))
                                                                          : readBodyMesh(args->synthetic, {.frame = frame->resolve(), .groups = {}});
       // The subject stands on the turntable's axis; the sensor looks at its middle from the front.
-      const Eigen::AlignedBox3d box = geom::boundingBox(subject);
-      const Eigen::Vector3d centre = box.center();
       scan::SyntheticSourceOptions options;
       options.name = "turntable";
-      // By default far enough that the subject's height fills 90 % of the view, turned any way.
-      const scan::CameraIntrinsics& k = options.sensor.intrinsics;
-      const double halfView = std::min(0.5 * k.height / k.fy, 0.5 * k.width / k.fx);  // tan of the half angle
-      const double radius = 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
-      const double distance = args->distance > 0.0 ? args->distance : std::clamp(0.5 * box.sizes().y() / 0.9 / halfView + radius, 500.0, 3500.0);
-      options.turntable = scan::Turntable{{centre.x(), 0.0, centre.z()}, args->turntable};
+      const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(subject), options.sensor.intrinsics, args->turntable, args->distance);
+      options.turntable = framed.turntable;
       options.framesPerView = args->frames;
-      options.sensorPose = scan::lookAt({centre.x(), centre.y(), centre.z() + distance}, centre);
+      options.sensorPose = framed.sensorPose;
       scan::SyntheticDepthSource source(subject, options);
       return report(output,
                     scan::recordSession(source, scan::turntableViews(options.turntable, options.sensorPose), args->output,

@@ -417,6 +417,20 @@ class Fitter {
     }
   }
 
+  // One step of a key that a shape sets: `apply` gets the relative change c that moves the
+  // key by its residual, less `byLevels` (what other steps already move it by), with d key /
+  // d c = slope · gain · the key (the slope measured on the standard bodies, the gain learnt
+  // as a girth's is), at most kLargestStep.
+  template <class Apply>
+  void shapeStep(const BodyMeasurement& m, const char* key, double slope, double byLevels, const Apply& apply) {
+    const auto target = requested(key), measured = m.measurements.valueMm(key);
+    if (!target || !measured) return;
+    const double d = slope * gain(key) * *measured;
+    const double change = std::clamp(settled(key, *target - *measured - byLevels) / d, -kLargestStep, kLargestStep);
+    pending_[key] = {*measured + byLevels, d * change};
+    apply(change);
+  }
+
   // The shapes that no girth sets, each by one relative change of a few sections: the
   // bust section's width at the same girth (the bust-point breadth) and the width of the neck's base (the
   // shoulder length, from the side neck point at its side). Each slope, d key /
@@ -426,14 +440,7 @@ class Fitter {
   // fold points moved by steps of 20–30 mm, the chest girth under them with them, and a
   // quarter of the grid's fits did not converge.)
   void adjustShapes(MannequinParameters& p, const BodyMeasurement& m) {
-    const auto shape = [&](const char* key, double slope, const auto& apply) {
-      const auto target = requested(key), measured = m.measurements.valueMm(key);
-      if (!target || !measured) return;
-      const double d = slope * gain(key) * *measured;
-      const double change = std::clamp(settled(key, *target - *measured) / d, -kLargestStep, kLargestStep);
-      pending_[key] = {*measured, d * change};
-      apply(change);
-    };
+    const auto shape = [&](const char* key, double slope, const auto& apply) { shapeStep(m, key, slope, 0.0, apply); };
     const auto named = [&](const char* name) -> MannequinSection& { return sectionNamed(p.trunk, name); };
     if (steeredFor(p.sex, "bust_point_to_bust_point")) shape("bust_point_to_bust_point", 1.4, [&](double c) {
       // The bust section wider and shallower by as much, its girth about the same: the breasts
@@ -473,16 +480,7 @@ class Fitter {
     };
     const auto waist = level("waist_side_left"), crotch = level("crotch"), neckFront = level("front_neck_point");
     const auto shift = [&](const std::optional<double>& y) { return y ? mapHeight(*y) - *y : 0.0; };
-    // Each slope, d key / d change of the key, measured on the standard bodies, learnt as a
-    // girth's gain is.
-    const auto shape = [&](const char* key, double slope, double byLevels, const auto& apply) {
-      const auto target = requested(key), measured = m.measurements.valueMm(key);
-      if (!target || !measured) return;
-      const double d = slope * gain(key) * *measured;
-      const double change = std::clamp(settled(key, *target - *measured - byLevels) / d, -kLargestStep, kLargestStep);
-      pending_[key] = {*measured + byLevels, d * change};
-      apply(change);
-    };
+    const auto shape = [&](const char* key, double slope, double byLevels, const auto& apply) { shapeStep(m, key, slope, byLevels, apply); };
     const auto named = [&](const char* name) -> MannequinSection& { return sectionNamed(p.trunk, name); };
     shape("total_crotch_length", 0.6, 2.0 * (shift(waist) - shift(crotch)), [&](double c) {
       // The seat deeper and narrower at the same girths, from between the thighs up to midway

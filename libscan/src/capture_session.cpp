@@ -13,6 +13,7 @@
 #include "sartor/geom/atomic_file.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/scan/depth_image_io.hpp"
+#include "sartor/scan/temporal_average.hpp"
 
 namespace sartor::scan {
 namespace {
@@ -273,6 +274,18 @@ DepthFrame loadFrame(const CaptureSession& session, int view, int k) {
   }
   if (f.infrared) frame.infrared = readSixteenBit(session.folder / *f.infrared, c);
   return frame;
+}
+
+DepthFrame loadViewFrame(const CaptureSession& session, int view) {
+  if (view < 0 || view >= static_cast<int>(session.views.size())) {
+    throw InvalidInput("capture session: no view " + std::to_string(view) + " (" + std::to_string(session.views.size()) + " views)");
+  }
+  const auto n = static_cast<int>(session.views[static_cast<size_t>(view)].frames.size());
+  if (n == 0) throw InvalidInput("capture session: view " + std::to_string(view) + " has no frames");
+  if (n == 1) return loadFrame(session, view, 0);
+  std::vector<DepthFrame> frames;
+  for (int k = 0; k < n; ++k) frames.push_back(loadFrame(session, view, k));
+  return averageFrames(frames);
 }
 
 }  // namespace sartor::scan

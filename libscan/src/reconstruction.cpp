@@ -11,7 +11,6 @@
 #include "sartor/scan/floor_plane.hpp"
 #include "sartor/scan/organised_cloud.hpp"
 #include "sartor/scan/structured_light_model.hpp"
-#include "sartor/scan/temporal_average.hpp"
 #include "sartor/scan/tsdf_volume.hpp"
 
 namespace sartor::scan {
@@ -120,9 +119,7 @@ Reconstruction reconstruct(const CaptureSession& session, const ReconstructionOp
       warnings.push_back("view " + std::to_string(v) + " has no frames: left out");
       continue;
     }
-    std::vector<DepthFrame> frames;
-    for (int k = 0; k < static_cast<int>(view.frames.size()); ++k) frames.push_back(loadFrame(session, v, k));
-    views.push_back({frames.size() == 1 ? std::move(frames.front()) : averageFrames(frames), view.cameraToSubject, v});
+    views.push_back({loadViewFrame(session, v), view.cameraToSubject, v});
   }
   Reconstruction out = reconstruct(std::move(views), options, progress);
   out.warnings.insert(out.warnings.begin(), warnings.begin(), warnings.end());

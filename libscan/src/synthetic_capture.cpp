@@ -1,5 +1,7 @@
 #include "sartor/scan/synthetic_capture.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -34,6 +36,16 @@ std::vector<DepthFrame> captureRig(const SyntheticRig& rig, const RenderMesh& su
     frames.push_back(sensor.render(subject, rig.sensors[k].pose));
   }
   return frames;
+}
+
+FramedTurntable framedTurntable(const Eigen::AlignedBox3d& box, const CameraIntrinsics& k, int steps, double distance) {
+  const Eigen::Vector3d centre = box.center();
+  if (!(distance > 0.0)) {
+    const double halfView = std::min(0.5 * k.height / k.fy, 0.5 * k.width / k.fx);  // tan of the half angle
+    const double radius = 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
+    distance = std::clamp(0.5 * box.sizes().y() / 0.9 / halfView + radius, 500.0, 3500.0);
+  }
+  return {Turntable{{centre.x(), 0.0, centre.z()}, steps}, lookAt(centre + Eigen::Vector3d(0.0, 0.0, distance), centre), distance};
 }
 
 }  // namespace sartor::scan

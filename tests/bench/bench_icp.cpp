@@ -14,6 +14,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "open3d_peer.hpp"
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/scan/organised_cloud.hpp"
 #include "sartor/scan/point_cloud.hpp"
@@ -79,13 +80,8 @@ void BM_PointToPlaneIcpTwoViews(benchmark::State& state) {
 }
 BENCHMARK(BM_PointToPlaneIcpTwoViews)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-bool runPeer(const fs::path& work, nlohmann::json& out) {
-  const fs::path venv = work / "venv";
-  const std::string make = std::string("bash ") + SARTOR_PEERS_DIR + "/make_open3d_venv.sh " + venv.string() + " > /dev/null";
-  if (std::system(make.c_str()) != 0) {
-    std::printf("peer: could not make the Python venv with Open3D (no package index?); peer figures skipped\n");
-    return false;
-  }
+// Open3D on the same two clouds, written as PLY; none (and why) where it cannot run.
+std::optional<nlohmann::json> runPeer(const fs::path& work) {
   const Pair& p = views();
   scan::writePointCloudPly(work / "source.ply", p.source);
   scan::writePointCloudPly(work / "target.ply", p.target);
@@ -94,16 +90,8 @@ bool runPeer(const fs::path& work, nlohmann::json& out) {
     for (int c = 0; c < 4; ++c) error.push_back(p.error.matrix()(r, c));
   }
   std::ofstream(work / "error.json") << error.dump();
-  const fs::path result = work / "open3d_icp.json";
-  const std::string run = (venv / "bin" / "python").string() + " " + SARTOR_PEERS_DIR + "/open3d_icp.py " + (work / "source.ply").string() + " " +
-                          (work / "target.ply").string() + " " + (work / "error.json").string() + " 50 40 > " + result.string();
-  if (std::system(run.c_str()) != 0) {
-    std::printf("peer: open3d_icp.py failed; peer figures skipped\n");
-    return false;
-  }
-  std::ifstream in(result);
-  out = nlohmann::json::parse(in);
-  return true;
+  return bench::runOpen3dPeer(work, "open3d_icp.py",
+                              (work / "source.ply").string() + " " + (work / "target.ply").string() + " " + (work / "error.json").string() + " 50 40");
 }
 
 }  // namespace
@@ -118,8 +106,9 @@ int main(int argc, char** argv) {
               views().source.points.size(), views().target.points.size(), gMs, gAngle, gWorst);
   const fs::path work = fs::path(SARTOR_BENCH_WORK_DIR) / "open3d_peer";
   fs::create_directories(work);
-  nlohmann::json peer;
-  if (!runPeer(work, peer)) return 0;
+  const auto found = runPeer(work);
+  if (!found) return 0;
+  const nlohmann::json& peer = *found;
   std::printf("Open3D 0.20 registration_icp, point-to-plane, same clouds, start, 50 mm and 40 iterations: %.1f ms, left %.3f° and %.2f mm at the points\n",
               peer["ms"].get<double>(), peer["angle_deg"].get<double>(), peer["worst_mm"].get<double>());
   std::printf("ratio (Open3D / ours): time %.2f x\n\n", peer["ms"].get<double>() / gMs);

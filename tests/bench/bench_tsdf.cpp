@@ -24,6 +24,7 @@
 #include "sartor/scan/capture_session.hpp"
 #include "sartor/scan/synthetic_capture.hpp"
 #include "sartor/scan/tsdf_volume.hpp"
+#include "open3d_peer.hpp"
 #include "synthetic_scenes.hpp"
 
 namespace fs = std::filesystem;
@@ -63,12 +64,10 @@ const Capture& mannequin() {
     scan::SyntheticSensor sensor(options);
     const Eigen::AlignedBox3d box = geom::boundingBox(body);
     // As `sartor-cli scan record --synthetic` places the sensor: the height fills 90 % of the view.
-    const double halfView = std::min(0.5 * 480 / 570.3, 0.5 * 640 / 570.3);
-    const double distance = 0.5 * box.sizes().y() / 0.9 / halfView + 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
+    const scan::FramedTurntable framed = scan::framedTurntable(box, options.intrinsics, 24);
     Capture out;
     out.truth = body;
-    out.views = scan::captureTurntable(sensor, scan::prepareForRendering(body), scan::Turntable{{box.center().x(), 0, box.center().z()}, 24},
-                                       scan::lookAt(box.center() + Eigen::Vector3d(0, 0, distance), box.center()));
+    out.views = scan::captureTurntable(sensor, scan::prepareForRendering(body), framed.turntable, framed.sensorPose);
     const double radius = 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
     out.box = Eigen::AlignedBox3d(Eigen::Vector3d(box.center().x() - radius, box.min().y() - 20.0, box.center().z() - radius) ,
                                   Eigen::Vector3d(box.center().x() + radius, box.max().y() + 20.0, box.center().z() + radius));
@@ -142,14 +141,8 @@ void BM_TsdfMannequin24Views(benchmark::State& state) {
 }
 BENCHMARK(BM_TsdfMannequin24Views)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// Open3D on the ball's frames, written as a capture session; false (and why) where it cannot run.
-bool runPeer(const fs::path& work, nlohmann::json& out) {
-  const fs::path venv = work / "venv";
-  const std::string make = std::string("bash ") + SARTOR_PEERS_DIR + "/make_open3d_venv.sh " + venv.string() + " > /dev/null";
-  if (std::system(make.c_str()) != 0) {
-    std::printf("peer: could not make the Python venv with Open3D (no package index?); peer figures skipped\n");
-    return false;
-  }
+// Open3D on the ball's frames, written as a capture session; none (and why) where it cannot run.
+std::optional<nlohmann::json> runPeer(const fs::path& work) {
   const fs::path session = work / "ball_session";
   fs::remove_all(session);
   scan::SessionWriter writer(session, scan::SessionSensor{"synth://turntable", "ball", ball().views.front().frame.intrinsics});
@@ -159,17 +152,9 @@ bool runPeer(const fs::path& work, nlohmann::json& out) {
     view.turntableAngleDeg = v.angle * 180.0 / std::numbers::pi;
     writer.addFrame(writer.addView(view), v.frame);
   }
-  const fs::path result = work / "open3d.json";
-  const std::string run = (venv / "bin" / "python").string() + " " + SARTOR_PEERS_DIR + "/open3d_tsdf.py " + session.string() + " 2 8 " +
-                          std::to_string(kBallCentre.x()) + " " + std::to_string(kBallCentre.y()) + " " + std::to_string(kBallCentre.z()) + " " +
-                          std::to_string(kBallRadius) + " > " + result.string();
-  if (std::system(run.c_str()) != 0) {
-    std::printf("peer: open3d_tsdf.py failed; peer figures skipped\n");
-    return false;
-  }
-  std::ifstream in(result);
-  out = nlohmann::json::parse(in);
-  return true;
+  return bench::runOpen3dPeer(work, "open3d_tsdf.py",
+                              session.string() + " 2 8 " + std::to_string(kBallCentre.x()) + " " + std::to_string(kBallCentre.y()) + " " +
+                                  std::to_string(kBallCentre.z()) + " " + std::to_string(kBallRadius));
 }
 
 }  // namespace
@@ -184,8 +169,9 @@ int main(int argc, char** argv) {
               gBallMs, gBallMean, gBallP95);
   const fs::path work = fs::path(SARTOR_BENCH_WORK_DIR) / "open3d_peer";
   fs::create_directories(work);
-  nlohmann::json peer;
-  if (!runPeer(work, peer)) return 0;
+  const auto found = runPeer(work);
+  if (!found) return 0;
+  const nlohmann::json& peer = *found;
   const double peerMs = peer["fuse_ms"].get<double>() + peer["extract_ms"].get<double>();
   std::printf("Open3D %s UniformTSDFVolume, the same frames, voxel, truncation and box: %.0f ms (fuse %.0f + surface %.0f), mean %.3f mm, 95th percentile %.3f mm\n",
               "0.20", peerMs, peer["fuse_ms"].get<double>(), peer["extract_ms"].get<double>(), peer["mean_mm"].get<double>(),

@@ -20,16 +20,14 @@ using namespace sartor::scan;
 
 TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
   const geom::TriangleMesh body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
-  const Eigen::AlignedBox3d box = geom::boundingBox(body);
   SyntheticSensorOptions sensorOptions;
   sensorOptions.colour = sensorOptions.infrared = false;
   SyntheticSensor sensor(sensorOptions);
-  // Far enough that the body's height fills 90 % of the view (2.8 m), as scan record
-  // places the synthetic sensor.
-  const double halfView = 0.5 * sensorOptions.intrinsics.height / sensorOptions.intrinsics.fy;
-  const double distance = 0.5 * box.sizes().y() / 0.9 / halfView + 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
-  const auto captured = captureTurntable(sensor, prepareForRendering(body), Turntable{{box.center().x(), 0, box.center().z()}, 24},
-                                         lookAt(box.center() + Eigen::Vector3d(0, 0, distance), box.center()));
+  // As scan record places the synthetic sensor: far enough that the body's height fills 90 %
+  // of the view (2.8 m).
+  const FramedTurntable framed = framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24);
+  const double distance = framed.distance;
+  const auto captured = captureTurntable(sensor, prepareForRendering(body), framed.turntable, framed.sensorPose);
   std::vector<ReconstructionView> views;
   for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
   const auto start = std::chrono::steady_clock::now();

@@ -73,14 +73,11 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
     // (its height filling 90 % of the view), and the views fused back into a body.
     const auto start = std::chrono::steady_clock::now();
     progress.report(0.35, "capturing the body on a turntable");
-    const Eigen::AlignedBox3d box = geom::boundingBox(body);
     scan::SyntheticSensorOptions sensorOptions;
     sensorOptions.colour = sensorOptions.infrared = false;
     scan::SyntheticSensor sensor(sensorOptions);
-    const double halfView = 0.5 * sensorOptions.intrinsics.height / sensorOptions.intrinsics.fy;
-    const double distance = 0.5 * box.sizes().y() / 0.9 / halfView + 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
-    const auto captured = scan::captureTurntable(sensor, scan::prepareForRendering(body), scan::Turntable{{box.center().x(), 0, box.center().z()}, 24},
-                                                 scan::lookAt(box.center() + Eigen::Vector3d(0, 0, distance), box.center()));
+    const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24);
+    const auto captured = scan::captureTurntable(sensor, scan::prepareForRendering(body), framed.turntable, framed.sensorPose);
     std::vector<scan::ReconstructionView> views;
     for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
     const scan::Reconstruction r = scan::reconstruct(std::move(views), {}, progress.subRange(0.4, 0.75));

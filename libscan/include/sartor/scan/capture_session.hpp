@@ -88,4 +88,9 @@ class SessionWriter {
 /// is not the sensor's size.
 [[nodiscard]] DepthFrame loadFrame(const CaptureSession& session, int view, int k);
 
+/// View `view`'s frames read back and averaged per pixel (averageFrames: a still pose, less
+/// noise than any one frame); its one frame where it has one. Throws sartor::InvalidInput for
+/// a view out of range or without frames, and as loadFrame.
+[[nodiscard]] DepthFrame loadViewFrame(const CaptureSession& session, int view);
+
 }  // namespace sartor::scan

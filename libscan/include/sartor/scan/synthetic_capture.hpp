@@ -21,6 +21,21 @@ struct TurntableView {
   DepthFrame frame;
 };
 
+/// A turntable under a subject and a sensor framing it: the axis through the subject's
+/// middle, the sensor level with that middle in front of it (+Z), looking at it.
+struct FramedTurntable {
+  Turntable turntable;
+  Eigen::Isometry3d sensorPose = Eigen::Isometry3d::Identity();  ///< camera to world
+  double distance = 0.0;                                         ///< mm, from the axis to the sensor
+};
+
+/// The turntable of `steps` steps under the subject that fills `subjectBox` (project frame,
+/// mm), and the sensor of `intrinsics` `distance` mm from its axis; by default (distance 0)
+/// far enough that the subject's height fills 90 % of the view however it is turned, within
+/// 500–3500 mm.
+[[nodiscard]] FramedTurntable framedTurntable(const Eigen::AlignedBox3d& subjectBox, const CameraIntrinsics& intrinsics, int steps,
+                                              double distance = 0.0);
+
 /// Every view of `subject` (project frame) on `turntable`, seen by `sensor` at `sensorPose`
 /// (camera to world); frame k has index k and a timestamp of k / framesPerSecond.
 [[nodiscard]] std::vector<TurntableView> captureTurntable(SyntheticSensor& sensor, const RenderMesh& subject, const Turntable& turntable,

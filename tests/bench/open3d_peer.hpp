@@ -1,0 +1,36 @@
+// Running an Open3D peer script of the benchmarks: the venv made once, the script's one JSON
+// line read back.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+namespace sartor::bench {
+
+/// Makes (once) the Open3D venv in `work`/venv and runs peers/`script` `arguments` with it,
+/// its stdout into `work`/`script`.json; the JSON it printed, or none (saying why on stdout)
+/// where the venv cannot be made here or the script fails.
+inline std::optional<nlohmann::json> runOpen3dPeer(const std::filesystem::path& work, const std::string& script, const std::string& arguments) {
+  const std::filesystem::path venv = work / "venv";
+  const std::string make = std::string("bash ") + SARTOR_PEERS_DIR + "/make_open3d_venv.sh " + venv.string() + " > /dev/null";
+  if (std::system(make.c_str()) != 0) {
+    std::printf("peer: could not make the Python venv with Open3D (no package index?); peer figures skipped\n");
+    return std::nullopt;
+  }
+  const std::filesystem::path result = work / (script + ".json");
+  const std::string run = (venv / "bin" / "python").string() + " " + SARTOR_PEERS_DIR + "/" + script + " " + arguments + " > " + result.string();
+  if (std::system(run.c_str()) != 0) {
+    std::printf("peer: %s failed; peer figures skipped\n", script.c_str());
+    return std::nullopt;
+  }
+  std::ifstream in(result);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace sartor::bench
