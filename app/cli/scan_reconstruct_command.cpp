@@ -1,6 +1,10 @@
 // sartor-cli scan reconstruct: a capture session's views fused into one surface in the
-// subject's frame (scan::reconstruct), at the poses calibration gave (no ICP refinement yet).
+// subject's frame (scan::reconstruct), at the poses calibration gave (no ICP refinement yet),
+// levelled on the floor the views saw.
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
+#include <numbers>
 #include <sstream>
 
 #include "commands.hpp"
@@ -9,6 +13,20 @@
 #include "sartor/scan/reconstruction.hpp"
 
 namespace sartor::cli {
+namespace {
+
+double tiltDeg(const scan::Plane& floor) { return std::acos(std::clamp(floor.normal.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi; }
+
+// Where the views' floor lay in the calibration's frame, and whether the surface was levelled on it.
+std::string floorLine(const scan::Reconstruction& r, bool level) {
+  std::ostringstream line;
+  if (!r.floor) return "no floor seen: the surface is in the calibration's frame\n";
+  line << std::fixed << std::setprecision(2) << "floor: tilted " << tiltDeg(*r.floor) << "° from the calibration's up, at Y = " << -r.floor->offset
+       << " mm" << (level ? "; the surface levelled on it (Y = 0, +Y up)" : "") << '\n';
+  return line.str();
+}
+
+}  // namespace
 
 void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& action) {
   auto* command = scan.add_subcommand("reconstruct", "Fuse a capture session's views into one surface (TSDF) in the subject's frame");
@@ -19,6 +37,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
     double truncation = 0.0;
     double minDepth = 500.0, maxDepth = 3500.0;
     double edge = 0.0;
+    bool noLevel = false;
     std::string output;
   };
   auto args = std::make_shared<Args>();
@@ -36,13 +55,15 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                       "takes about 40 s)")
       ->check(CLI::Range(0.0, 50.0))
       ->capture_default_str();
+  command->add_flag("--no-level", args->noLevel,
+                    "Keep the surface in the calibration's frame; by default it is levelled on the floor the views see (Y = 0, +Y up)");
   command->add_option("-o,--output", args->output, "The surface to write (.ply, .obj, .stl, .off, .glb; mm)")->required();
   command->callback([&output, &action, args] {
     action = [&output, args] {
       const scan::CaptureSession s = scan::readSession(args->session);
       scan::ReconstructionOptions options;
       options.voxel = args->voxel, options.truncation = args->truncation, options.minDepth = args->minDepth, options.maxDepth = args->maxDepth;
-      options.edge = args->edge;
+      options.edge = args->edge, options.levelOnFloor = !args->noLevel;
       const scan::Reconstruction r = scan::reconstruct(s, options, Output::progress());
       for (const std::string& w : r.warnings) Output::warning(w);
       geom::writeMesh(args->output, r.mesh);
@@ -55,8 +76,15 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
            << r.voxels.z() << " voxels of " << std::setprecision(1) << args->voxel << " mm, truncation " << r.truncation << " mm\n"
            << std::setprecision(0) << "times: clean-up " << t.cleanUp << " ms, fusion " << t.fusion << " ms, surface " << t.surface << " ms, remeshing "
            << t.remeshing << " ms, holes " << t.holes << " ms\n"
-           << r.holesFilled << " of " << r.holes << " holes filled\n"
+           << r.holesFilled << " of " << r.holes << " holes filled\n" << floorLine(r, !args->noLevel)
            << (edges.boundary > 0 ? "open: " + std::to_string(edges.boundary) + " boundary edges\n" : "closed\n");
+      nlohmann::json floor = nullptr;
+      if (r.floor) {
+        floor = {{"normal", {r.floor->normal.x(), r.floor->normal.y(), r.floor->normal.z()}},
+                 {"y_mm", -r.floor->offset},
+                 {"tilt_deg", tiltDeg(*r.floor)},
+                 {"levelled", !args->noLevel}};
+      }
       output.result(text.str(), {{"output", args->output},
                                  {"method", args->method},
                                  {"vertices", r.mesh.nVertices()},
@@ -64,6 +92,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                                  {"views_fused", r.viewsFused},
                                  {"views", s.views.size()},
                                  {"floors_removed", r.floorsRemoved},
+                                 {"floor", floor},
                                  {"voxel_mm", args->voxel},
                                  {"truncation_mm", r.truncation},
                                  {"voxels", {r.voxels.x(), r.voxels.y(), r.voxels.z()}},

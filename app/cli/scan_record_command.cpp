@@ -197,7 +197,7 @@ void addScanRecordCommand(CLI::App& scan, const Output& output, Action& action) 
       const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(subject), options.sensor.intrinsics, args->turntable, args->distance);
       options.turntable = framed.turntable;
       options.framesPerView = args->frames;
-      options.sensorPose = framed.sensorPose;
+      options.sensorPose = framed.sensorPoses.front();
       scan::SyntheticDepthSource source(subject, options);
       return report(output,
                     scan::recordSession(source, scan::turntableViews(options.turntable, options.sensorPose), args->output,

@@ -11,6 +11,7 @@
 #include "sartor/scan/floor_plane.hpp"
 #include "sartor/scan/organised_cloud.hpp"
 #include "sartor/scan/structured_light_model.hpp"
+#include "sartor/scan/subject_segmentation.hpp"
 #include "sartor/scan/tsdf_volume.hpp"
 
 namespace sartor::scan {
@@ -18,6 +19,49 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// The plane n·x + d = 0 of the camera frame in the subject's: n' = R n, d' = d − n'·t.
+Plane inSubject(const Plane& p, const Eigen::Isometry3d& cameraToSubject) {
+  Plane out;
+  out.normal = cameraToSubject.linear() * p.normal;
+  out.offset = p.offset - out.normal.dot(cameraToSubject.translation());
+  return out;
+}
+
+// A floor a view saw, in the subject's frame, and how closely its points lie on it.
+struct SeenFloor {
+  Plane plane;
+  double rms = 0.0;  // mm
+};
+
+// The floors the views saw, as one plane: their normals and offsets averaged with weights
+// 1 / rms². A sensor high above the floor sees it only far away, where the noise is wide and
+// the depth range cuts the far side of it (its floor came out 5.6 mm high from 1.2 m up, 1.5 m
+// from the subject; the lower sensor's, 0.5 mm).
+std::optional<Plane> averageFloor(const std::vector<SeenFloor>& floors) {
+  if (floors.empty()) return std::nullopt;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  double offset = 0.0, weights = 0.0;
+  for (const SeenFloor& f : floors) {
+    const double w = 1.0 / std::max(f.rms * f.rms, 1e-6);
+    n += w * f.plane.normal, offset += w * f.plane.offset, weights += w;
+  }
+  Plane out;
+  out.normal = n.normalized();
+  out.offset = offset / weights;
+  return out;
+}
+
+// The motion that puts `floor` at Y = 0 with its normal +Y, turning about the point of the
+// floor under the subject's middle (`centre` dropped onto it): the least turn, no heading change.
+Eigen::Isometry3d levelling(const Plane& floor, const Eigen::Vector3d& centre) {
+  const Eigen::Vector3d onFloor = centre - floor.signedDistance(centre) * floor.normal;
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(floor.normal, Eigen::Vector3d::UnitY());
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = turn.toRotationMatrix();
+  m.translation() = Eigen::Vector3d(onFloor.x(), 0.0, onFloor.z()) - m.linear() * onFloor;
+  return m;
+}
 
 }  // namespace
 
@@ -35,6 +79,7 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   OrganisedCloud cloud;
   std::vector<ReconstructionView> kept;
   std::vector<float> depths;  // of every 16th return kept, for the median
+  std::vector<SeenFloor> floors;  // in the subject's frame
   Eigen::AlignedBox3d box;
   for (size_t v = 0; v < views.size(); ++v) {
     progress.subRange(0.0, 0.2).report(static_cast<double>(v) / static_cast<double>(views.size()), "cleaning up the views");
@@ -43,7 +88,19 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
     FloorOptions floorOptions;
     floorOptions.up = view.cameraToSubject.linear().transpose() * Eigen::Vector3d::UnitY();
     std::vector<std::uint8_t> keep;
-    if (const auto floor = findFloor(cloud, floorOptions)) keep = aboveFloor(cloud, floor->plane), ++out.floorsRemoved;
+    if (const auto floor = findFloor(cloud, floorOptions)) {
+      // Just above the floor's noise: what is higher is the subject's (its soles are filled).
+      keep = aboveFloor(cloud, floor->plane, std::clamp(3.0 * floor->rms, 8.0, 20.0)), ++out.floorsRemoved;
+      floors.push_back({inSubject(floor->plane, view.cameraToSubject), floor->rms});
+    }
+    // The subject alone: the floor's noisy far edge and what else stands in range are other
+    // components of the image than the one at its centre and those beside it (an arm before
+    // the trunk, apart from it in depth).
+    if (options.segmentSubject) {
+      SubjectOptions subject;
+      subject.joinWithin = 150.0;
+      keep = segmentSubject(cloud, keep, subject).mask;
+    }
     std::size_t points = 0;
     for (size_t i = 0; i < cloud.points.size(); ++i) {
       const Eigen::Vector3f& p = cloud.points[i];
@@ -105,6 +162,15 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   out.times.holes = msSince(holesStart);
   out.holes = filling.holes, out.holesFilled = filling.filled;
   out.mesh = std::move(filling.mesh);
+  out.floor = averageFloor(floors);
+  if (options.levelOnFloor && out.floor) {
+    out.toProjectFrame = levelling(*out.floor, geom::boundingBox(out.mesh).center());
+    for (Eigen::Index i = 0; i < out.mesh.vertices.rows(); ++i) {
+      Eigen::Vector3d v = out.toProjectFrame * Eigen::Vector3d(out.mesh.vertices.row(i).transpose());
+      v.y() = std::max(v.y(), 0.0);  // the subject stands on the floor: nothing of it is below
+      out.mesh.vertices.row(i) = v.transpose();
+    }
+  }
   progress.report(1.0, "done");
   return out;
 }

@@ -1,5 +1,7 @@
 #include "sartor/scan/subject_segmentation.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -14,6 +16,7 @@ SubjectSegmentation segmentSubject(const OrganisedCloud& cloud, std::span<const 
     throw InvalidInput("subject segmentation: the mask has " + std::to_string(keep.size()) + " entries, the cloud " + std::to_string(n) + " points");
   }
   if (!(options.maxDepthChange >= 0.0)) throw InvalidInput("subject segmentation: maxDepthChange must be ≥ 0");
+  if (!(options.joinWithin >= 0.0)) throw InvalidInput("subject segmentation: joinWithin must be ≥ 0");
   const auto usable = [&](std::size_t i) { return cloud.valid(i) && (keep.empty() || keep[i] != 0); };
   const float k = static_cast<float>(options.maxDepthChange / 2.0);
   const auto connected = [&](std::size_t a, std::size_t b) {
@@ -27,6 +30,7 @@ SubjectSegmentation segmentSubject(const OrganisedCloud& cloud, std::span<const 
   struct Component {
     std::size_t size = 0;
     double centreDistance = std::numeric_limits<double>::infinity();
+    Eigen::AlignedBox3f box;
   };
   std::vector<Component> components;
   const int w = cloud.width, h = cloud.height;
@@ -41,6 +45,7 @@ SubjectSegmentation segmentSubject(const OrganisedCloud& cloud, std::span<const 
       const std::size_t i = stack.back();
       stack.pop_back();
       ++c.size;
+      c.box.extend(cloud.points[i]);
       const int u = static_cast<int>(i % static_cast<std::size_t>(w)), v = static_cast<int>(i / static_cast<std::size_t>(w));
       c.centreDistance = std::min(c.centreDistance, std::hypot(u - cu, v - cv));
       const auto visit = [&](std::size_t j) {
@@ -74,8 +79,17 @@ SubjectSegmentation segmentSubject(const OrganisedCloud& cloud, std::span<const 
     if (better) chosen = static_cast<std::int32_t>(id);
   }
   if (chosen == kNone) return result;
+  // The chosen component and those whose boxes come within joinWithin of its box.
+  std::vector<std::uint8_t> member(components.size(), 0);
+  const Eigen::AlignedBox3f& core = components[static_cast<std::size_t>(chosen)].box;
+  for (std::size_t id = 0; id < components.size(); ++id) {
+    const Eigen::AlignedBox3f& b = components[id].box;
+    const Eigen::Vector3f gap = (b.min() - core.max()).cwiseMax(core.min() - b.max()).cwiseMax(0.0f);
+    member[id] = static_cast<std::int32_t>(id) == chosen ||
+                 (options.joinWithin > 0.0 && components[id].size >= options.minPoints && gap.norm() <= options.joinWithin);
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    if (label[i] == chosen) {
+    if (label[i] != kNone && member[static_cast<std::size_t>(label[i])]) {
       result.mask[i] = 1;
       ++result.nPoints;
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include <cmath>
+#include <numbers>
+#include <sstream>
 #include <string>
 
 #include "sartor/geom/error.hpp"
@@ -38,14 +40,69 @@ std::vector<DepthFrame> captureRig(const SyntheticRig& rig, const RenderMesh& su
   return frames;
 }
 
-FramedTurntable framedTurntable(const Eigen::AlignedBox3d& box, const CameraIntrinsics& k, int steps, double distance) {
+FramedTurntable framedTurntable(const Eigen::AlignedBox3d& box, const CameraIntrinsics& k, int steps, double distance, int sensors) {
+  if (sensors < 1) throw InvalidInput("turntable: " + std::to_string(sensors) + " sensors, expected at least 1");
   const Eigen::Vector3d centre = box.center();
+  const double halfView = 0.5 * k.height / k.fy;  // tan of the half angle, vertically
+  const double radius = 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
+  const double band = box.sizes().y() / sensors;  // the height each sensor covers
   if (!(distance > 0.0)) {
-    const double halfView = std::min(0.5 * k.height / k.fy, 0.5 * k.width / k.fx);  // tan of the half angle
-    const double radius = 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
-    distance = std::clamp(0.5 * box.sizes().y() / 0.9 / halfView + radius, 500.0, 3500.0);
+    const double fit = std::min(halfView, 0.5 * k.width / k.fx);  // the whole subject, however turned
+    distance = std::clamp(0.5 * band / 0.9 / (sensors == 1 ? fit : halfView) + radius, 500.0, 3500.0);
   }
-  return {Turntable{{centre.x(), 0.0, centre.z()}, steps}, lookAt(centre + Eigen::Vector3d(0.0, 0.0, distance), centre), distance};
+  // On the subject's front (half its smaller breadth nearer than the axis: a body's depth, its
+  // arms aside), each view must reach the next.
+  const double front = distance - 0.5 * std::min(box.sizes().x(), box.sizes().z());
+  if (sensors > 1 && 2.0 * front * halfView < band) {
+    std::ostringstream why;
+    why.precision(0);
+    why << std::fixed << "turntable: " << sensors << " sensors " << distance << " mm from the axis see " << 2.0 * front * halfView
+        << " mm of height each on the subject's front, less than the " << band << " mm between them: stand them further away or add one";
+    throw InvalidInput(why.str());
+  }
+  FramedTurntable out{Turntable{{centre.x(), 0.0, centre.z()}, steps}, {}, distance};
+  for (int s = 0; s < sensors; ++s) {
+    const Eigen::Vector3d level(centre.x(), box.min().y() + (s + 0.5) * band, centre.z());
+    out.sensorPoses.push_back(lookAt(level + Eigen::Vector3d(0.0, 0.0, distance), level));
+  }
+  return out;
+}
+
+geom::TriangleMesh standingOnFloor(const geom::TriangleMesh& subject, double radius) {
+  if (!(radius > 0.0)) throw InvalidInput("floor: the radius must be positive");
+  const Eigen::Vector3d c = geom::boundingBox(subject).center();
+  constexpr int kSides = 64;
+  geom::TriangleMesh out = subject;
+  const Eigen::Index nv = out.nVertices(), nf = out.nFaces();
+  out.vertices.conservativeResize(nv + kSides + 1, 3);
+  out.faces.conservativeResize(nf + kSides, 3);
+  out.vertices.row(nv) << c.x(), 0.0, c.z();
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kSides;
+    out.vertices.row(nv + 1 + i) << c.x() + radius * std::cos(a), 0.0, c.z() + radius * std::sin(a);
+    // (centre, next, this): with a turning from +X towards +Z, the face's normal is +Y.
+    out.faces.row(nf + i) << static_cast<int>(nv), static_cast<int>(nv + 1 + (i + 1) % kSides), static_cast<int>(nv + 1 + i);
+  }
+  out.normals.resize(0, 3);
+  out.colours.resize(0, 3);
+  return out;
+}
+
+std::vector<TurntableView> captureTurntable(const SyntheticSensorOptions& options, const RenderMesh& subject, const FramedTurntable& framed,
+                                            double framesPerSecond) {
+  std::vector<std::vector<TurntableView>> bySensor;
+  for (std::size_t s = 0; s < framed.sensorPoses.size(); ++s) {
+    SyntheticSensorOptions own = options;
+    own.model.seed += s;
+    SyntheticSensor sensor(std::move(own));
+    bySensor.push_back(captureTurntable(sensor, subject, framed.turntable, framed.sensorPoses[s], framesPerSecond));
+    for (TurntableView& v : bySensor.back()) v.sensor = static_cast<int>(s);
+  }
+  std::vector<TurntableView> views;
+  for (int k = 0; k < framed.turntable.steps; ++k) {
+    for (auto& sensor : bySensor) views.push_back(std::move(sensor[static_cast<std::size_t>(k)]));
+  }
+  return views;
 }
 
 }  // namespace sartor::scan

@@ -1,7 +1,7 @@
 // TSDF fusion of turntable captures and its surface, against Open3D's UniformTSDFVolume on
 // the same frames, poses, voxel and truncation: a ball of 150 mm from 1.5 m (24 views, the
 // sensor's default error model), whose truth is closed-form, and the standard mannequin
-// (24 views from where its height fills the view), timed.
+// (24 turntable views from 1.5 m by a column of two sensors), timed.
 #include <benchmark/benchmark.h>
 
 #include <nlohmann/json.hpp>
@@ -61,13 +61,13 @@ const Capture& mannequin() {
     const geom::TriangleMesh body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
     scan::SyntheticSensorOptions options;
     options.colour = options.infrared = false;
-    scan::SyntheticSensor sensor(options);
     const Eigen::AlignedBox3d box = geom::boundingBox(body);
-    // As `sartor-cli scan record --synthetic` places the sensor: the height fills 90 % of the view.
-    const scan::FramedTurntable framed = scan::framedTurntable(box, options.intrinsics, 24);
+    // The capture: 24 turntable views at 1.5 m, a column of two sensors (one does not
+    // see the whole height from there).
+    const scan::FramedTurntable framed = scan::framedTurntable(box, options.intrinsics, 24, 1500.0, 2);
     Capture out;
     out.truth = body;
-    out.views = scan::captureTurntable(sensor, scan::prepareForRendering(body), framed.turntable, framed.sensorPose);
+    out.views = scan::captureTurntable(options, scan::prepareForRendering(body), framed);
     const double radius = 0.5 * std::hypot(box.sizes().x(), box.sizes().z());
     out.box = Eigen::AlignedBox3d(Eigen::Vector3d(box.center().x() - radius, box.min().y() - 20.0, box.center().z() - radius) ,
                                   Eigen::Vector3d(box.center().x() + radius, box.max().y() + 20.0, box.center().z() + radius));
@@ -131,7 +131,7 @@ void BM_TsdfMannequin24Views(benchmark::State& state) {
     state.counters["faces"] = static_cast<double>(r.surface.nFaces()), state.counters["voxel_mm"] = voxel;
     state.counters["boundary_edges"] = static_cast<double>(geom::countEdges(r.surface).boundary);
     // The fused surface (before its holes are filled) against the true one, with the band of
-    // four voxels (scan::reconstruct widens it to the noise: 32 mm here, mean 2.5 mm).
+    // four voxels (scan::reconstruct widens it where the noise is wider).
     std::vector<double> off = geom::distancesToSurface(r.surface.vertices, mannequin().truth);
     std::sort(off.begin(), off.end());
     double mean = 0.0;

@@ -1,6 +1,7 @@
-// The standard mannequin captured on a turntable by the synthetic sensor (24 views, the
-// default error model), reconstructed, and measured by the same engine as the mannequin
-// itself: the girths within the 4 mm, the stature as far as the filled crown gives.
+// The standard mannequin standing on a turntable, captured by a column of two synthetic
+// sensors 1.5 m away (24 views, the default error model), reconstructed, and measured by the
+// same engine as the mannequin itself: the surface, the stature and the trunk's girths within
+// the limits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "sartor/geom/surface_distance.hpp"
 #include "sartor/scan/reconstruction.hpp"
 #include "sartor/scan/synthetic_capture.hpp"
+#include "synthetic_scenes.hpp"
 
 using namespace sartor;
 using namespace sartor::scan;
@@ -22,23 +24,33 @@ TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
   const geom::TriangleMesh body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
   SyntheticSensorOptions sensorOptions;
   sensorOptions.colour = sensorOptions.infrared = false;
-  SyntheticSensor sensor(sensorOptions);
-  // As scan record places the synthetic sensor: far enough that the body's height fills 90 %
-  // of the view (2.8 m).
-  const FramedTurntable framed = framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24);
+  // The capture: 24 views from 1.5 m, where one sensor sees 1.2 m of the body's height
+  // and two one above the other see all of it; the body stands on a floor, which each view
+  // sees too.
+  const FramedTurntable framed = framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24, 1500.0, 2);
   const double distance = framed.distance;
-  const auto captured = captureTurntable(sensor, prepareForRendering(body), framed.turntable, framed.sensorPose);
+  const auto captured = captureTurntable(sensorOptions, prepareForRendering(standingOnFloor(body)), framed);
   std::vector<ReconstructionView> views;
   for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
   const auto start = std::chrono::steady_clock::now();
   const Reconstruction r = reconstruct(std::move(views));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const geom::EdgeCounts edges = geom::countEdges(r.mesh);
-  std::printf("24 views from %.0f mm: %lld faces in %.0f ms (clean-up %.0f, fusion %.0f, surface %.0f, holes %.0f), truncation %.1f mm, %d of %d holes "
+  std::printf("24 views by 2 sensors from %.0f mm: %lld faces in %.0f ms (clean-up %.0f, fusion %.0f, surface %.0f, holes %.0f), truncation %.1f mm, %d of %d holes "
               "filled, %lld boundary edges\n",
               distance, static_cast<long long>(r.mesh.nFaces()), ms, r.times.cleanUp, r.times.fusion, r.times.surface, r.times.holes, r.truncation,
               r.holesFilled, r.holes, static_cast<long long>(edges.boundary));
-  EXPECT_EQ(r.viewsFused, 24);
+  EXPECT_EQ(r.viewsFused, 48);
+  EXPECT_EQ(r.floorsRemoved, 48);
+  // The floor the views saw, levelled at Y = 0: the calibration's floor was the true one. (It
+  // is seen about 1 mm high: of the exact depths, 0.06 mm; quantised, 0.2–0.85 mm from the
+  // lower sensor, and the upper sees it only 2.9–3.5 m away, where the range cuts the noise's
+  // far side.)
+  ASSERT_TRUE(r.floor);
+  std::printf("floor seen: normal (%.5f, %.5f, %.5f), at Y = %.2f mm\n", r.floor->normal.x(), r.floor->normal.y(), r.floor->normal.z(), -r.floor->offset);
+  EXPECT_GT(r.floor->normal.y(), std::cos(0.2 * M_PI / 180.0));
+  EXPECT_NEAR(r.floor->offset, 0.0, 1.5);
+  EXPECT_NEAR(geom::boundingBox(r.mesh).min().y(), 0.0, 1e-9);
   EXPECT_EQ(edges.boundary, 0);
   EXPECT_EQ(r.holesFilled, r.holes);
 
@@ -50,11 +62,8 @@ TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
   const double p95 = off[off.size() * 95 / 100];
   std::printf("distance to the true surface: mean %.3f mm (the issue's limit 1.0), 95th percentile %.3f mm (limit 3), largest %.1f mm\n", mean, p95,
               off.back());
-  // Not yet the 1.0 and 3 mm: from 2.8 m the sensor's noise is σ 11 mm, the band wide
-  // enough for it closes the gap between the thighs, and the crown is filled, not seen. Held
-  // where it is now (mean 2.5, 95th percentile 7.0 mm) so that it does not slip back.
-  EXPECT_LT(mean, 3.0);
-  EXPECT_LT(p95, 8.0);
+  EXPECT_LT(mean, 1.0);
+  EXPECT_LT(p95, 3.0);
 
   const geom::BodyMeasurement truth = geom::measureBody(body), got = geom::measureBody(r.mesh);
   std::printf("%-14s %9s %9s %8s %6s\n", "key", "truth", "scan", "diff", "limit");
@@ -65,7 +74,43 @@ TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
   };
   // The limits for the trunk's girths.
   for (const char* key : {"bust_girth", "waist_girth", "hip_girth"}) compare(key, 4.0);
-  // Not yet the 2 mm: no view sees the crown, and the patch that closes it lies
-  // lower than the head's top by about 8 mm.
-  compare("stature", 10.0);
+  compare("stature", 2.0);
+}
+
+// A calibration whose subject frame is tilted 1° and 15 mm low: the surface is levelled on the
+// floor the views saw, so that the ball resting on it stands on Y = 0 with its top 300 mm up.
+TEST(Reconstruction, TheSurfaceIsLevelledOnTheFloorTheViewsSee) {
+  constexpr double kRadius = 150.0;
+  const Eigen::Vector3d centre(0.0, kRadius, 0.0);
+  const geom::TriangleMesh scene = standingOnFloor(test::icosphere(centre, kRadius, 5), 2000.0);
+  SyntheticSensorOptions sensorOptions;
+  sensorOptions.colour = sensorOptions.infrared = false;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-kRadius, 0.0, -kRadius), Eigen::Vector3d(kRadius, 2.0 * kRadius, kRadius));
+  FramedTurntable framed = framedTurntable(box, sensorOptions.intrinsics, 8, 1200.0);
+  // The sensor a little higher, looking down at the ball, so that it sees the floor round it.
+  framed.sensorPoses.front() = lookAt({0.0, 600.0, 1200.0}, centre);
+  const auto captured = captureTurntable(sensorOptions, prepareForRendering(scene), framed);
+  // What the calibration says: the true poses, seen from a frame turned 1° about X and 15 mm low.
+  const Eigen::Isometry3d off = Eigen::Translation3d(0.0, -15.0, 0.0) * Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d::UnitX());
+  std::vector<ReconstructionView> views;
+  for (const auto& v : captured) views.push_back({v.frame, off * v.cameraPoseInSubject});
+  ReconstructionOptions options;
+  options.levelOnFloor = false;
+  const Reconstruction tilted = reconstruct(views, options);
+  options.levelOnFloor = true;
+  const Reconstruction level = reconstruct(views, options);
+  ASSERT_TRUE(level.floor);
+  const double tilt = std::acos(std::clamp(level.floor->normal.y(), -1.0, 1.0)) * 180.0 / M_PI;
+  const Eigen::AlignedBox3d before = geom::boundingBox(tilted.mesh), after = geom::boundingBox(level.mesh);
+  std::printf("floor seen tilted %.3f° (made 1°), at Y = %.2f mm (made −15); the ball's top at %.2f mm before levelling, %.2f after (true 300)\n",
+              tilt, -level.floor->offset, before.max().y(), after.max().y());
+  EXPECT_NEAR(tilt, 1.0, 0.05);
+  EXPECT_TRUE(level.toProjectFrame.linear().isApprox(off.linear().transpose(), 1e-3));
+  // The ball touches the floor at a point: its cap within the floor's band is not seen, and
+  // the hole there is closed a little above the floor.
+  EXPECT_GE(after.min().y(), 0.0);
+  EXPECT_LT(after.min().y(), 20.0);
+  EXPECT_NEAR(after.max().y(), 2.0 * kRadius, 1.5);
+  EXPECT_GT(std::abs(before.max().y() - 2.0 * kRadius), 10.0);
+  EXPECT_TRUE(tilted.toProjectFrame.isApprox(Eigen::Isometry3d::Identity()));
 }

@@ -74,6 +74,37 @@ TEST(SubjectSegmentation, ChoosesTheComponentNearestTheCentreOrTheLargest) {
   EXPECT_THROW((void)segmentSubject(cloud, std::vector<std::uint8_t>(3, 1)), InvalidInput);
 }
 
+// An arm held before the trunk is apart from it in the image by a jump in depth: joinWithin
+// keeps it with the trunk, where something standing a metre behind stays out.
+TEST(SubjectSegmentation, JoinsTheComponentsBesideTheChosenOne) {
+  OrganisedCloud cloud;
+  cloud.width = 100;
+  cloud.height = 80;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  cloud.points.assign(static_cast<std::size_t>(cloud.width * cloud.height), Eigen::Vector3f(nan, nan, nan));
+  // Points 5 mm apart, as a body's are 1.5 m away.
+  const auto block = [&](int u0, int v0, int w, int h, float z) {
+    for (int v = v0; v < v0 + h; ++v) {
+      for (int u = u0; u < u0 + w; ++u) cloud.points[cloud.index(u, v)] = Eigen::Vector3f(5.0f * u, 5.0f * v, z);
+    }
+  };
+  block(30, 10, 40, 60, 1500.0f);  // the trunk, at the centre: 2400 points
+  block(40, 30, 8, 30, 1400.0f);   // the arm before it, 100 mm nearer: 240 points
+  block(0, 0, 20, 80, 2600.0f);    // a wall's edge a metre behind: 1600 points
+  SubjectOptions options;
+  options.minPoints = 100;
+  const SubjectSegmentation alone = segmentSubject(cloud, {}, options);
+  EXPECT_EQ(alone.nComponents, 3u);
+  EXPECT_EQ(alone.nPoints, 2400u - 240u);  // the trunk without what the arm hides
+  options.joinWithin = 150.0;
+  const SubjectSegmentation joined = segmentSubject(cloud, {}, options);
+  EXPECT_EQ(joined.nPoints, 2400u);
+  EXPECT_EQ(joined.mask[cloud.index(44, 40)], 1);  // the arm
+  EXPECT_EQ(joined.mask[cloud.index(5, 40)], 0);   // the wall
+  options.joinWithin = -1.0;
+  EXPECT_THROW((void)segmentSubject(cloud, {}, options), InvalidInput);
+}
+
 // PCL's five people: above the floor, people are separate components of the capture.
 TEST(SubjectSegmentation, RealCaptureSplitsIntoComponentsAboveTheFloor) {
   if (!std::filesystem::exists(kFivePeople)) GTEST_SKIP() << "no PCL capture at " << kFivePeople;

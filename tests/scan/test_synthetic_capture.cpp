@@ -107,6 +107,59 @@ TEST(Turntable, ViewsReprojectTheSubjectConsistently) {
   EXPECT_LT(centreColumns[3], c.cx - 50);
 }
 
+// A column of sensors: level, one above the other at the middles of equal bands of the
+// subject's height, all at the distance asked; too few for the distance is refused.
+TEST(FramedTurntable, AColumnOfSensorsCoversTheHeightInBands) {
+  const Eigen::AlignedBox3d body(Eigen::Vector3d(-350, 0, -150), Eigen::Vector3d(350, 1700, 150));
+  const CameraIntrinsics k = SyntheticSensorOptions{}.intrinsics;
+  const FramedTurntable one = framedTurntable(body, k, 24);
+  ASSERT_EQ(one.sensorPoses.size(), 1u);
+  // The whole height in 90 % of the view's height.
+  const double halfView = 0.5 * k.height / k.fy;
+  EXPECT_NEAR(one.distance, 0.5 * 1700.0 / 0.9 / std::min(halfView, 0.5 * k.width / k.fx) + std::hypot(350.0, 150.0), 1e-6);
+  const FramedTurntable two = framedTurntable(body, k, 24, 1500.0, 2);
+  ASSERT_EQ(two.sensorPoses.size(), 2u);
+  EXPECT_EQ(two.turntable.steps, 24);
+  for (int s = 0; s < 2; ++s) {
+    const Eigen::Isometry3d& pose = two.sensorPoses[static_cast<size_t>(s)];
+    EXPECT_NEAR(pose.translation().y(), 425.0 + 850.0 * s, 1e-9);
+    EXPECT_NEAR(pose.translation().z(), 1500.0, 1e-9);
+    EXPECT_NEAR((pose.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);  // looking level at the axis
+  }
+  // From 1.1 m a sensor sees 2 × 950 mm × tan(half view) = 800 mm of the front (150 mm nearer
+  // than the axis): less than the 850 mm between two; three are 567 mm apart.
+  EXPECT_LT(2.0 * 950.0 * halfView, 850.0);
+  EXPECT_THROW((void)framedTurntable(body, k, 24, 1100.0, 2), InvalidInput);
+  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 1100.0, 3));
+  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 1200.0, 2));
+  EXPECT_THROW((void)framedTurntable(body, k, 24, 1500.0, 0), InvalidInput);
+}
+
+// The column's capture: every view from each sensor, the views in order, each sensor with its
+// own noise; the floor under the subject is seen by both.
+TEST(FramedTurntable, ItsCaptureGivesEachViewFromEachSensor) {
+  const geom::TriangleMesh ball = icosphere(kCentre, kRadius, 4);
+  const geom::TriangleMesh scene = standingOnFloor(ball, 2000.0);
+  ASSERT_EQ(scene.nFaces(), ball.nFaces() + 64);
+  // The disc's faces are level and face up.
+  for (Eigen::Index f = ball.nFaces(); f < scene.nFaces(); ++f) {
+    const Eigen::Vector3d a = scene.vertices.row(scene.faces(f, 0)), b = scene.vertices.row(scene.faces(f, 1)), c = scene.vertices.row(scene.faces(f, 2));
+    EXPECT_GT((b - a).cross(c - a).normalized().y(), 1.0 - 1e-12);
+    EXPECT_EQ(a.y(), 0.0);
+  }
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(kCentre.x() - kRadius, 0.0, kCentre.z() - kRadius), (kCentre.array() + kRadius).matrix());
+  const FramedTurntable framed = framedTurntable(box, SyntheticSensorOptions{}.intrinsics, 3, 1500.0, 2);
+  const auto views = captureTurntable(SyntheticSensorOptions{}, prepareForRendering(scene), framed);
+  ASSERT_EQ(views.size(), 6u);
+  for (size_t i = 0; i < views.size(); ++i) {
+    EXPECT_EQ(views[i].view, static_cast<int>(i / 2));
+    EXPECT_EQ(views[i].sensor, static_cast<int>(i % 2));
+    EXPECT_TRUE(views[i].cameraPoseInSubject.isApprox(framed.turntable.cameraPoseInSubject(views[i].view, framed.sensorPoses[i % 2])));
+    EXPECT_GT(nReturns(views[i].frame.depth), 20000u);  // the floor fills the lower part of each view
+  }
+  EXPECT_THROW((void)standingOnFloor(ball, 0.0), InvalidInput);
+}
+
 // Two sensors at right angles, one frame each: both see the ball where it is, with their own noise.
 TEST(SyntheticRig, EachSensorSeesTheSubjectFromItsPose) {
   SyntheticRig rig;

@@ -69,22 +69,21 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
   report.outputs.push_back({sectionsPath, "horizontal sections every 50 mm with their girths by every method"});
 
   if (options.scan) {
-    // The body on a turntable before the synthetic sensor, placed as `scan record` places it
-    // (its height filling 90 % of the view), and the views fused back into a body.
+    // The body standing on a turntable before a column of two synthetic sensors 1.5 m away,
+    // and the views fused back into a body.
     const auto start = std::chrono::steady_clock::now();
     progress.report(0.35, "capturing the body on a turntable");
     scan::SyntheticSensorOptions sensorOptions;
     sensorOptions.colour = sensorOptions.infrared = false;
-    scan::SyntheticSensor sensor(sensorOptions);
-    const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24);
-    const auto captured = scan::captureTurntable(sensor, scan::prepareForRendering(body), framed.turntable, framed.sensorPose);
+    const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24, 1500.0, 2);
+    const auto captured = scan::captureTurntable(sensorOptions, scan::prepareForRendering(scan::standingOnFloor(body)), framed);
     std::vector<scan::ReconstructionView> views;
     for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
     const scan::Reconstruction r = scan::reconstruct(std::move(views), {}, progress.subRange(0.4, 0.75));
     const auto scanPath = report.folder / "scan.ply";
     geom::writeMesh(scanPath, r.mesh);
-    report.outputs.push_back({scanPath, "the body reconstructed from 24 synthetic turntable views (TSDF), PLY (millimetres)"});
-    report.scan.made = true, report.scan.views = r.viewsFused, report.scan.nFaces = r.mesh.nFaces();
+    report.outputs.push_back({scanPath, "the body reconstructed from 24 synthetic turntable views by two sensors (TSDF), PLY (millimetres)"});
+    report.scan.made = true, report.scan.views = framed.turntable.steps, report.scan.frames = r.viewsFused, report.scan.nFaces = r.mesh.nFaces();
     report.scan.statureMm = geom::boundingBox(r.mesh).max().y();
     progress.report(0.75, "measuring the scan's sections");
     int count = 0;
@@ -103,7 +102,7 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
                   {"surface_area_mm2", report.surfaceAreaMm2}};
   for (const DemoOutput& o : report.outputs) json["outputs"].push_back({{"path", o.path.string()}, {"description", o.description}});
   if (report.scan.made) {
-    json["scan"] = {{"views", report.scan.views}, {"faces", report.scan.nFaces}, {"stature_mm", report.scan.statureMm}, {"seconds", report.scan.seconds}};
+    json["scan"] = {{"views", report.scan.views}, {"frames", report.scan.frames}, {"faces", report.scan.nFaces}, {"stature_mm", report.scan.statureMm}, {"seconds", report.scan.seconds}};
   }
   const auto reportPath = report.folder / "report.json";
   writeJson(reportPath, json);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "sartor/geom/progress.hpp"
 #include "sartor/scan/capture_session.hpp"
 #include "sartor/scan/depth_frame.hpp"
+#include "sartor/scan/floor_plane.hpp"
 
 namespace sartor::scan {
 
@@ -27,6 +29,13 @@ struct ReconstructionOptions {
   double maxDepth = 3500.0;  ///< mm; farther returns are left out (the room behind the subject)
   double edge = 0.0;        ///< mm; the surface remeshed to edges of about this length, 0 to keep the fusion's faces
   int largestHole = 1500;   ///< edges; a longer boundary loop is left open (the rim of a partial scan)
+  /// The surface turned and moved so that the floor the views saw is Y = 0 with +Y up, and
+  /// what lies below it (the soles' filled holes bulge down) set on it. The subject's heading
+  /// (+Z its front) is the calibration's: the subject faces the sensor at the turntable's 0°.
+  bool levelOnFloor = true;
+  /// Each view's returns cut down to the subject: the connected part of the image at its
+  /// centre (segmentSubject), without the floor.
+  bool segmentSubject = true;
 };
 
 /// What reconstruct made, and how.
@@ -37,6 +46,11 @@ struct Reconstruction {
   double truncation = 0.0;  ///< mm, as used
   Eigen::Vector3i voxels = Eigen::Vector3i::Zero();
   int holes = 0, holesFilled = 0;
+  /// The floor in the subject's frame (the views' floors averaged), where a view saw one.
+  std::optional<Plane> floor;
+  /// What levelling on the floor moved the surface by (subject frame to project frame):
+  /// identity where it was not asked or no floor was seen.
+  Eigen::Isometry3d toProjectFrame = Eigen::Isometry3d::Identity();
   struct Times {
     double cleanUp = 0.0, fusion = 0.0, surface = 0.0, remeshing = 0.0, holes = 0.0;  ///< ms
   } times;
@@ -44,11 +58,12 @@ struct Reconstruction {
 };
 
 /// The views fused into one surface in the subject's frame. Each view's returns within the
-/// depth range and above its floor (where findFloor sees one, up being the subject's +Y) are
+/// depth range, above its floor (where findFloor sees one, up being the subject's +Y) and of
+/// the subject (options.segmentSubject) are
 /// fused at the view's pose into a TSDF volume over the box they span (TsdfVolume); its zero
 /// level set without the small components noise leaves; remeshed where options.edge is set;
-/// its holes filled (geom::fillHoles; not for a single view, whose rim is no hole). A view
-/// with nothing left is left out with a warning.
+/// its holes filled (geom::fillHoles; not for a single view, whose rim is no hole); levelled
+/// on the floor (options.levelOnFloor). A view with nothing left is left out with a warning.
 /// Throws sartor::InvalidInput when no view has anything in range, or nothing fuses to a
 /// surface, and for options out of range; sartor::Cancelled through `progress`.
 [[nodiscard]] Reconstruction reconstruct(std::vector<ReconstructionView> views, const ReconstructionOptions& options = {},

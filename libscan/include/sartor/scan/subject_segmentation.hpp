@@ -19,6 +19,10 @@ struct SubjectOptions {
     Largest,             ///< the component with the most points
   };
   Choice choice = Choice::NearestImageCentre;
+  /// mm: other components of at least minPoints whose boxes come this near the chosen one's are
+  /// the subject's too (an arm in front of the trunk, apart from it by a jump in depth); 0 for
+  /// the chosen component alone.
+  double joinWithin = 0.0;
 };
 
 /// The subject of a capture, as a mask over the cloud's pixels.
@@ -31,7 +35,8 @@ struct SubjectSegmentation {
 /// The subject: the connected components of the valid points with keep[i] != 0 (all valid
 /// points when keep is empty; pass aboveFloor's mask so that the floor does not join a body to
 /// its surroundings), connected through their organised 4-neighbourhood where the depth does not
-/// jump, and of those with at least minPoints the one `choice` names. An empty mask (nPoints 0)
+/// jump, and of those with at least minPoints the one `choice` names, with those near it
+/// (joinWithin). An empty mask (nPoints 0)
 /// when there is none. Throws sartor::InvalidInput for a keep mask of the wrong size.
 /// O(#pixels).
 [[nodiscard]] SubjectSegmentation segmentSubject(const OrganisedCloud& cloud, std::span<const std::uint8_t> keep = {},

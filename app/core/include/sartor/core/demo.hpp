@@ -16,8 +16,8 @@ struct DemoOutput {
 
 /// What the demo does besides the built-in body.
 struct DemoOptions {
-  /// Capture the body with the synthetic sensor on a turntable (24 views, the default error
-  /// model) and reconstruct it (about 10 s).
+  /// Capture the body standing on a turntable with two synthetic sensors (24 views, the
+  /// default error model) and reconstruct it (about 10 s).
   bool scan = true;
 };
 
@@ -35,7 +35,8 @@ struct DemoReport {
     bool made = false;
     double statureMm = 0.0;
     long long nFaces = 0;
-    int views = 0;
+    int views = 0;   ///< turntable views
+    int frames = 0;  ///< depth frames fused (each view's sensors)
     double seconds = 0.0;
   } scan;
 };
