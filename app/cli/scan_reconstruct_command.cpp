@@ -51,8 +51,8 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
   command->add_option("--min-depth", args->minDepth, "Nearer returns are left out (mm)")->capture_default_str();
   command->add_option("--max-depth", args->maxDepth, "Farther returns are left out (mm): the room behind the subject")->capture_default_str();
   command->add_option("--edge", args->edge,
-                      "The surface remeshed to edges of about this length (mm), e.g. 5; 0 keeps the fusion's faces (remeshing a million faces "
-                      "takes about 40 s)")
+                      "The surface remeshed to edges of about this length (mm), e.g. 5; 0 keeps the fusion's faces (remeshing a body at 5 mm "
+                      "takes about 5 s)")
       ->check(CLI::Range(0.0, 50.0))
       ->capture_default_str();
   command->add_flag("--no-level", args->noLevel,

@@ -50,20 +50,31 @@ FramedTurntable framedTurntable(const Eigen::AlignedBox3d& box, const CameraIntr
     const double fit = std::min(halfView, 0.5 * k.width / k.fx);  // the whole subject, however turned
     distance = std::clamp(0.5 * band / 0.9 / (sensors == 1 ? fit : halfView) + radius, 500.0, 3500.0);
   }
-  // On the subject's front (half its smaller breadth nearer than the axis: a body's depth, its
-  // arms aside), each view must reach the next.
-  const double front = distance - 0.5 * std::min(box.sizes().x(), box.sizes().z());
-  if (sensors > 1 && 2.0 * front * halfView < band) {
-    std::ostringstream why;
-    why.precision(0);
-    why << std::fixed << "turntable: " << sensors << " sensors " << distance << " mm from the axis see " << 2.0 * front * halfView
-        << " mm of height each on the subject's front, less than the " << band << " mm between them: stand them further away or add one";
-    throw InvalidInput(why.str());
-  }
   FramedTurntable out{Turntable{{centre.x(), 0.0, centre.z()}, steps}, {}, distance};
+  // Each sensor level with the middle of its band; of a column, the top one raised above the
+  // subject by a fifth of the distance, looking down at its band's middle, so that it sees
+  // the crown (level with the head, the top of the head is seen at grazing incidence or not
+  // at all, and filled as a hole: 2 mm too high from 1.5 m).
+  std::vector<double> tilts;  // down from level (radians)
   for (int s = 0; s < sensors; ++s) {
     const Eigen::Vector3d level(centre.x(), box.min().y() + (s + 0.5) * band, centre.z());
-    out.sensorPoses.push_back(lookAt(level + Eigen::Vector3d(0.0, 0.0, distance), level));
+    const double height = sensors > 1 && s == sensors - 1 ? box.max().y() + 0.2 * distance : level.y();
+    out.sensorPoses.push_back(lookAt(Eigen::Vector3d(centre.x(), height, centre.z() + distance), level));
+    tilts.push_back(std::atan2(height - level.y(), distance));
+  }
+  // On the subject's front (half its smaller breadth nearer than the axis: a body's depth, its
+  // arms aside), each sensor's view must reach the next one's.
+  const double front = distance - 0.5 * std::min(box.sizes().x(), box.sizes().z()), half = std::atan(halfView);
+  for (int s = 0; s + 1 < sensors; ++s) {
+    const double top = out.sensorPoses[static_cast<size_t>(s)].translation().y() - front * std::tan(tilts[static_cast<size_t>(s)] - half);
+    const double bottom = out.sensorPoses[static_cast<size_t>(s) + 1].translation().y() - front * std::tan(tilts[static_cast<size_t>(s) + 1] + half);
+    if (bottom > top) {
+      std::ostringstream why;
+      why.precision(0);
+      why << std::fixed << "turntable: " << sensors << " sensors " << distance << " mm from the axis leave " << bottom - top
+          << " mm of the subject's front unseen between sensors " << s + 1 << " and " << s + 2 << ": stand them further away or add one";
+      throw InvalidInput(why.str());
+    }
   }
   return out;
 }

@@ -24,18 +24,6 @@ Eigen::Vector2d pixelOf(const CameraIntrinsics& c, const Eigen::Vector3d& p) {
   return {c.fx * xd + c.cx, c.fy * yd + c.cy};
 }
 
-// The cell's eight corners: bit 0 along x, bit 1 along y, bit 2 along z.
-constexpr std::array<std::array<int, 4>, 6> kTetrahedra = [] {
-  // Freudenthal's split: one tetrahedron per order in which the axes are walked from corner
-  // 0 to corner 7; every cell splits its faces along the same diagonals as its neighbours.
-  std::array<std::array<int, 4>, 6> t{};
-  constexpr std::array<std::array<int, 3>, 6> orders{{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
-  for (size_t n = 0; n < orders.size(); ++n) {
-    const auto& [a, b, c] = orders[n];
-    t[n] = {0, 1 << a, (1 << a) | (1 << b), (1 << a) | (1 << b) | (1 << c)};
-  }
-  return t;
-}();
 
 }  // namespace
 
@@ -107,72 +95,146 @@ void TsdfVolume::integrate(const DepthFrame& frame, const Eigen::Isometry3d& cam
 }
 
 geom::TriangleMesh TsdfVolume::extractSurface(const geom::Progress& progress) const {
+  // Surface nets (Gibson 1998) made manifold: in each cell whose eight corners were seen and
+  // differ in sign, a vertex for each sheet of the surface through it, at the mean of that
+  // sheet's crossings of the cell's edges; then a quadrilateral across each grid edge the
+  // surface crosses, joining the vertices of the sheet it belongs to in the four cells round
+  // it. A cell's crossed edges are one sheet where the faces join them: two crossings on a
+  // face are joined; four (an ambiguous face) are paired round the corners of the sign that
+  // the face's centre (the mean of its corners) does not have, the same in both cells that
+  // share the face. One vertex a cell for all would join the four quadrilaterals of such a face
+  // along one edge.
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> faces;
-  // The surface's vertex on each grid edge it crosses, made once and shared by every face
-  // round the edge. Every edge of the split runs from a corner to one with more of the bits
-  // set (the lower corner's bits a subset of the upper's): it is kept at its lower grid point,
-  // as one of its seven edges (the offset to the upper, 1–7), in that point's layer of z. Two
-  // layers are live at a time: the cells' lower and upper.
-  const auto perLayer = static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y()) * 7;
-  std::array<std::vector<int>, 2> layers{std::vector<int>(perLayer, -1), std::vector<int>(perLayer, -1)};
-  int i = 0, j = 0;  // the cell being extracted (k is the loop's)
-  std::array<std::size_t, 8> at{};
-  std::array<Eigen::Vector3d, 8> corner;
-  std::array<float, 8> value{};
-  const auto vertexOn = [&](int a, int b) {
-    const int lower = (a & b) == a ? a : b, upper = lower == a ? b : a;
-    const std::size_t slot =
-        (static_cast<std::size_t>(j + ((lower >> 1) & 1)) * static_cast<std::size_t>(dims_.x()) + static_cast<std::size_t>(i + (lower & 1))) * 7 +
-        static_cast<std::size_t>((upper ^ lower) - 1);
-    int& v = layers[static_cast<std::size_t>((lower >> 2) & 1)][slot];
-    if (v < 0) {
-      const double fa = value[static_cast<std::size_t>(lower)], fb = value[static_cast<std::size_t>(upper)];
-      v = static_cast<int>(vertices.size());
-      vertices.push_back(corner[static_cast<std::size_t>(lower)] + fa / (fa - fb) * (corner[static_cast<std::size_t>(upper)] - corner[static_cast<std::size_t>(lower)]));
-    }
-    return v;
+  const int nx = dims_.x() - 1, ny = dims_.y() - 1;  // cells per row and column
+  if (nx < 1 || ny < 1 || dims_.z() < 2) return {};
+  const auto cellsPerLayer = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  // For each cell of two layers (the one below and the one being made), each edge's vertex
+  // (the vertex of the sheet that crosses it; −1 where none does).
+  using CellVertices = std::array<int, 12>;
+  constexpr CellVertices kNone{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+  std::array<std::vector<CellVertices>, 2> layers{std::vector<CellVertices>(cellsPerLayer, kNone), std::vector<CellVertices>(cellsPerLayer, kNone)};
+  const auto vertexOf = [&](int layer, int i, int j, int edge) -> int {
+    if (i < 0 || j < 0 || i >= nx || j >= ny) return -1;
+    return layers[static_cast<std::size_t>(layer)][static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)]
+                 [static_cast<std::size_t>(edge)];
   };
+  // Corners: bit 0 along x, bit 1 along y, bit 2 along z. Edges 0–3 run along x (from corners
+  // 0, 2, 4, 6), 4–7 along y (from 0, 1, 4, 5), 8–11 along z (from 0, 1, 2, 3).
+  constexpr std::array<std::array<int, 2>, 12> kEdges{{{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
+  // The six faces: corners in order round each, and the edge from each corner to the next.
+  struct Face {
+    std::array<int, 4> corners, edges;
+  };
+  constexpr std::array<Face, 6> kFaces{{{{0, 2, 6, 4}, {4, 10, 6, 8}},
+                                        {{1, 3, 7, 5}, {5, 11, 7, 9}},
+                                        {{0, 1, 5, 4}, {0, 9, 2, 8}},
+                                        {{2, 3, 7, 6}, {1, 11, 3, 10}},
+                                        {{0, 1, 3, 2}, {0, 5, 1, 4}},
+                                        {{4, 5, 7, 6}, {2, 7, 3, 6}}}};
+  // A quadrilateral round a crossed grid edge from its four cells' vertices, given
+  // counter-clockwise about the edge's direction: turned to face the free side (the direction
+  // the distance grows), split along its shorter diagonal.
+  const auto quad = [&](std::array<int, 4> c, bool freeAhead) {
+    for (int v : c) {
+      if (v < 0) return;
+    }
+    if (!freeAhead) std::swap(c[1], c[3]);
+    const auto at = [&](int v) -> const Eigen::Vector3d& { return vertices[static_cast<std::size_t>(v)]; };
+    if ((at(c[0]) - at(c[2])).squaredNorm() <= (at(c[1]) - at(c[3])).squaredNorm()) {
+      faces.emplace_back(c[0], c[1], c[2]), faces.emplace_back(c[0], c[2], c[3]);
+    } else {
+      faces.emplace_back(c[0], c[1], c[3]), faces.emplace_back(c[1], c[2], c[3]);
+    }
+  };
+  const auto seen = [&](int i, int j, int k) { return weight_[index(i, j, k)] > 0.0f; };
   for (int k = 0; k + 1 < dims_.z(); ++k) {
     if (k % 16 == 0) progress.report(static_cast<double>(k) / dims_.z(), "extracting the surface");
-    if (k > 0) std::swap(layers[0], layers[1]), std::fill(layers[1].begin(), layers[1].end(), -1);
-    for (j = 0; j + 1 < dims_.y(); ++j) {
-      for (i = 0; i + 1 < dims_.x(); ++i) {
-        bool seen = true, below = false, above = false;
-        for (int c = 0; c < 8 && seen; ++c) {
-          const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-          at[c] = index(i + di, j + dj, k + dk);
-          value[c] = tsdf_[at[c]];
-          seen = weight_[at[c]] > 0.0f;
-          (value[c] < 0.0f ? below : above) = true;
+    std::swap(layers[0], layers[1]);
+    std::fill(layers[1].begin(), layers[1].end(), kNone);
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        std::array<float, 8> value{};
+        bool allSeen = true, below = false, above = false;
+        for (int c = 0; c < 8 && allSeen; ++c) {
+          const int ci = i + (c & 1), cj = j + ((c >> 1) & 1), ck = k + ((c >> 2) & 1);
+          allSeen = seen(ci, cj, ck);
+          value[static_cast<std::size_t>(c)] = tsdf_[index(ci, cj, ck)];
+          (value[static_cast<std::size_t>(c)] < 0.0f ? below : above) = true;
         }
-        if (!seen || !below || !above) continue;
-        for (int c = 0; c < 8; ++c) corner[c] = voxelCentre(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-        for (const auto& tet : kTetrahedra) {
-          std::array<int, 4> in{}, out{};
-          int nIn = 0, nOut = 0;
-          for (int c : tet) (value[c] < 0.0f ? in[nIn++] : out[nOut++]) = c;
-          if (nIn == 0 || nOut == 0) continue;
-          // From the inside towards the free side: the faces are turned to face it.
-          Eigen::Vector3d towardsFree = Eigen::Vector3d::Zero();
-          for (int n = 0; n < nOut; ++n) towardsFree += corner[out[n]] / nOut;
-          for (int n = 0; n < nIn; ++n) towardsFree -= corner[in[n]] / nIn;
-          const auto edge = [&](int a, int b) { return vertexOn(a, b); };
-          const auto addFace = [&](int a, int b, int c) {
-            if (a == b || b == c || a == c) return;
-            const Eigen::Vector3d n = (vertices[b] - vertices[a]).cross(vertices[c] - vertices[a]);
-            faces.push_back(n.dot(towardsFree) >= 0.0 ? Eigen::Vector3i(a, b, c) : Eigen::Vector3i(a, c, b));
-          };
-          if (nIn == 1 || nOut == 1) {
-            // One corner apart from the other three: a triangle round it.
-            const int lone = nIn == 1 ? in[0] : out[0];
-            const auto& others = nIn == 1 ? out : in;
-            addFace(edge(lone, others[0]), edge(lone, others[1]), edge(lone, others[2]));
-          } else {
-            // Two and two: a quadrilateral, its corners in order round the tetrahedron.
-            const int a = edge(in[0], out[0]), b = edge(in[0], out[1]), c = edge(in[1], out[1]), d = edge(in[1], out[0]);
-            addFace(a, b, c), addFace(a, c, d);
+        if (!allSeen || !below || !above) continue;
+        const auto inside = [&](int c) { return value[static_cast<std::size_t>(c)] < 0.0f; };
+        const auto crossed = [&](int e) { return inside(kEdges[static_cast<std::size_t>(e)][0]) != inside(kEdges[static_cast<std::size_t>(e)][1]); };
+        // The sheets: crossed edges joined face by face (union–find over the twelve edges).
+        std::array<int, 12> sheet{};
+        for (int e = 0; e < 12; ++e) sheet[static_cast<std::size_t>(e)] = e;
+        const auto root = [&](int e) {
+          while (sheet[static_cast<std::size_t>(e)] != e) e = sheet[static_cast<std::size_t>(e)];
+          return e;
+        };
+        const auto join = [&](int a, int b) { sheet[static_cast<std::size_t>(root(a))] = root(b); };
+        for (const Face& f : kFaces) {
+          std::array<int, 4> cut{};
+          int n = 0;
+          for (int e : f.edges) {
+            if (crossed(e)) cut[static_cast<std::size_t>(n++)] = e;
           }
+          if (n == 2) {
+            join(cut[0], cut[1]);
+          } else if (n == 4) {
+            float centre = 0.0f;
+            for (int c : f.corners) centre += 0.25f * value[static_cast<std::size_t>(c)];
+            // Round each corner of the sign the centre has not: the two edges at corner q are
+            // the one before it (q − 1 → q) and the one after (q → q + 1).
+            for (int q = 0; q < 4; ++q) {
+              if (inside(f.corners[static_cast<std::size_t>(q)]) != (centre < 0.0f)) {
+                join(f.edges[static_cast<std::size_t>((q + 3) % 4)], f.edges[static_cast<std::size_t>(q)]);
+              }
+            }
+          }
+        }
+        // A vertex per sheet, at the mean of its crossings.
+        std::array<Eigen::Vector3d, 12> sum{};
+        std::array<int, 12> count{};
+        for (int e = 0; e < 12; ++e) {
+          if (!crossed(e)) continue;
+          const auto& [a, b] = kEdges[static_cast<std::size_t>(e)];
+          const double fa = value[static_cast<std::size_t>(a)], fb = value[static_cast<std::size_t>(b)];
+          const Eigen::Vector3d pa(a & 1, (a >> 1) & 1, (a >> 2) & 1), pb(b & 1, (b >> 1) & 1, (b >> 2) & 1);
+          const auto r = static_cast<std::size_t>(root(e));
+          if (count[r] == 0) sum[r].setZero();
+          sum[r] += pa + fa / (fa - fb) * (pb - pa), ++count[r];
+        }
+        CellVertices& out = layers[1][static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)];
+        std::array<int, 12> made{};
+        made.fill(-1);
+        for (int e = 0; e < 12; ++e) {
+          if (!crossed(e)) continue;
+          const auto r = static_cast<std::size_t>(root(e));
+          if (made[r] < 0) {
+            made[r] = static_cast<int>(vertices.size());
+            vertices.push_back(voxelCentre(i, j, k) + options_.voxelSize * sum[r] / count[r]);
+          }
+          out[static_cast<std::size_t>(e)] = made[r];
+        }
+      }
+    }
+    // The grid edges whose four cells are made: along z from grid level k (this layer's cells),
+    // along x and y at grid level k (this layer's and the one below). Each cell's edge is the
+    // one the grid edge is in that cell.
+    for (int j = 0; j <= ny; ++j) {
+      for (int i = 0; i <= nx; ++i) {
+        if (!seen(i, j, k)) continue;
+        const float f0 = tsdf_[index(i, j, k)];
+        if (i > 0 && j > 0 && seen(i, j, k + 1) && (f0 < 0.0f) != (tsdf_[index(i, j, k + 1)] < 0.0f)) {
+          quad({vertexOf(1, i - 1, j - 1, 11), vertexOf(1, i, j - 1, 10), vertexOf(1, i, j, 8), vertexOf(1, i - 1, j, 9)}, tsdf_[index(i, j, k + 1)] > f0);
+        }
+        if (k == 0) continue;
+        if (i < nx && j > 0 && seen(i + 1, j, k) && (f0 < 0.0f) != (tsdf_[index(i + 1, j, k)] < 0.0f)) {
+          quad({vertexOf(0, i, j - 1, 3), vertexOf(0, i, j, 2), vertexOf(1, i, j, 0), vertexOf(1, i, j - 1, 1)}, tsdf_[index(i + 1, j, k)] > f0);
+        }
+        if (j < ny && i > 0 && seen(i, j + 1, k) && (f0 < 0.0f) != (tsdf_[index(i, j + 1, k)] < 0.0f)) {
+          quad({vertexOf(0, i - 1, j, 7), vertexOf(1, i - 1, j, 5), vertexOf(1, i, j, 4), vertexOf(0, i, j, 6)}, tsdf_[index(i, j + 1, k)] > f0);
         }
       }
     }

@@ -107,31 +107,35 @@ TEST(Turntable, ViewsReprojectTheSubjectConsistently) {
   EXPECT_LT(centreColumns[3], c.cx - 50);
 }
 
-// A column of sensors: level, one above the other at the middles of equal bands of the
-// subject's height, all at the distance asked; too few for the distance is refused.
+// A column of sensors: one above the other at the middles of equal bands of the subject's
+// height, all at the distance asked, the top one above the subject looking down at its band;
+// too few for the distance is refused.
 TEST(FramedTurntable, AColumnOfSensorsCoversTheHeightInBands) {
   const Eigen::AlignedBox3d body(Eigen::Vector3d(-350, 0, -150), Eigen::Vector3d(350, 1700, 150));
   const CameraIntrinsics k = SyntheticSensorOptions{}.intrinsics;
   const FramedTurntable one = framedTurntable(body, k, 24);
   ASSERT_EQ(one.sensorPoses.size(), 1u);
-  // The whole height in 90 % of the view's height.
+  // The whole height in 90 % of the view's height, level with the middle.
   const double halfView = 0.5 * k.height / k.fy;
   EXPECT_NEAR(one.distance, 0.5 * 1700.0 / 0.9 / std::min(halfView, 0.5 * k.width / k.fx) + std::hypot(350.0, 150.0), 1e-6);
+  EXPECT_NEAR(one.sensorPoses[0].translation().y(), 850.0, 1e-9);
   const FramedTurntable two = framedTurntable(body, k, 24, 1500.0, 2);
   ASSERT_EQ(two.sensorPoses.size(), 2u);
   EXPECT_EQ(two.turntable.steps, 24);
-  for (int s = 0; s < 2; ++s) {
-    const Eigen::Isometry3d& pose = two.sensorPoses[static_cast<size_t>(s)];
-    EXPECT_NEAR(pose.translation().y(), 425.0 + 850.0 * s, 1e-9);
-    EXPECT_NEAR(pose.translation().z(), 1500.0, 1e-9);
-    EXPECT_NEAR((pose.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);  // looking level at the axis
-  }
-  // From 1.1 m a sensor sees 2 × 950 mm × tan(half view) = 800 mm of the front (150 mm nearer
-  // than the axis): less than the 850 mm between two; three are 567 mm apart.
-  EXPECT_LT(2.0 * 950.0 * halfView, 850.0);
-  EXPECT_THROW((void)framedTurntable(body, k, 24, 1100.0, 2), InvalidInput);
-  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 1100.0, 3));
-  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 1200.0, 2));
+  // The lower sensor level with the middle of the lower half; the upper 300 mm above the top,
+  // its optical axis through the middle of the upper half.
+  const Eigen::Isometry3d& lower = two.sensorPoses[0];
+  const Eigen::Isometry3d& upper = two.sensorPoses[1];
+  EXPECT_TRUE(lower.translation().isApprox(Eigen::Vector3d(0, 425, 1500), 1e-12));
+  EXPECT_NEAR((lower.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
+  EXPECT_TRUE(upper.translation().isApprox(Eigen::Vector3d(0, 2000, 1500), 1e-12));
+  const Eigen::Vector3d axis = upper.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR((upper.translation() + 1500.0 / -axis.z() * axis - Eigen::Vector3d(0, 1275, 0)).norm(), 0.0, 1e-9);
+  // From 0.8 m the lower view reaches 699 mm up the front (150 mm nearer than the axis), the
+  // upper down to 778 mm: a gap, which four sensors close; from 0.9 m two overlap.
+  EXPECT_THROW((void)framedTurntable(body, k, 24, 800.0, 2), InvalidInput);
+  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 800.0, 4));
+  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 900.0, 2));
   EXPECT_THROW((void)framedTurntable(body, k, 24, 1500.0, 0), InvalidInput);
 }
 

@@ -23,9 +23,8 @@ struct TurntableView {
   DepthFrame frame;
 };
 
-/// A turntable under a subject and a column of level sensors framing it: the axis through
-/// the subject's middle, the sensors in front of it (+Z), one above the other, each looking
-/// level at the axis.
+/// A turntable under a subject and a column of sensors framing it: the axis through the
+/// subject's middle, the sensors in front of it (+Z), one above the other.
 struct FramedTurntable {
   Turntable turntable;
   std::vector<Eigen::Isometry3d> sensorPoses;  ///< camera to world, the lowest first
@@ -33,12 +32,13 @@ struct FramedTurntable {
 };
 
 /// The turntable of `steps` steps under the subject that fills `subjectBox` (project frame,
-/// mm), and a column of `sensors` sensors of `intrinsics` `distance` mm from its axis, at
-/// equal steps up the subject's height (sensor k level with the middle of the k-th of
-/// `sensors` equal bands). By default (distance 0) far enough that each band fills 90 % of a
-/// sensor's view however the subject is turned, within 500–3500 mm. A column nearer than that
-/// sees the subject with less noise (σ grows as the depth squared): two sensors at 1.5 m see
-/// a standing adult whole, as one sees it from 2.8 m.
+/// mm), and a column of `sensors` sensors of `intrinsics` `distance` mm from its axis, each
+/// looking at the middle of the k-th of `sensors` equal bands of the subject's height: level
+/// with it, but for a column's top sensor, which stands a fifth of the distance above the
+/// subject and looks down, so that it sees the crown. By default (distance 0) far enough that
+/// each band fills 90 % of a sensor's view however the subject is turned, within 500–3500 mm. A
+/// column nearer than that sees the subject with less noise (σ grows as the depth squared):
+/// two sensors at 1.5 m see a standing adult whole, as one sees it from 2.8 m.
 /// Throws sartor::InvalidInput for fewer than 1 sensor, or sensors at `distance` whose views
 /// leave a gap between them on the subject's front (half its smaller breadth nearer than the
 /// axis: a body's chest, its arms aside).

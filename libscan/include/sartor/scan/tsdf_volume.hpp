@@ -52,11 +52,12 @@ class TsdfVolume {
   [[nodiscard]] float distance(int i, int j, int k) const { return tsdf_[index(i, j, k)]; }
   [[nodiscard]] float weight(int i, int j, int k) const { return weight_[index(i, j, k)]; }
 
-  /// The zero level set between seen voxels, by marching tetrahedra on the grid's Freudenthal
-  /// split of each cell into six (consistent between neighbouring cells, so that the surface
-  /// has no cracks): one vertex per grid edge it crosses, shared by the faces round it, the
-  /// faces counter-clockwise seen from the free side. Open where the frames never saw both
-  /// sides of the surface. O(#voxels).
+  /// The zero level set between seen voxels, by surface nets (Gibson 1998, as naive dual
+  /// contouring): one vertex in each cell whose eight corners were seen and change sign, at the
+  /// mean of the surface's crossings of its edges, and two triangles across each crossed grid
+  /// edge, joining the four cells round it (neighbouring cells share their vertices, so that
+  /// the surface has no cracks); faces counter-clockwise seen from the free side. Open where
+  /// the frames never saw both sides of the surface. O(#voxels).
   [[nodiscard]] geom::TriangleMesh extractSurface(const geom::Progress& progress = {}) const;
 
  private:
