@@ -19,11 +19,13 @@ add_library(sartor_scan
   src/depth_frame.cpp
   src/depth_image_io.cpp
   src/depth_rasteriser.cpp
+  src/depth_smoothing.cpp
   src/floor_plane.cpp
   src/openni_runtime.cpp
   src/openni_source.cpp
   src/organised_cloud.cpp
   src/point_cloud.cpp
+  src/multiview_registration.cpp
   src/point_to_plane_icp.cpp
   src/reconstruction.cpp
   src/session_recording.cpp

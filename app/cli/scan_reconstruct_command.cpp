@@ -26,6 +26,23 @@ std::string floorLine(const scan::Reconstruction& r, bool level) {
   return line.str();
 }
 
+// The registration's residual per view, and the views it left out.
+std::string registrationLines(const scan::Reconstruction& r) {
+  if (!r.registration) return "poses: the calibration's, not refined\n";
+  const scan::Registration& g = *r.registration;
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << "registration: " << g.rounds << " rounds" << (g.converged ? "" : " (not converged)")
+      << ", median residual " << g.medianRms << " mm\n";
+  out << "  view  residual mm  overlap  correction\n";
+  for (size_t k = 0; k < g.views.size(); ++k) {
+    const scan::ViewRegistration& v = g.views[k];
+    out << std::setw(6) << r.registeredViews[k] << std::setw(13) << std::setprecision(2) << v.rms << std::setw(8) << std::setprecision(0)
+        << 100.0 * v.overlap << " %" << std::setw(7) << std::setprecision(2) << v.angleDeg() << "° " << std::setprecision(1) << v.shiftMm()
+        << " mm" << (v.registered ? "" : "  left out: " + v.problem) << '\n';
+  }
+  return out.str();
+}
+
 }  // namespace
 
 void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& action) {
@@ -38,6 +55,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
     double minDepth = 500.0, maxDepth = 3500.0;
     double edge = 0.0;
     bool noLevel = false;
+    bool noRefine = false;
     std::string output;
   };
   auto args = std::make_shared<Args>();
@@ -55,6 +73,8 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                       "takes about 5 s)")
       ->check(CLI::Range(0.0, 50.0))
       ->capture_default_str();
+  command->add_flag("--no-refine", args->noRefine,
+                    "Fuse at the calibration's poses; by default they are refined by registering the views together first");
   command->add_flag("--no-level", args->noLevel,
                     "Keep the surface in the calibration's frame; by default it is levelled on the floor the views see (Y = 0, +Y up)");
   command->add_option("-o,--output", args->output, "The surface to write (.ply, .obj, .stl, .off, .glb; mm)")->required();
@@ -63,7 +83,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       const scan::CaptureSession s = scan::readSession(args->session);
       scan::ReconstructionOptions options;
       options.voxel = args->voxel, options.truncation = args->truncation, options.minDepth = args->minDepth, options.maxDepth = args->maxDepth;
-      options.edge = args->edge, options.levelOnFloor = !args->noLevel;
+      options.edge = args->edge, options.levelOnFloor = !args->noLevel, options.refinePoses = !args->noRefine;
       const scan::Reconstruction r = scan::reconstruct(s, options, Output::progress());
       for (const std::string& w : r.warnings) Output::warning(w);
       geom::writeMesh(args->output, r.mesh);
@@ -74,10 +94,28 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       text << std::fixed << "wrote " << args->output << ": " << r.mesh.nVertices() << " vertices, " << r.mesh.nFaces() << " faces from " << r.viewsFused
            << " of " << s.views.size() << " views (" << r.floorsRemoved << " with a floor removed), " << r.voxels.x() << "×" << r.voxels.y() << "×"
            << r.voxels.z() << " voxels of " << std::setprecision(1) << args->voxel << " mm, truncation " << r.truncation << " mm\n"
-           << std::setprecision(0) << "times: clean-up " << t.cleanUp << " ms, fusion " << t.fusion << " ms, surface " << t.surface << " ms, remeshing "
+           << registrationLines(r) << std::setprecision(0) << "times: clean-up " << t.cleanUp << " ms, registration " << t.registration << " ms, fusion " << t.fusion << " ms, surface " << t.surface << " ms, remeshing "
            << t.remeshing << " ms, holes " << t.holes << " ms\n"
            << r.holesFilled << " of " << r.holes << " holes filled\n" << floorLine(r, !args->noLevel)
            << (edges.boundary > 0 ? "open: " + std::to_string(edges.boundary) + " boundary edges\n" : "closed\n");
+      nlohmann::json registration = nullptr;
+      if (r.registration) {
+        registration = {{"rounds", r.registration->rounds},
+                        {"converged", r.registration->converged},
+                        {"median_rms_mm", r.registration->medianRms},
+                        {"median_overlap", r.registration->medianOverlap},
+                        {"views", nlohmann::json::array()}};
+        for (size_t k = 0; k < r.registration->views.size(); ++k) {
+          const scan::ViewRegistration& v = r.registration->views[k];
+          registration["views"].push_back({{"view", r.registeredViews[k]},
+                                           {"rms_mm", v.rms},
+                                           {"overlap", v.overlap},
+                                           {"correction_deg", v.angleDeg()},
+                                           {"correction_mm", v.shiftMm()},
+                                           {"registered", v.registered},
+                                           {"problem", v.problem}});
+        }
+      }
       nlohmann::json floor = nullptr;
       if (r.floor) {
         floor = {{"normal", {r.floor->normal.x(), r.floor->normal.y(), r.floor->normal.z()}},
@@ -93,6 +131,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                                  {"views", s.views.size()},
                                  {"floors_removed", r.floorsRemoved},
                                  {"floor", floor},
+                                 {"registration", registration},
                                  {"voxel_mm", args->voxel},
                                  {"truncation_mm", r.truncation},
                                  {"voxels", {r.voxels.x(), r.voxels.y(), r.voxels.z()}},
@@ -102,7 +141,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                                  {"edge_mm", args->edge},
                                  {"warnings", r.warnings},
                                  {"times_ms",
-                                  {{"clean_up", t.cleanUp}, {"fusion", t.fusion}, {"surface", t.surface}, {"remeshing", t.remeshing}, {"holes", t.holes}}}});
+                                  {{"clean_up", t.cleanUp}, {"registration", t.registration}, {"fusion", t.fusion}, {"surface", t.surface}, {"remeshing", t.remeshing}, {"holes", t.holes}}}});
       return 0;
     };
   });

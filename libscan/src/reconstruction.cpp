@@ -8,8 +8,10 @@
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_components.hpp"
 #include "sartor/geom/mesh_repair.hpp"
+#include "sartor/scan/depth_smoothing.hpp"
 #include "sartor/scan/floor_plane.hpp"
 #include "sartor/scan/organised_cloud.hpp"
+#include "sartor/scan/point_cloud.hpp"
 #include "sartor/scan/structured_light_model.hpp"
 #include "sartor/scan/subject_segmentation.hpp"
 #include "sartor/scan/tsdf_volume.hpp"
@@ -79,7 +81,8 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   OrganisedCloud cloud;
   std::vector<ReconstructionView> kept;
   std::vector<float> depths;  // of every 16th return kept, for the median
-  std::vector<SeenFloor> floors;  // in the subject's frame
+  std::vector<std::optional<SeenFloor>> floors;  // each kept view's, in its camera's frame
+  std::vector<DepthFrame> forRegistration;        // each kept view's subject and the floor round it
   Eigen::AlignedBox3d box;
   for (size_t v = 0; v < views.size(); ++v) {
     progress.subRange(0.0, 0.2).report(static_cast<double>(v) / static_cast<double>(views.size()), "cleaning up the views");
@@ -88,10 +91,12 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
     FloorOptions floorOptions;
     floorOptions.up = view.cameraToSubject.linear().transpose() * Eigen::Vector3d::UnitY();
     std::vector<std::uint8_t> keep;
-    if (const auto floor = findFloor(cloud, floorOptions)) {
+    std::optional<SeenFloor> seen;
+    std::optional<PlaneFit> floor = findFloor(cloud, floorOptions);
+    if (floor) {
       // Just above the floor's noise: what is higher is the subject's (its soles are filled).
       keep = aboveFloor(cloud, floor->plane, std::clamp(3.0 * floor->rms, 8.0, 20.0)), ++out.floorsRemoved;
-      floors.push_back({inSubject(floor->plane, view.cameraToSubject), floor->rms});
+      seen = SeenFloor{floor->plane, floor->rms};
     }
     // The subject alone: the floor's noisy far edge and what else stands in range are other
     // components of the image than the one at its centre and those beside it (an arm before
@@ -101,7 +106,9 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
       subject.joinWithin = 150.0;
       keep = segmentSubject(cloud, keep, subject).mask;
     }
+    DepthFrame registrationFrame = options.refinePoses ? view.frame : DepthFrame{};
     std::size_t points = 0;
+    Eigen::Vector3d middle = Eigen::Vector3d::Zero();
     for (size_t i = 0; i < cloud.points.size(); ++i) {
       const Eigen::Vector3f& p = cloud.points[i];
       if (!std::isfinite(p.x()) || (!keep.empty() && !keep[i])) {
@@ -109,7 +116,25 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
         continue;
       }
       box.extend(view.cameraToSubject * p.cast<double>());
+      middle += p.cast<double>();
       if (++points % 16 == 0) depths.push_back(p.z());
+    }
+    if (options.refinePoses && points > 0) {
+      // The subject, and the floor within 350 mm round its middle: a plane every view sees
+      // where it is (the turntable turns it in itself), which holds each view's tilt and height
+      // where the subject alone holds them weakly (a leg slides along itself).
+      middle /= static_cast<double>(points);
+      std::vector<std::uint8_t> use(view.frame.depth.data.size(), 0);
+      for (size_t i = 0; i < use.size(); ++i) use[i] = view.frame.depth.data[i] != 0;
+      if (floor) {
+        for (std::size_t i : floor->inliers) {
+          const Eigen::Vector3d d = cloud.points[i].cast<double>() - middle;
+          if ((d - d.dot(floor->plane.normal) * floor->plane.normal).norm() < 350.0) use[i] = 1;
+        }
+      }
+      for (size_t i = 0; i < use.size(); ++i) {
+        if (!use[i]) registrationFrame.depth.data[i] = 0;
+      }
     }
     if (points == 0) {
       out.warnings.push_back("view " + std::to_string(view.number >= 0 ? view.number : static_cast<int>(v)) + ": no returns within " + std::to_string(static_cast<int>(options.minDepth)) + "–" +
@@ -117,6 +142,8 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
       continue;
     }
     kept.push_back(std::move(view));
+    floors.push_back(seen);
+    forRegistration.push_back(std::move(registrationFrame));
   }
   if (kept.empty()) {
     throw InvalidInput("reconstruction: none of the " + std::to_string(views.size()) + " views has returns within " +
@@ -124,14 +151,52 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
                        " mm above the floor (an empty room, or the subject outside the depth range?)");
   }
   if (kept.size() == 1) out.warnings.emplace_back("one view only: its surface is what that side of the subject shows, open behind");
-  out.viewsFused = static_cast<int>(kept.size());
   out.times.cleanUp = msSince(start);
+  const auto nameOf = [&](const ReconstructionView& view, std::size_t place) { return view.number >= 0 ? view.number : static_cast<int>(place); };
+  std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2), depths.end());
+  const double medianDepth = depths.empty() ? 0.0 : depths[depths.size() / 2];
+
+  // The poses refined: each view's subject, its noise smoothed (within three σ of the
+  // sensor's noise at the views' median depth), as points with normals at its pose, all
+  // registered together. A view that does not register is left out.
+  if (options.refinePoses && kept.size() > 1) {
+    const auto registrationStart = Clock::now();
+    CloudOptions withNormals = cloudOptions;
+    withNormals.normals = true;
+    OrganisedCloudBuilder normalsBuilder(withNormals);
+    std::vector<PointCloud> clouds(kept.size());
+    const double range = 3.0 * StructuredLightModel{}.sigma(medianDepth);
+    for (size_t k = 0; k < kept.size(); ++k) {
+      progress.subRange(0.2, 0.25).report(static_cast<double>(k) / static_cast<double>(kept.size()), "smoothing the views for registration");
+      normalsBuilder.build(smoothDepth(forRegistration[k], std::max(range, 2.0)), cloud);
+      appendValidPoints(cloud, kept[k].cameraToSubject, clouds[k]);
+    }
+    out.registration = registerViews(clouds, options.registration, progress.subRange(0.25, 0.35));
+    std::vector<ReconstructionView> registered;
+    std::vector<std::optional<SeenFloor>> registeredFloors;
+    double moved = 0.0;  // the most a view's point moved: the box grows by that
+    for (size_t k = 0; k < kept.size(); ++k) {
+      const ViewRegistration& r = out.registration->views[k];
+      out.registeredViews.push_back(nameOf(kept[k], k));
+      if (!r.registered) {
+        out.warnings.push_back("view " + std::to_string(nameOf(kept[k], k)) + " does not register with the others (" + r.problem +
+                               "; did the subject move?): left out");
+        continue;
+      }
+      kept[k].cameraToSubject = r.correction * kept[k].cameraToSubject;
+      moved = std::max(moved, r.shiftMm() + r.angleDeg() * M_PI / 180.0 * 0.5 * box.diagonal().norm());
+      registered.push_back(std::move(kept[k]));
+      registeredFloors.push_back(floors[k]);
+    }
+    kept = std::move(registered), floors = std::move(registeredFloors);
+    box = Eigen::AlignedBox3d(box.min().array() - moved, box.max().array() + moved);
+    out.times.registration = msSince(registrationStart);
+  }
+  out.viewsFused = static_cast<int>(kept.size());
 
   // Fusion, in the box of what the views saw and two truncations round it. A band narrower
   // than the noise drops the samples furthest behind the surface and pulls it in (2.7 m away,
   // σ 11 mm: the mannequin's waist and hip came out 11 and 7 mm short at 16 mm).
-  std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2), depths.end());
-  const double medianDepth = depths.empty() ? 0.0 : depths[depths.size() / 2];
   TsdfOptions tsdf;
   tsdf.voxelSize = options.voxel;
   tsdf.truncation = options.truncation > 0.0 ? options.truncation : std::max(4.0 * options.voxel, 3.0 * StructuredLightModel{}.sigma(medianDepth));
@@ -142,7 +207,7 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   TsdfVolume volume(box, tsdf);
   out.voxels = volume.dimensions();
   for (size_t k = 0; k < kept.size(); ++k) {
-    progress.subRange(0.2, 0.8).report(static_cast<double>(k) / static_cast<double>(kept.size()), "fusing the views");
+    progress.subRange(0.35, 0.8).report(static_cast<double>(k) / static_cast<double>(kept.size()), "fusing the views");
     volume.integrate(kept[k].frame, kept[k].cameraToSubject);
   }
   out.times.fusion = msSince(fuseStart);
@@ -162,7 +227,12 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   out.times.holes = msSince(holesStart);
   out.holes = filling.holes, out.holesFilled = filling.filled;
   out.mesh = std::move(filling.mesh);
-  out.floor = averageFloor(floors);
+  // The floor as the views saw it, each at its pose as fused.
+  std::vector<SeenFloor> inSubjectFrame;
+  for (size_t k = 0; k < kept.size(); ++k) {
+    if (floors[k]) inSubjectFrame.push_back({inSubject(floors[k]->plane, kept[k].cameraToSubject), floors[k]->rms});
+  }
+  out.floor = averageFloor(inSubjectFrame);
   if (options.levelOnFloor && out.floor) {
     out.toProjectFrame = levelling(*out.floor, geom::boundingBox(out.mesh).center());
     for (Eigen::Index i = 0; i < out.mesh.vertices.rows(); ++i) {

@@ -33,7 +33,17 @@ TEST(CliScanReconstruct, ATurntableSessionOfABallFusesOntoTheBall) {
   EXPECT_EQ(j["views_fused"], 12);
   EXPECT_EQ(j["method"], "tsdf");
   EXPECT_EQ(j["truncation_mm"], 12.0);
-  for (const char* stage : {"clean_up", "fusion", "surface", "holes"}) EXPECT_GT(j["times_ms"][stage].get<double>(), 0.0) << stage;
+  for (const char* stage : {"clean_up", "registration", "fusion", "surface", "holes"}) EXPECT_GT(j["times_ms"][stage].get<double>(), 0.0) << stage;
+  // The poses refined together: the views agree to within the noise, none left out. (A ball
+  // turned about its centre is the same ball: its views may turn freely, and do, by a few
+  // degrees; the surface below shows that they stay on it.)
+  ASSERT_TRUE(j["registration"].is_object());
+  EXPECT_EQ(j["registration"]["views"].size(), 12u);
+  for (const auto& v : j["registration"]["views"]) {
+    EXPECT_TRUE(v["registered"].get<bool>()) << v;
+    EXPECT_LT(v["rms_mm"].get<double>(), 2.0) << v;
+  }
+  EXPECT_TRUE(j["floor"].is_null());  // no floor in that scene
   // The poles, which the sensor level with the ball never sees, are filled: the surface is closed.
   EXPECT_GE(j["holes"].get<int>(), 2);
   EXPECT_EQ(j["holes_filled"], j["holes"]);

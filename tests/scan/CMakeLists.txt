@@ -8,11 +8,13 @@ sartor_add_gtest(test_scan unit
   test_camera_intrinsics.cpp
   test_capture_session.cpp
   test_depth_frame.cpp
+  test_depth_smoothing.cpp
   test_depth_image_io.cpp
   test_floor_plane.cpp
   test_openni_runtime.cpp
   test_openni_source.cpp
   test_organised_cloud.cpp
+  test_multiview_registration.cpp
   test_point_to_plane_icp.cpp
   test_reconstruction.cpp
   test_subject_segmentation.cpp

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
@@ -20,26 +21,45 @@
 using namespace sartor;
 using namespace sartor::scan;
 
-TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
-  const geom::TriangleMesh body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
+namespace {
+
+const geom::TriangleMesh& standardWoman() {
+  static const geom::TriangleMesh body = geom::buildMannequin(geom::defaultMannequin(geom::Sex::Female));
+  return body;
+}
+
+// The capture: 24 views from 1.5 m, where one sensor sees 1.2 m of the body's height
+// and two one above the other see all of it; the body stands on a floor, which each view sees
+// too. Each view at its true pose, moved by `poseError` where one is given.
+std::vector<ReconstructionView> capturedViews(const std::vector<Eigen::Isometry3d>& poseError = {}) {
   SyntheticSensorOptions sensorOptions;
   sensorOptions.colour = sensorOptions.infrared = false;
-  // The capture: 24 views from 1.5 m, where one sensor sees 1.2 m of the body's height
-  // and two one above the other see all of it; the body stands on a floor, which each view
-  // sees too.
-  const FramedTurntable framed = framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24, 1500.0, 2);
-  const double distance = framed.distance;
-  const auto captured = captureTurntable(sensorOptions, prepareForRendering(standingOnFloor(body)), framed);
+  const FramedTurntable framed = framedTurntable(geom::boundingBox(standardWoman()), sensorOptions.intrinsics, 24, 1500.0, 2);
+  const auto captured = captureTurntable(sensorOptions, prepareForRendering(standingOnFloor(standardWoman())), framed);
   std::vector<ReconstructionView> views;
-  for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
+  for (size_t v = 0; v < captured.size(); ++v) {
+    views.push_back({captured[v].frame, (poseError.empty() ? Eigen::Isometry3d::Identity() : poseError[v]) * captured[v].cameraPoseInSubject,
+                     static_cast<int>(v)});
+  }
+  return views;
+}
+
+// Reconstructs `views` and checks the surface against the true body: closed, on the floor,
+// within the limits of distance, stature and girths.
+void expectTheBody(std::vector<ReconstructionView> views, const char* what) {
+  const geom::TriangleMesh& body = standardWoman();
   const auto start = std::chrono::steady_clock::now();
   const Reconstruction r = reconstruct(std::move(views));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const geom::EdgeCounts edges = geom::countEdges(r.mesh);
-  std::printf("24 views by 2 sensors from %.0f mm: %lld faces in %.0f ms (clean-up %.0f, fusion %.0f, surface %.0f, holes %.0f), truncation %.1f mm, %d of %d holes "
-              "filled, %lld boundary edges\n",
-              distance, static_cast<long long>(r.mesh.nFaces()), ms, r.times.cleanUp, r.times.fusion, r.times.surface, r.times.holes, r.truncation,
-              r.holesFilled, r.holes, static_cast<long long>(edges.boundary));
+  std::printf("%s: %lld faces in %.0f ms (clean-up %.0f, registration %.0f, fusion %.0f, surface %.0f, holes %.0f), truncation %.1f mm, %d of %d "
+              "holes filled, %lld boundary edges\n",
+              what, static_cast<long long>(r.mesh.nFaces()), ms, r.times.cleanUp, r.times.registration, r.times.fusion, r.times.surface, r.times.holes,
+              r.truncation, r.holesFilled, r.holes, static_cast<long long>(edges.boundary));
+  for (const std::string& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
+  ASSERT_TRUE(r.registration);
+  std::printf("  registration: %d rounds, median residual %.2f mm\n", r.registration->rounds, r.registration->medianRms);
+  EXPECT_TRUE(r.registration->converged);
   EXPECT_EQ(r.viewsFused, 48);
   EXPECT_EQ(r.floorsRemoved, 48);
   // The floor the views saw, levelled at Y = 0: the calibration's floor was the true one. (It
@@ -75,6 +95,27 @@ TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
   // The limits for the trunk's girths.
   for (const char* key : {"bust_girth", "waist_girth", "hip_girth"}) compare(key, 4.0);
   compare("stature", 2.0);
+}
+
+}  // namespace
+
+TEST(Reconstruction, TheMannequinFromTwentyFourTurntableViewsMeasuresAsItself) {
+  expectTheBody(capturedViews(), "24 views by 2 sensors from 1.5 m");
+}
+
+// The calibration 5° and 30 mm off for every view but the first: registration brings the
+// views together again, and the body is as well made as from the true poses.
+TEST(Reconstruction, ViewsFromPosesFiveDegreesAndThirtyMillimetresOffMakeTheSameBody) {
+  std::mt19937 random(3);
+  std::normal_distribution<double> gauss;
+  const Eigen::Vector3d middle = geom::boundingBox(standardWoman()).center();
+  std::vector<Eigen::Isometry3d> errors(48, Eigen::Isometry3d::Identity());
+  for (size_t v = 1; v < errors.size(); ++v) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(gauss(random), gauss(random), gauss(random)).normalized();
+    const Eigen::Vector3d shift = 30.0 * Eigen::Vector3d(gauss(random), gauss(random), gauss(random)).normalized();
+    errors[v] = Eigen::Translation3d(middle + shift) * Eigen::AngleAxisd(5.0 * M_PI / 180.0, axis) * Eigen::Translation3d(-middle);
+  }
+  expectTheBody(capturedViews(errors), "the same from poses 5° and 30 mm off");
 }
 
 // A calibration whose subject frame is tilted 1° and 15 mm low: the surface is levelled on the

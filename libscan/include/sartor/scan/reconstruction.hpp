@@ -11,6 +11,7 @@
 #include "sartor/scan/capture_session.hpp"
 #include "sartor/scan/depth_frame.hpp"
 #include "sartor/scan/floor_plane.hpp"
+#include "sartor/scan/multiview_registration.hpp"
 
 namespace sartor::scan {
 
@@ -36,6 +37,10 @@ struct ReconstructionOptions {
   /// Each view's returns cut down to the subject: the connected part of the image at its
   /// centre (segmentSubject), without the floor.
   bool segmentSubject = true;
+  /// The calibration's poses refined by registering the views together (registerViews, on
+  /// each view's depth smoothed by smoothDepth); a view that does not register is left out.
+  bool refinePoses = true;
+  RegistrationOptions registration;
 };
 
 /// What reconstruct made, and how.
@@ -48,18 +53,22 @@ struct Reconstruction {
   int holes = 0, holesFilled = 0;
   /// The floor in the subject's frame (the views' floors averaged), where a view saw one.
   std::optional<Plane> floor;
+  /// The poses' refinement, view by view in the order of the views fused and left out by it
+  /// (ReconstructionView::number says which each is), where it was made.
+  std::optional<Registration> registration;
+  std::vector<int> registeredViews;  ///< the number of each of registration->views
   /// What levelling on the floor moved the surface by (subject frame to project frame):
   /// identity where it was not asked or no floor was seen.
   Eigen::Isometry3d toProjectFrame = Eigen::Isometry3d::Identity();
   struct Times {
-    double cleanUp = 0.0, fusion = 0.0, surface = 0.0, remeshing = 0.0, holes = 0.0;  ///< ms
+    double cleanUp = 0.0, registration = 0.0, fusion = 0.0, surface = 0.0, remeshing = 0.0, holes = 0.0;  ///< ms
   } times;
   std::vector<std::string> warnings;  ///< views left out and why
 };
 
 /// The views fused into one surface in the subject's frame. Each view's returns within the
 /// depth range, above its floor (where findFloor sees one, up being the subject's +Y) and of
-/// the subject (options.segmentSubject) are
+/// the subject (options.segmentSubject), at their poses refined (options.refinePoses), are
 /// fused at the view's pose into a TSDF volume over the box they span (TsdfVolume); its zero
 /// level set without the small components noise leaves; remeshed where options.edge is set;
 /// its holes filled (geom::fillHoles; not for a single view, whose rim is no hole); levelled
