@@ -61,6 +61,8 @@ add_library(sartor_geom
   src/off_io.cpp
   src/placeholder_body.cpp
   src/plane.cpp
+  src/point_set_processing.cpp
+  src/poisson_surface.cpp
   src/ply_io.cpp
   src/polygon_mesh.cpp
   src/polygon_soup.cpp
