@@ -17,6 +17,19 @@ namespace {
 
 double tiltDeg(const scan::Plane& floor) { return std::acos(std::clamp(floor.normal.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi; }
 
+// How the surface was made: the fusion's grid, or Poisson's points.
+std::string surfaceLine(const scan::Reconstruction& r, double voxel) {
+  std::ostringstream line;
+  line << std::fixed;
+  if (r.pointsUsed > 0) {
+    line << "Poisson reconstruction of " << r.pointsUsed << " points\n";
+  } else {
+    line << r.voxels.x() << "×" << r.voxels.y() << "×" << r.voxels.z() << " voxels of " << std::setprecision(1) << voxel << " mm, truncation "
+         << r.truncation << " mm\n";
+  }
+  return line.str();
+}
+
 // Where the views' floor lay in the calibration's frame, and whether the surface was levelled on it.
 std::string floorLine(const scan::Reconstruction& r, bool level) {
   std::ostringstream line;
@@ -46,10 +59,11 @@ std::string registrationLines(const scan::Reconstruction& r) {
 }  // namespace
 
 void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& action) {
-  auto* command = scan.add_subcommand("reconstruct", "Fuse a capture session's views into one surface (TSDF) in the subject's frame");
+  auto* command = scan.add_subcommand("reconstruct", "Make one closed surface of a capture session's views (TSDF fusion or Poisson), levelled on the floor");
   struct Args {
     std::string session;
     std::string method = "tsdf";
+    std::size_t points = 300000;
     double voxel = 4.0;
     double truncation = 0.0;
     double minDepth = 500.0, maxDepth = 3500.0;
@@ -60,7 +74,13 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
   };
   auto args = std::make_shared<Args>();
   command->add_option("session", args->session, "A session folder (scan record)")->required();
-  command->add_option("--method", args->method, "tsdf (volumetric fusion of the depth frames)")->check(CLI::IsMember({"tsdf"}))->capture_default_str();
+  command->add_option("--method", args->method,
+                      "tsdf (volumetric fusion of the depth frames) or poisson (Poisson reconstruction of their points, thinned to --points)")
+      ->check(CLI::IsMember({"tsdf", "poisson"}))
+      ->capture_default_str();
+  command->add_option("--points", args->points, "Poisson: the views' points thinned to at most this many (300,000 take about 40 s)")
+      ->check(CLI::Range(1000, 5000000))
+      ->capture_default_str();
   command->add_option("--voxel", args->voxel, "The fusion grid's spacing (mm)")->check(CLI::Range(0.5, 50.0))->capture_default_str();
   command->add_option("--truncation", args->truncation,
                       "The band fused either side of the surface (mm; default four voxels, or three times the sensor's noise at the "
@@ -83,6 +103,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       const scan::CaptureSession s = scan::readSession(args->session);
       scan::ReconstructionOptions options;
       options.voxel = args->voxel, options.truncation = args->truncation, options.minDepth = args->minDepth, options.maxDepth = args->maxDepth;
+      options.method = args->method == "poisson" ? scan::SurfaceMethod::Poisson : scan::SurfaceMethod::Tsdf, options.pointBudget = args->points;
       options.edge = args->edge, options.levelOnFloor = !args->noLevel, options.refinePoses = !args->noRefine;
       const scan::Reconstruction r = scan::reconstruct(s, options, Output::progress());
       for (const std::string& w : r.warnings) Output::warning(w);
@@ -92,9 +113,9 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       std::ostringstream text;
       text.precision(0);
       text << std::fixed << "wrote " << args->output << ": " << r.mesh.nVertices() << " vertices, " << r.mesh.nFaces() << " faces from " << r.viewsFused
-           << " of " << s.views.size() << " views (" << r.floorsRemoved << " with a floor removed), " << r.voxels.x() << "×" << r.voxels.y() << "×"
-           << r.voxels.z() << " voxels of " << std::setprecision(1) << args->voxel << " mm, truncation " << r.truncation << " mm\n"
-           << registrationLines(r) << std::setprecision(0) << "times: clean-up " << t.cleanUp << " ms, registration " << t.registration << " ms, fusion " << t.fusion << " ms, surface " << t.surface << " ms, remeshing "
+           << " of " << s.views.size() << " views (" << r.floorsRemoved << " with a floor removed); " << surfaceLine(r, args->voxel)
+           << registrationLines(r) << std::setprecision(0) << "times: clean-up " << t.cleanUp << " ms, registration " << t.registration << " ms, "
+           << (r.pointsUsed > 0 ? "points " : "fusion ") << t.fusion << " ms, surface " << t.surface << " ms, remeshing "
            << t.remeshing << " ms, holes " << t.holes << " ms\n"
            << r.holesFilled << " of " << r.holes << " holes filled\n" << floorLine(r, !args->noLevel)
            << (edges.boundary > 0 ? "open: " + std::to_string(edges.boundary) + " boundary edges\n" : "closed\n");
@@ -133,6 +154,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                                  {"floor", floor},
                                  {"registration", registration},
                                  {"voxel_mm", args->voxel},
+                                 {"points", r.pointsUsed},
                                  {"truncation_mm", r.truncation},
                                  {"voxels", {r.voxels.x(), r.voxels.y(), r.voxels.z()}},
                                  {"boundary_edges", edges.boundary},

@@ -8,6 +8,7 @@
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_components.hpp"
 #include "sartor/geom/mesh_repair.hpp"
+#include "sartor/geom/point_set.hpp"
 #include "sartor/scan/depth_smoothing.hpp"
 #include "sartor/scan/floor_plane.hpp"
 #include "sartor/scan/organised_cloud.hpp"
@@ -65,11 +66,84 @@ Eigen::Isometry3d levelling(const Plane& floor, const Eigen::Vector3d& centre) {
   return m;
 }
 
+
+// The Poisson surface of the views (Kazhdan et al. 2006, on CGAL): each view's subject, its
+// noise smoothed within `range` mm, as points in the subject's frame; thinned on a grid to
+// twice the budget, the statistical outliers left out, thinned to the budget, their normals
+// by PCA turned towards the sensor each was seen from; the surface through them, less what
+// lies more than four point spacings from every point (Poisson closes over what no view saw:
+// those holes are filled as the fusion's are).
+geom::TriangleMesh poissonOfViews(const std::vector<ReconstructionView>& views, double range, const ReconstructionOptions& options, Reconstruction& out,
+                                  const geom::Progress& progress) {
+  const auto start = Clock::now();
+  CloudOptions cloudOptions;
+  cloudOptions.normals = false, cloudOptions.colour = false;
+  OrganisedCloudBuilder builder(cloudOptions);
+  OrganisedCloud cloud;
+  std::vector<Eigen::Vector3d> points, sensors;
+  for (size_t k = 0; k < views.size(); ++k) {
+    progress.subRange(0.0, 0.05).report(static_cast<double>(k) / static_cast<double>(views.size()), "gathering the views' points");
+    builder.build(smoothDepth(views[k].frame, std::max(range, 2.0)), cloud);
+    for (const Eigen::Vector3f& p : cloud.points) {
+      if (!std::isfinite(p.x())) continue;
+      points.push_back(views[k].cameraToSubject * p.cast<double>());
+      sensors.push_back(views[k].cameraToSubject.translation());
+    }
+  }
+  const auto pick = [](const std::vector<Eigen::Vector3d>& from, const std::vector<std::size_t>& index) {
+    std::vector<Eigen::Vector3d> to;
+    to.reserve(index.size());
+    for (std::size_t i : index) to.push_back(from[i]);
+    return to;
+  };
+  const auto pickMask = [](const std::vector<Eigen::Vector3d>& from, const std::vector<std::uint8_t>& mask) {
+    std::vector<Eigen::Vector3d> to;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      if (mask[i]) to.push_back(from[i]);
+    }
+    return to;
+  };
+  progress.report(0.05, "thinning the points");
+  {
+    const std::vector<std::size_t> coarse = geom::thinToBudget(points, 2 * options.pointBudget);
+    points = pick(points, coarse), sensors = pick(sensors, coarse);
+  }
+  progress.report(0.1, "leaving out the outliers");
+  {
+    const std::vector<std::uint8_t> inliers = geom::statisticalInliers(points);
+    points = pickMask(points, inliers), sensors = pickMask(sensors, inliers);
+  }
+  {
+    const std::vector<std::size_t> budget = geom::thinToBudget(points, options.pointBudget);
+    points = pick(points, budget), sensors = pick(sensors, budget);
+  }
+  progress.report(0.15, "estimating the normals");
+  geom::OrientedPoints oriented;
+  oriented.normals = geom::estimateNormals(points, sensors);
+  oriented.points = std::move(points);
+  out.pointsUsed = static_cast<std::int64_t>(oriented.points.size());
+  out.times.fusion = msSince(start);
+  const auto surfaceStart = Clock::now();
+  // Meshed finer than CGAL's defaults (Delaunay balls up to 30 spacings, 0.375 spacings off
+  // the level set): a body's hip came out 5 mm short between 10,000 coarse faces.
+  geom::PoissonOptions poisson;
+  poisson.radius = 3.0, poisson.distance = 0.2;
+  geom::TriangleMesh surface = geom::poissonSurface(oriented, poisson, progress.subRange(0.2, 0.95));
+  // Four spacings: the spacing of points spread evenly over the surface's area.
+  const double spacing = std::sqrt(geom::surfaceArea(surface) / static_cast<double>(oriented.points.size()));
+  surface = geom::withoutSmallComponents(geom::trimFarFromPoints(surface, oriented.points, 4.0 * spacing));
+  out.times.surface = msSince(surfaceStart);
+  if (surface.nFaces() == 0) throw InvalidInput("reconstruction: the Poisson surface lies nowhere near the views' points");
+  return surface;
+}
 }  // namespace
 
 Reconstruction reconstruct(std::vector<ReconstructionView> views, const ReconstructionOptions& options, const geom::Progress& progress) {
   if (!(options.voxel > 0.0) || !(options.truncation >= 0.0) || !(options.edge >= 0.0) || !(options.maxDepth > options.minDepth)) {
     throw InvalidInput("reconstruction: the voxel must be positive, the truncation and edge length not negative, the depth range not empty");
+  }
+  if (options.method == SurfaceMethod::Poisson && options.pointBudget < 1000) {
+    throw InvalidInput("reconstruction: a point budget of " + std::to_string(options.pointBudget) + " is too small for a surface (at least 1000)");
   }
   Reconstruction out;
   const auto start = Clock::now();
@@ -197,25 +271,29 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   // Fusion, in the box of what the views saw and two truncations round it. A band narrower
   // than the noise drops the samples furthest behind the surface and pulls it in (2.7 m away,
   // σ 11 mm: the mannequin's waist and hip came out 11 and 7 mm short at 16 mm).
-  TsdfOptions tsdf;
-  tsdf.voxelSize = options.voxel;
-  tsdf.truncation = options.truncation > 0.0 ? options.truncation : std::max(4.0 * options.voxel, 3.0 * StructuredLightModel{}.sigma(medianDepth));
-  tsdf.maxDepth = options.maxDepth;
-  out.truncation = tsdf.truncation;
-  box = Eigen::AlignedBox3d(box.min().array() - 2.0 * tsdf.truncation, box.max().array() + 2.0 * tsdf.truncation);
-  const auto fuseStart = Clock::now();
-  TsdfVolume volume(box, tsdf);
-  out.voxels = volume.dimensions();
-  for (size_t k = 0; k < kept.size(); ++k) {
-    progress.subRange(0.35, 0.8).report(static_cast<double>(k) / static_cast<double>(kept.size()), "fusing the views");
-    volume.integrate(kept[k].frame, kept[k].cameraToSubject);
+  geom::TriangleMesh fused;
+  if (options.method == SurfaceMethod::Poisson) {
+    fused = poissonOfViews(kept, 3.0 * StructuredLightModel{}.sigma(medianDepth), options, out, progress.subRange(0.35, 0.85));
+  } else {
+    TsdfOptions tsdf;
+    tsdf.voxelSize = options.voxel;
+    tsdf.truncation = options.truncation > 0.0 ? options.truncation : std::max(4.0 * options.voxel, 3.0 * StructuredLightModel{}.sigma(medianDepth));
+    tsdf.maxDepth = options.maxDepth;
+    out.truncation = tsdf.truncation;
+    box = Eigen::AlignedBox3d(box.min().array() - 2.0 * tsdf.truncation, box.max().array() + 2.0 * tsdf.truncation);
+    const auto fuseStart = Clock::now();
+    TsdfVolume volume(box, tsdf);
+    out.voxels = volume.dimensions();
+    for (size_t k = 0; k < kept.size(); ++k) {
+      progress.subRange(0.35, 0.8).report(static_cast<double>(k) / static_cast<double>(kept.size()), "fusing the views");
+      volume.integrate(kept[k].frame, kept[k].cameraToSubject);
+    }
+    out.times.fusion = msSince(fuseStart);
+    const auto surfaceStart = Clock::now();
+    fused = geom::withoutSmallComponents(volume.extractSurface(progress.subRange(0.8, 0.85)));
+    out.times.surface = msSince(surfaceStart);
+    if (fused.nFaces() == 0) throw InvalidInput("reconstruction: the views fused to no surface (too few returns, or the voxel too large)");
   }
-  out.times.fusion = msSince(fuseStart);
-
-  const auto surfaceStart = Clock::now();
-  const geom::TriangleMesh fused = geom::withoutSmallComponents(volume.extractSurface(progress.subRange(0.8, 0.85)));
-  out.times.surface = msSince(surfaceStart);
-  if (fused.nFaces() == 0) throw InvalidInput("reconstruction: the views fused to no surface (too few returns, or the voxel too large)");
   // Remeshed where asked (the holes' rims kept), then the holes where no view saw the body
   // closed at the density round them (remeshing a filled surface opened it again here).
   const auto remeshStart = Clock::now();

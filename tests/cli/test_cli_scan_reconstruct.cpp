@@ -79,6 +79,32 @@ TEST(CliScanReconstruct, ATurntableSessionOfABallFusesOntoTheBall) {
   for (Eigen::Index v = 0; v < coarse.nVertices(); ++v) worst = std::max(worst, std::abs((coarse.vertices.row(v).transpose() - centre).norm() - 150.0));
   std::printf("remeshed to 8 mm: %lld faces, worst distance to the ball %.2f mm\n", static_cast<long long>(coarse.nFaces()), worst);
   EXPECT_LT(worst, 6.0);
+
+  // By Poisson reconstruction of 20,000 of the views' points: closed and on the ball too.
+  const auto poissonFile = testFolder() / "reconstruct_ball_poisson.ply";
+  const auto poisson = cli("scan reconstruct " + folder.string() + " --method poisson --points 20000 -o " + poissonFile.string() + " --format json");
+  ASSERT_EQ(poisson.exitCode, 0) << poisson.err;
+  const auto p = nlohmann::json::parse(poisson.out);
+  EXPECT_EQ(p["method"], "poisson");
+  EXPECT_LE(p["points"].get<int>(), 20000);
+  EXPECT_GT(p["points"].get<int>(), 15000);
+  EXPECT_EQ(p["boundary_edges"], 0);
+  const sartor::geom::TriangleMesh smooth = sartor::geom::readMesh(poissonFile).mesh;
+  // Where the views saw it, within 45° of the equator (no view sees the poles, which Poisson
+  // closes over and the hole filling after it rounds off).
+  std::vector<double> offPoisson;
+  for (Eigen::Index v = 0; v < smooth.nVertices(); ++v) {
+    const Eigen::Vector3d d = smooth.vertices.row(v).transpose() - centre;
+    if (std::abs(d.y()) < 0.7 * d.norm()) offPoisson.push_back(std::abs(d.norm() - 150.0));
+  }
+  std::sort(offPoisson.begin(), offPoisson.end());
+  double meanPoisson = 0.0;
+  for (double d : offPoisson) meanPoisson += d / static_cast<double>(offPoisson.size());
+  std::printf("Poisson of %d points: %lld faces; within 45° of the equator, distance to the ball mean %.2f mm, 95th percentile %.2f mm\n", p["points"].get<int>(),
+              static_cast<long long>(smooth.nFaces()), meanPoisson, offPoisson[offPoisson.size() * 95 / 100]);
+  EXPECT_LT(meanPoisson, 1.0);
+  EXPECT_LT(offPoisson[offPoisson.size() * 95 / 100], 3.0);
+  EXPECT_NE(cli("scan reconstruct " + folder.string() + " --method marching -o " + poissonFile.string()).exitCode, 0);
 }
 
 TEST(CliScanReconstruct, ASessionWithoutFramesOrReturnsIsRefusedByName) {

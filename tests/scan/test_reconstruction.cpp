@@ -46,10 +46,15 @@ std::vector<ReconstructionView> capturedViews(const std::vector<Eigen::Isometry3
 
 // Reconstructs `views` and checks the surface against the true body: closed, on the floor,
 // within the limits of distance, stature and girths.
-void expectTheBody(std::vector<ReconstructionView> views, const char* what) {
+// The limits for the surface's distance to the truth (mean, 95th percentile, mm).
+struct SurfaceLimits {
+  double mean = 1.0, p95 = 3.0;
+};
+
+void expectTheBody(std::vector<ReconstructionView> views, const char* what, const ReconstructionOptions& options = {}, SurfaceLimits limits = {}) {
   const geom::TriangleMesh& body = standardWoman();
   const auto start = std::chrono::steady_clock::now();
-  const Reconstruction r = reconstruct(std::move(views));
+  const Reconstruction r = reconstruct(std::move(views), options);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const geom::EdgeCounts edges = geom::countEdges(r.mesh);
   std::printf("%s: %lld faces in %.0f ms (clean-up %.0f, registration %.0f, fusion %.0f, surface %.0f, holes %.0f), truncation %.1f mm, %d of %d "
@@ -80,10 +85,10 @@ void expectTheBody(std::vector<ReconstructionView> views, const char* what) {
   double mean = 0.0;
   for (double d : off) mean += d / static_cast<double>(off.size());
   const double p95 = off[off.size() * 95 / 100];
-  std::printf("distance to the true surface: mean %.3f mm (the issue's limit 1.0), 95th percentile %.3f mm (limit 3), largest %.1f mm\n", mean, p95,
-              off.back());
-  EXPECT_LT(mean, 1.0);
-  EXPECT_LT(p95, 3.0);
+  std::printf("distance to the true surface: mean %.3f mm (limit %.1f), 95th percentile %.3f mm (limit %.1f), largest %.1f mm\n", mean, limits.mean,
+              p95, limits.p95, off.back());
+  EXPECT_LT(mean, limits.mean);
+  EXPECT_LT(p95, limits.p95);
 
   const geom::BodyMeasurement truth = geom::measureBody(body), got = geom::measureBody(r.mesh);
   std::printf("%-14s %9s %9s %8s %6s\n", "key", "truth", "scan", "diff", "limit");
@@ -116,6 +121,19 @@ TEST(Reconstruction, ViewsFromPosesFiveDegreesAndThirtyMillimetresOffMakeTheSame
     errors[v] = Eigen::Translation3d(middle + shift) * Eigen::AngleAxisd(5.0 * M_PI / 180.0, axis) * Eigen::Translation3d(-middle);
   }
   expectTheBody(capturedViews(errors), "the same from poses 5° and 30 mm off");
+}
+
+// The same views by Poisson reconstruction, on 80,000 points (the default budget, 300,000,
+// takes 40 s: tests/bench/bench_reconstruct measures it). Its girths and stature within the
+// issue's limits; its surface further off the truth than the fusion's, most of all round the
+// soles (half the vertices over 4 mm off: Poisson rounds the feet where the floor's band was
+// cut away), then between the thighs, at the hands and under the arms: held at the 1.3 and
+// 5.1 mm it gives now.
+TEST(Reconstruction, TheMannequinByPoissonMeasuresAsItself) {
+  ReconstructionOptions options;
+  options.method = SurfaceMethod::Poisson;
+  options.pointBudget = 80000;
+  expectTheBody(capturedViews(), "Poisson on 80,000 points", options, {1.5, 6.0});
 }
 
 // A calibration whose subject frame is tilted 1° and 15 mm low: the surface is levelled on the

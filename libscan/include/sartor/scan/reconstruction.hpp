@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +24,15 @@ struct ReconstructionView {
   int number = -1;  ///< what warnings call it ("view 3": the session's view); its place in the list when negative
 };
 
+/// How the views become one surface.
+enum class SurfaceMethod {
+  Tsdf,     ///< their depth fused into a truncated signed distance volume, its zero level set
+  Poisson,  ///< their points, oriented, through Poisson surface reconstruction
+};
+
 struct ReconstructionOptions {
+  SurfaceMethod method = SurfaceMethod::Tsdf;
+  std::size_t pointBudget = 300000;  ///< Poisson: the views' points thinned to at most this many
   double voxel = 4.0;       ///< mm, the fusion grid's spacing
   double truncation = 0.0;  ///< mm; 0: four voxels, or three times the sensor's noise at the views' median depth where that is more
   double minDepth = 500.0;  ///< mm; nearer returns are left out
@@ -51,6 +60,7 @@ struct Reconstruction {
   double truncation = 0.0;  ///< mm, as used
   Eigen::Vector3i voxels = Eigen::Vector3i::Zero();
   int holes = 0, holesFilled = 0;
+  std::int64_t pointsUsed = 0;  ///< Poisson: the points it went through
   /// The floor in the subject's frame (the views' floors averaged), where a view saw one.
   std::optional<Plane> floor;
   /// The poses' refinement, view by view in the order of the views fused and left out by it
@@ -61,7 +71,8 @@ struct Reconstruction {
   /// identity where it was not asked or no floor was seen.
   Eigen::Isometry3d toProjectFrame = Eigen::Isometry3d::Identity();
   struct Times {
-    double cleanUp = 0.0, registration = 0.0, fusion = 0.0, surface = 0.0, remeshing = 0.0, holes = 0.0;  ///< ms
+    /// ms; for Poisson, fusion is the points' gathering, thinning and normals, surface the solve and meshing
+    double cleanUp = 0.0, registration = 0.0, fusion = 0.0, surface = 0.0, remeshing = 0.0, holes = 0.0;
   } times;
   std::vector<std::string> warnings;  ///< views left out and why
 };
@@ -71,6 +82,9 @@ struct Reconstruction {
 /// the subject (options.segmentSubject), at their poses refined (options.refinePoses), are
 /// fused at the view's pose into a TSDF volume over the box they span (TsdfVolume); its zero
 /// level set without the small components noise leaves; remeshed where options.edge is set;
+/// or, with SurfaceMethod::Poisson, their points (smoothed, thinned to options.pointBudget, the
+/// statistical outliers left out, PCA normals turned to their sensors) through CGAL's Poisson
+/// reconstruction, trimmed where no point is near;
 /// its holes filled (geom::fillHoles; not for a single view, whose rim is no hole); levelled
 /// on the floor (options.levelOnFloor). A view with nothing left is left out with a warning.
 /// Throws sartor::InvalidInput when no view has anything in range, or nothing fuses to a
