@@ -118,6 +118,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
            << (r.pointsUsed > 0 ? "points " : "fusion ") << t.fusion << " ms, surface " << t.surface << " ms, remeshing "
            << t.remeshing << " ms, holes " << t.holes << " ms\n"
            << r.holesFilled << " of " << r.holes << " holes filled\n" << floorLine(r, !args->noLevel)
+           << (r.mesh.colours.rows() > 0 ? "vertex colours from the views' colour frames\n" : "")
            << (edges.boundary > 0 ? "open: " + std::to_string(edges.boundary) + " boundary edges\n" : "closed\n");
       nlohmann::json registration = nullptr;
       if (r.registration) {
@@ -155,6 +156,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                                  {"registration", registration},
                                  {"voxel_mm", args->voxel},
                                  {"points", r.pointsUsed},
+                                 {"coloured", r.mesh.colours.rows() == r.mesh.nVertices() && r.mesh.nVertices() > 0},
                                  {"truncation_mm", r.truncation},
                                  {"voxels", {r.voxels.x(), r.voxels.y(), r.voxels.z()}},
                                  {"boundary_edges", edges.boundary},

@@ -272,6 +272,7 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   // than the noise drops the samples furthest behind the surface and pulls it in (2.7 m away,
   // σ 11 mm: the mannequin's waist and hip came out 11 and 7 mm short at 16 mm).
   geom::TriangleMesh fused;
+  std::optional<TsdfVolume> volume;
   if (options.method == SurfaceMethod::Poisson) {
     fused = poissonOfViews(kept, 3.0 * StructuredLightModel{}.sigma(medianDepth), options, out, progress.subRange(0.35, 0.85));
   } else {
@@ -279,18 +280,19 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
     tsdf.voxelSize = options.voxel;
     tsdf.truncation = options.truncation > 0.0 ? options.truncation : std::max(4.0 * options.voxel, 3.0 * StructuredLightModel{}.sigma(medianDepth));
     tsdf.maxDepth = options.maxDepth;
+    tsdf.colour = options.colour && std::any_of(kept.begin(), kept.end(), [](const ReconstructionView& v) { return v.frame.hasColour() && v.frame.registered; });
     out.truncation = tsdf.truncation;
     box = Eigen::AlignedBox3d(box.min().array() - 2.0 * tsdf.truncation, box.max().array() + 2.0 * tsdf.truncation);
     const auto fuseStart = Clock::now();
-    TsdfVolume volume(box, tsdf);
-    out.voxels = volume.dimensions();
+    volume.emplace(box, tsdf);
+    out.voxels = volume->dimensions();
     for (size_t k = 0; k < kept.size(); ++k) {
       progress.subRange(0.35, 0.8).report(static_cast<double>(k) / static_cast<double>(kept.size()), "fusing the views");
-      volume.integrate(kept[k].frame, kept[k].cameraToSubject);
+      volume->integrate(kept[k].frame, kept[k].cameraToSubject);
     }
     out.times.fusion = msSince(fuseStart);
     const auto surfaceStart = Clock::now();
-    fused = geom::withoutSmallComponents(volume.extractSurface(progress.subRange(0.8, 0.85)));
+    fused = geom::withoutSmallComponents(volume->extractSurface(progress.subRange(0.8, 0.85)));
     out.times.surface = msSince(surfaceStart);
     if (fused.nFaces() == 0) throw InvalidInput("reconstruction: the views fused to no surface (too few returns, or the voxel too large)");
   }
@@ -305,6 +307,15 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   out.times.holes = msSince(holesStart);
   out.holes = filling.holes, out.holesFilled = filling.filled;
   out.mesh = std::move(filling.mesh);
+  // The colour the views saw at each vertex (the holes' patches that of the nearest seen).
+  if (volume && volume->options().colour) {
+    out.mesh.colours.resize(out.mesh.nVertices(), 3);
+    constexpr std::array<std::uint8_t, 3> kUnseen{198, 178, 166};
+    for (Eigen::Index v = 0; v < out.mesh.nVertices(); ++v) {
+      const auto c = volume->colourAt(out.mesh.vertices.row(v).transpose()).value_or(kUnseen);
+      out.mesh.colours.row(v) << c[0], c[1], c[2];
+    }
+  }
   // The floor as the views saw it, each at its pose as fused.
   std::vector<SeenFloor> inSubjectFrame;
   for (size_t k = 0; k < kept.size(); ++k) {

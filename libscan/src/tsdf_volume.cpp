@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <limits>
 #include <thread>
 
 #include "sartor/geom/error.hpp"
@@ -48,6 +49,7 @@ TsdfVolume::TsdfVolume(const Eigen::AlignedBox3d& bounds, TsdfOptions options) :
   const auto n = static_cast<std::size_t>(dims_.prod());
   tsdf_.assign(n, 1.0f);
   weight_.assign(n, 0.0f);
+  if (options.colour) colour_.assign(n, {0.0f, 0.0f, 0.0f}), colourWeight_.assign(n, 0.0f);
 }
 
 void TsdfVolume::integrate(const DepthFrame& frame, const Eigen::Isometry3d& cameraToSubject) {
@@ -58,6 +60,7 @@ void TsdfVolume::integrate(const DepthFrame& frame, const Eigen::Isometry3d& cam
   const Eigen::Vector3d stepX = options_.voxelSize * R.col(0);
   const double truncation = options_.truncation, maxWeight = options_.maxWeight, maxDepth = options_.maxDepth;
   const int width = frame.depth.width, height = frame.depth.height;
+  const bool colour = options_.colour && frame.hasColour() && frame.registered;
   // Slabs of the grid along z, one thread each: a voxel is written by its own slab alone.
   const bool pinhole = std::all_of(camera.distortion.begin(), camera.distortion.end(), [](double k) { return k == 0.0; });
   const auto slab = [&](int kBegin, int kEnd) {
@@ -83,6 +86,11 @@ void TsdfVolume::integrate(const DepthFrame& frame, const Eigen::Isometry3d& cam
           float& w = weight_[at];
           tsdf_[at] = (tsdf_[at] * w + f) / (w + 1.0f);
           w = static_cast<float>(std::min<double>(w + 1.0f, maxWeight));
+          if (colour && std::abs(sdf) <= 0.5 * truncation) {
+            float& cw = colourWeight_[at];
+            for (int c = 0; c < 3; ++c) colour_[at][static_cast<std::size_t>(c)] = (colour_[at][static_cast<std::size_t>(c)] * cw + frame.colour.at(u, v, c)) / (cw + 1.0f);
+            cw = static_cast<float>(std::min<double>(cw + 1.0f, maxWeight));
+          }
         }
       }
     }
@@ -92,6 +100,44 @@ void TsdfVolume::integrate(const DepthFrame& frame, const Eigen::Isometry3d& cam
   for (int t = 1; t < threads; ++t) workers.emplace_back(slab, dims_.z() * t / threads, dims_.z() * (t + 1) / threads);
   slab(0, dims_.z() / threads);
   for (std::thread& w : workers) w.join();
+}
+
+std::optional<std::array<std::uint8_t, 3>> TsdfVolume::colourAt(const Eigen::Vector3d& p) const {
+  if (colour_.empty()) return std::nullopt;
+  const Eigen::Vector3d g = (p - origin_) / options_.voxelSize;  // grid coordinates
+  const Eigen::Vector3i base = g.array().floor().cast<int>();
+  const auto inside = [&](int i, int j, int k) { return i >= 0 && j >= 0 && k >= 0 && i < dims_.x() && j < dims_.y() && k < dims_.z(); };
+  const auto rgb = [](const std::array<float, 3>& c) {
+    return std::array<std::uint8_t, 3>{static_cast<std::uint8_t>(std::lround(std::clamp(c[0], 0.0f, 255.0f))),
+                                       static_cast<std::uint8_t>(std::lround(std::clamp(c[1], 0.0f, 255.0f))),
+                                       static_cast<std::uint8_t>(std::lround(std::clamp(c[2], 0.0f, 255.0f)))};
+  };
+  std::array<double, 3> sum{};
+  double weights = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const int i = base.x() + (c & 1), j = base.y() + ((c >> 1) & 1), k = base.z() + ((c >> 2) & 1);
+    if (!inside(i, j, k) || colourWeight_[index(i, j, k)] <= 0.0f) continue;
+    const double w = std::abs((c & 1 ? g.x() - base.x() : 1.0 - (g.x() - base.x())) * ((c >> 1) & 1 ? g.y() - base.y() : 1.0 - (g.y() - base.y())) *
+                              ((c >> 2) & 1 ? g.z() - base.z() : 1.0 - (g.z() - base.z()))) + 1e-9;
+    for (int ch = 0; ch < 3; ++ch) sum[static_cast<std::size_t>(ch)] += w * colour_[index(i, j, k)][static_cast<std::size_t>(ch)];
+    weights += w;
+  }
+  if (weights > 0.0) return rgb({static_cast<float>(sum[0] / weights), static_cast<float>(sum[1] / weights), static_cast<float>(sum[2] / weights)});
+  // The nearest coloured voxel within three (a hole's patch, which no frame saw).
+  const Eigen::Vector3i near = g.array().round().cast<int>();
+  double best = std::numeric_limits<double>::infinity();
+  std::optional<std::array<std::uint8_t, 3>> found;
+  for (int dk = -3; dk <= 3; ++dk) {
+    for (int dj = -3; dj <= 3; ++dj) {
+      for (int di = -3; di <= 3; ++di) {
+        const int i = near.x() + di, j = near.y() + dj, k = near.z() + dk;
+        if (!inside(i, j, k) || colourWeight_[index(i, j, k)] <= 0.0f) continue;
+        const double d = (Eigen::Vector3d(i, j, k) - g).squaredNorm();
+        if (d < best) best = d, found = rgb(colour_[index(i, j, k)]);
+      }
+    }
+  }
+  return found;
 }
 
 geom::TriangleMesh TsdfVolume::extractSurface(const geom::Progress& progress) const {

@@ -173,3 +173,48 @@ TEST(Reconstruction, TheSurfaceIsLevelledOnTheFloorTheViewsSee) {
   EXPECT_GT(std::abs(before.max().y() - 2.0 * kRadius), 10.0);
   EXPECT_TRUE(tilted.toProjectFrame.isApprox(Eigen::Isometry3d::Identity()));
 }
+
+// A ball red on its +X half and blue on the other, seen in colour from 12 views: the surface's
+// vertices take the colour of the half they lie on.
+TEST(Reconstruction, VerticesTakeTheColourTheViewsSaw) {
+  const Eigen::Vector3d centre(0.0, 1000.0, 0.0);
+  geom::TriangleMesh ball = test::icosphere(centre, 150.0, 5);
+  ball.colours.resize(ball.nVertices(), 3);
+  for (Eigen::Index v = 0; v < ball.nVertices(); ++v) {
+    if (ball.vertices(v, 0) > centre.x()) ball.colours.row(v) << 200, 40, 30;
+    else ball.colours.row(v) << 30, 50, 210;
+  }
+  SyntheticSensorOptions sensorOptions;
+  sensorOptions.infrared = false;
+  const FramedTurntable framed{Turntable{{0.0, 0.0, 0.0}, 12}, {lookAt({0.0, 1000.0, 1200.0}, centre)}, 1200.0};
+  const auto captured = captureTurntable(sensorOptions, prepareForRendering(ball), framed);
+  ASSERT_TRUE(captured.front().frame.hasColour());
+  std::vector<ReconstructionView> views;
+  for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
+  ReconstructionOptions options;
+  options.levelOnFloor = false;  // no floor
+  // A ball's views may turn about its centre and still lie on it: registration would turn its
+  // colours with them (a body has no such symmetry).
+  options.refinePoses = false;
+  const Reconstruction r = reconstruct(views, options);
+  ASSERT_EQ(r.mesh.colours.rows(), r.mesh.nVertices());
+  int red = 0, blue = 0, wrong = 0;
+  for (Eigen::Index v = 0; v < r.mesh.nVertices(); ++v) {
+    const double x = r.mesh.vertices(v, 0) - centre.x();
+    if (std::abs(x) < 20.0) continue;  // the seam, blurred by the voxels and the fusion
+    // Round the poles no view sees the ball: the holes' patches there take the nearest seen
+    // colour, a guess (0.5 % of the vertices, all within 30° of a pole, came out the other
+    // half's).
+    if (std::abs(r.mesh.vertices(v, 1) - centre.y()) > 0.8 * 150.0) continue;
+    const bool looksRed = r.mesh.colours(v, 0) > r.mesh.colours(v, 2);
+    (x > 0.0 ? red : blue) += 1;
+    wrong += looksRed != (x > 0.0);
+  }
+  std::printf("%d vertices on the red half, %d on the blue, %d of them the other half's colour\n", red, blue, wrong);
+  EXPECT_GT(red, 1000);
+  EXPECT_GT(blue, 1000);
+  EXPECT_LT(wrong, (red + blue) / 200);
+  // Without colour frames, no colours.
+  for (auto& v : views) v.frame.colour = {};
+  EXPECT_EQ(reconstruct(views, options).mesh.colours.rows(), 0);
+}

@@ -50,6 +50,9 @@ struct ReconstructionOptions {
   /// each view's depth smoothed by smoothDepth); a view that does not register is left out.
   bool refinePoses = true;
   RegistrationOptions registration;
+  /// TSDF: the vertices coloured as the views' registered colour frames saw them, where the
+  /// views have colour (a patch no view saw takes the nearest seen colour).
+  bool colour = true;
 };
 
 /// What reconstruct made, and how.

@@ -3,7 +3,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "sartor/geom/mesh.hpp"
@@ -17,6 +19,9 @@ struct TsdfOptions {
   double truncation = 8.0;  ///< mm, the band either side of the surface that a frame writes; at least 2 voxels
   double maxWeight = 64.0;  ///< a voxel's weight stops growing there: later frames still move it
   double maxDepth = 4000.0;  ///< mm, returns beyond it are not fused
+  /// Fuse the frames' registered colour too: each voxel within half the truncation of a
+  /// frame's surface averages that pixel's colour in (12 more bytes a voxel).
+  bool colour = false;
 };
 
 /// A truncated signed distance volume (Curless and Levoy 1996, as KinectFusion fuses depth
@@ -44,7 +49,8 @@ class TsdfVolume {
   /// Y down, Z forward, in the subject frame, mm). Each voxel in the camera's view is projected
   /// through the frame's intrinsics, lens distortion included; where its pixel has a return d
   /// and the voxel lies at most the truncation behind it, its signed distance along the ray,
-  /// (d − z)·|ray| / truncation clamped to 1, is averaged in with weight 1. Throws
+  /// (d − z)·|ray| / truncation clamped to 1, is averaged in with weight 1 (and the pixel's
+  /// colour, where the frame has registered colour and options.colour is set). Throws
   /// sartor::InvalidInput for a malformed frame. O(#voxels).
   void integrate(const DepthFrame& frame, const Eigen::Isometry3d& cameraToSubject);
 
@@ -60,6 +66,11 @@ class TsdfVolume {
   /// the frames never saw both sides of the surface. O(#voxels).
   [[nodiscard]] geom::TriangleMesh extractSurface(const geom::Progress& progress = {}) const;
 
+  /// The fused colour at `p` (subject frame, mm): the trilinear mean of the coloured corners of
+  /// the cell round it, or where none is, of the nearest coloured voxel within three voxels;
+  /// none where nothing near was seen in colour, or the volume fuses no colour.
+  [[nodiscard]] std::optional<std::array<std::uint8_t, 3>> colourAt(const Eigen::Vector3d& p) const;
+
  private:
   [[nodiscard]] std::size_t index(int i, int j, int k) const {
     return (static_cast<std::size_t>(k) * static_cast<std::size_t>(dims_.y()) + static_cast<std::size_t>(j)) * static_cast<std::size_t>(dims_.x()) +
@@ -71,6 +82,8 @@ class TsdfVolume {
   Eigen::Vector3i dims_;
   std::vector<float> tsdf_;
   std::vector<float> weight_;
+  std::vector<std::array<float, 3>> colour_;  // RGB, where options_.colour
+  std::vector<float> colourWeight_;
 };
 
 }  // namespace sartor::scan
