@@ -218,3 +218,41 @@ TEST(Reconstruction, VerticesTakeTheColourTheViewsSaw) {
   for (auto& v : views) v.frame.colour = {};
   EXPECT_EQ(reconstruct(views, options).mesh.colours.rows(), 0);
 }
+
+// Every stage reports its progress in order and can be cancelled from it: the fraction never
+// goes back, and stopping at any stage ends the work with sartor::Cancelled.
+TEST(Reconstruction, EachStageReportsProgressAndCanBeCancelled) {
+  const Eigen::Vector3d centre(0.0, 1000.0, 0.0);
+  const geom::TriangleMesh ball = test::icosphere(centre, 150.0, 4);
+  SyntheticSensorOptions sensorOptions;
+  sensorOptions.colour = sensorOptions.infrared = false;
+  const FramedTurntable framed{Turntable{{0.0, 0.0, 0.0}, 8}, {lookAt({0.0, 1000.0, 1200.0}, centre)}, 1200.0};
+  std::vector<ReconstructionView> views;
+  for (const auto& v : captureTurntable(sensorOptions, prepareForRendering(ball), framed)) views.push_back({v.frame, v.cameraPoseInSubject});
+  ReconstructionOptions options;
+  options.levelOnFloor = false;
+  options.edge = 8.0;
+  for (const SurfaceMethod method : {SurfaceMethod::Tsdf, SurfaceMethod::Poisson}) {
+    options.method = method, options.pointBudget = 5000;
+    std::vector<std::string> stages;
+    double last = 0.0;
+    bool backwards = false;
+    (void)reconstruct(views, options, geom::Progress([&](double f, std::string_view stage) {
+                        if (stages.empty() || stages.back() != stage) stages.emplace_back(stage);
+                        backwards = backwards || f < last - 1e-9;
+                        last = f;
+                        return true;
+                      }));
+    std::printf("%s: ", method == SurfaceMethod::Tsdf ? "tsdf" : "poisson");
+    for (const auto& s : stages) std::printf("%s; ", s.c_str());
+    std::printf("\n");
+    EXPECT_FALSE(backwards);
+    EXPECT_NEAR(last, 1.0, 1e-12);
+    EXPECT_GE(stages.size(), 5u);
+    // Cancelled at each stage in turn.
+    for (const std::string& stop : stages) {
+      if (stop == "done") continue;
+      EXPECT_THROW((void)reconstruct(views, options, geom::Progress([&](double, std::string_view stage) { return stage != stop; })), Cancelled) << stop;
+    }
+  }
+}
