@@ -4,6 +4,7 @@ add_library(sartor_geom
   src/armpit_hole.cpp
   src/atomic_file.cpp
   src/back_midline.cpp
+  src/body_heading.cpp
   src/body_measurement.cpp
   src/body_sweep.cpp
   src/bust_apex.cpp

@@ -36,6 +36,10 @@ std::string floorLine(const scan::Reconstruction& r, bool level) {
   if (!r.floor) return "no floor seen: the surface is in the calibration's frame\n";
   line << std::fixed << std::setprecision(2) << "floor: tilted " << tiltDeg(*r.floor) << "° from the calibration's up, at Y = " << -r.floor->offset
        << " mm" << (level ? "; the surface levelled on it (Y = 0, +Y up)" : "") << '\n';
+  if (r.headingDeg) {
+    line << std::setprecision(1) << "heading: the feet point " << *r.headingDeg << "° from +Z"
+         << (r.turnedToFace ? "; the body turned to face +Z (the subject stood turned at the first view)" : "") << '\n';
+  }
   return line.str();
 }
 
@@ -144,6 +148,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                  {"y_mm", -r.floor->offset},
                  {"tilt_deg", tiltDeg(*r.floor)},
                  {"levelled", !args->noLevel}};
+        if (r.headingDeg) floor["heading_deg"] = *r.headingDeg, floor["turned_to_face"] = r.turnedToFace;
       }
       output.result(text.str(), {{"output", args->output},
                                  {"method", args->method},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "sartor/geom/body_heading.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_components.hpp"
 #include "sartor/geom/mesh_repair.hpp"
@@ -328,6 +329,18 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
       Eigen::Vector3d v = out.toProjectFrame * Eigen::Vector3d(out.mesh.vertices.row(i).transpose());
       v.y() = std::max(v.y(), 0.0);  // the subject stands on the floor: nothing of it is below
       out.mesh.vertices.row(i) = v.transpose();
+    }
+    // Facing +Z: as calibrated, unless the feet say the subject stood turned from it.
+    if (const auto heading = geom::headingFromFeet(out.mesh)) {
+      out.headingDeg = heading->angle * 180.0 / M_PI;
+      if (std::abs(*out.headingDeg) > 30.0) {
+        const Eigen::Vector3d middle = geom::boundingBox(out.mesh).center();
+        const Eigen::Isometry3d turn = Eigen::Translation3d(middle.x(), 0.0, middle.z()) * Eigen::AngleAxisd(-heading->angle, Eigen::Vector3d::UnitY()) *
+                                       Eigen::Translation3d(-middle.x(), 0.0, -middle.z());
+        for (Eigen::Index i = 0; i < out.mesh.vertices.rows(); ++i) out.mesh.vertices.row(i) = (turn * Eigen::Vector3d(out.mesh.vertices.row(i).transpose())).transpose();
+        out.toProjectFrame = turn * out.toProjectFrame;
+        out.turnedToFace = true;
+      }
     }
   }
   progress.report(1.0, "done");

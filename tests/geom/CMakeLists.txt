@@ -1,4 +1,5 @@
 sartor_add_gtest(test_geom unit
+  test_body_heading.cpp
   test_body_measurement.cpp
   test_convex_envelope.cpp
   test_convex_hull_2d.cpp

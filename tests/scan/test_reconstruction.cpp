@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 
+#include "sartor/geom/body_heading.hpp"
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
@@ -76,6 +77,11 @@ void expectTheBody(std::vector<ReconstructionView> views, const char* what, cons
   EXPECT_GT(r.floor->normal.y(), std::cos(0.2 * M_PI / 180.0));
   EXPECT_NEAR(r.floor->offset, 0.0, 1.5);
   EXPECT_NEAR(geom::boundingBox(r.mesh).min().y(), 0.0, 1e-9);
+  // Facing +Z, as calibrated: the feet agree.
+  ASSERT_TRUE(r.headingDeg);
+  std::printf("  the feet point %+.2f° from +Z\n", *r.headingDeg);
+  EXPECT_NEAR(*r.headingDeg, 0.0, 3.0);
+  EXPECT_FALSE(r.turnedToFace);
   EXPECT_EQ(edges.boundary, 0);
   EXPECT_EQ(r.holesFilled, r.holes);
 
@@ -121,6 +127,36 @@ TEST(Reconstruction, ViewsFromPosesFiveDegreesAndThirtyMillimetresOffMakeTheSame
     errors[v] = Eigen::Translation3d(middle + shift) * Eigen::AngleAxisd(5.0 * M_PI / 180.0, axis) * Eigen::Translation3d(-middle);
   }
   expectTheBody(capturedViews(errors), "the same from poses 5° and 30 mm off");
+}
+
+// A customer who stood turned a quarter to her left at the turntable's 0°: the body is turned
+// back to face +Z, and measures as before.
+TEST(Reconstruction, ABodyThatStoodTurnedIsTurnedToFacePlusZ) {
+  geom::TriangleMesh turned = standardWoman();
+  const Eigen::Vector3d middle = geom::boundingBox(turned).center();
+  for (Eigen::Index v = 0; v < turned.nVertices(); ++v) {
+    const Eigen::Vector3d p = turned.vertices.row(v).transpose() - Eigen::Vector3d(middle.x(), 0.0, middle.z());
+    turned.vertices.row(v) = (Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitY()) * p + Eigen::Vector3d(middle.x(), 0.0, middle.z())).transpose();
+  }
+  SyntheticSensorOptions sensorOptions;
+  sensorOptions.colour = sensorOptions.infrared = false;
+  const FramedTurntable framed = framedTurntable(geom::boundingBox(standardWoman()), sensorOptions.intrinsics, 12, 1500.0, 2);
+  std::vector<ReconstructionView> views;
+  for (const auto& v : captureTurntable(sensorOptions, prepareForRendering(standingOnFloor(turned)), framed)) views.push_back({v.frame, v.cameraPoseInSubject});
+  const Reconstruction r = reconstruct(std::move(views));
+  ASSERT_TRUE(r.headingDeg);
+  const auto after = geom::headingFromFeet(r.mesh);
+  ASSERT_TRUE(after);
+  std::printf("stood turned: the feet pointed %+.1f° from +Z, after turning %+.2f°\n", *r.headingDeg, after->angle * 180.0 / M_PI);
+  EXPECT_TRUE(r.turnedToFace);
+  EXPECT_NEAR(*r.headingDeg, 90.0, 3.0);
+  EXPECT_NEAR(after->angle * 180.0 / M_PI, 0.0, 0.5);
+  const geom::BodyMeasurement truth = geom::measureBody(standardWoman()), got = geom::measureBody(r.mesh);
+  for (const char* key : {"bust_girth", "waist_girth", "hip_girth", "stature"}) {
+    const double t = truth.measurements.valueMm(key).value(), g = got.measurements.valueMm(key).value_or(NAN);
+    std::printf("  %-12s %9.1f %9.1f %+6.2f\n", key, t, g, g - t);
+    EXPECT_NEAR(g, t, 4.0) << key;
+  }
 }
 
 // The same views by Poisson reconstruction, on 80,000 points (the default budget, 300,000,

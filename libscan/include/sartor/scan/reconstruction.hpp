@@ -41,7 +41,9 @@ struct ReconstructionOptions {
   int largestHole = 1500;   ///< edges; a longer boundary loop is left open (the rim of a partial scan)
   /// The surface turned and moved so that the floor the views saw is Y = 0 with +Y up, and
   /// what lies below it (the soles' filled holes bulge down) set on it. The subject's heading
-  /// (+Z its front) is the calibration's: the subject faces the sensor at the turntable's 0°.
+  /// (+Z its front) is the calibration's (the subject faces the sensor at the turntable's 0°),
+  /// unless its feet say it faces more than 30° away from that (geom::headingFromFeet): a
+  /// customer who stood turned is turned to face +Z.
   bool levelOnFloor = true;
   /// Each view's returns cut down to the subject: the connected part of the image at its
   /// centre (segmentSubject), without the floor.
@@ -73,6 +75,10 @@ struct Reconstruction {
   /// What levelling on the floor moved the surface by (subject frame to project frame):
   /// identity where it was not asked or no floor was seen.
   Eigen::Isometry3d toProjectFrame = Eigen::Isometry3d::Identity();
+  /// Degrees about +Y from +Z to the way the levelled body's feet point, where they were found
+  /// (before it was turned), and whether it was turned to face +Z.
+  std::optional<double> headingDeg;
+  bool turnedToFace = false;
   struct Times {
     /// ms; for Poisson, fusion is the points' gathering, thinning and normals, surface the solve and meshing
     double cleanUp = 0.0, registration = 0.0, fusion = 0.0, surface = 0.0, remeshing = 0.0, holes = 0.0;
