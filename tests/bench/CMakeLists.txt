@@ -48,3 +48,9 @@ target_link_libraries(bench_icp PRIVATE sartor::scan sartor::geom nlohmann_json:
 target_compile_definitions(bench_icp PRIVATE
   SARTOR_PEERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peers"
   SARTOR_BENCH_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+sartor_add_benchmark(bench_reconstruct bench_reconstruct.cpp)
+target_link_libraries(bench_reconstruct PRIVATE sartor::scan sartor::geom nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_reconstruct PRIVATE
+  SARTOR_PEERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peers"
+  SARTOR_BENCH_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
