@@ -129,6 +129,31 @@ TEST(Reconstruction, ViewsFromPosesFiveDegreesAndThirtyMillimetresOffMakeTheSame
   expectTheBody(capturedViews(errors), "the same from poses 5° and 30 mm off");
 }
 
+// While one view was taken the customer lowered her arms: that view does not register with the
+// others, is left out with a warning naming it, and the body is made of the other 47.
+TEST(Reconstruction, AViewInWhichTheSubjectMovedIsLeftOut) {
+  std::vector<ReconstructionView> views = capturedViews();
+  geom::MannequinParameters moved = geom::defaultMannequin(geom::Sex::Female);
+  moved.arm.origin.y() -= 60.0;
+  SyntheticSensorOptions sensorOptions;
+  sensorOptions.colour = sensorOptions.infrared = false;
+  const FramedTurntable framed = framedTurntable(geom::boundingBox(standardWoman()), sensorOptions.intrinsics, 24, 1500.0, 2);
+  views[13].frame = captureTurntable(sensorOptions, prepareForRendering(standingOnFloor(geom::buildMannequin(moved))), framed)[13].frame;
+  const Reconstruction r = reconstruct(std::move(views));
+  for (const std::string& w : r.warnings) std::printf("warning: %s\n", w.c_str());
+  ASSERT_TRUE(r.registration);
+  double least = 1.0;
+  for (size_t k = 0; k < r.registration->views.size(); ++k) {
+    if (k != 13) least = std::min(least, r.registration->views[k].overlap);
+  }
+  std::printf("the other views' overlaps: %.0f %% at least, %.0f %% the median; view 13's %.0f %%\n", 100.0 * least,
+              100.0 * r.registration->medianOverlap, 100.0 * r.registration->views[13].overlap);
+  EXPECT_EQ(r.viewsFused, 47);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("view 13 "), std::string::npos);
+  EXPECT_EQ(geom::countEdges(r.mesh).boundary, 0);
+}
+
 // A customer who stood turned a quarter to her left at the turntable's 0°: the body is turned
 // back to face +Z, and measures as before.
 TEST(Reconstruction, ABodyThatStoodTurnedIsTurnedToFacePlusZ) {

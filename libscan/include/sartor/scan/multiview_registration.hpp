@@ -20,10 +20,11 @@ struct RegistrationOptions {
   double converged = 0.05;           ///< stop when no view's step is over this (degrees, and mm)
   /// A view whose residual is over this many times the views' median, or whose points lie on
   /// the others' surface less often than poorOverlap times the views' median share (or than
-  /// minOverlap), is reported as not registered: a subject that moved (an arm lowered 60 mm in
-  /// one view of 48: its share 0.49, the others' 0.70–0.89, their residuals alike).
+  /// minOverlap), is reported as not registered: a subject that moved (the arms lowered 60 mm
+  /// in one view of 48: its share 0.72 of the median, the others' at least 0.88, their
+  /// residuals alike).
   double poorResidual = 3.0;
-  double poorOverlap = 0.75;
+  double poorOverlap = 0.8;
   double minOverlap = 0.2;
 };
 
