@@ -1,27 +1,14 @@
 #include "sartor/scan/point_to_plane_icp.hpp"
 
-#include <nanoflann.hpp>
-
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
 
+#include "point_tree.hpp"
 #include "sartor/geom/error.hpp"
 
 namespace sartor::scan {
 namespace {
-
-// nanoflann's view of a cloud's points.
-struct CloudAdaptor {
-  const std::vector<Eigen::Vector3f>& points;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return points.size(); }
-  [[nodiscard]] float kdtree_get_pt(std::size_t i, std::size_t d) const { return points[i][static_cast<Eigen::Index>(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3, std::size_t>;
 
 // The rotation of the small angles a (rad) about x, y, z.
 Eigen::Matrix3d rotationOf(const Eigen::Vector3d& a) {
@@ -34,8 +21,8 @@ Eigen::Matrix3d rotationOf(const Eigen::Vector3d& a) {
 IcpResult pointToPlaneIcp(const PointCloud& source, const PointCloud& target, const Eigen::Isometry3d& initial, const IcpOptions& options) {
   if (source.points.empty() || target.points.empty()) throw InvalidInput("ICP: a cloud to register has no points");
   if (target.normals.size() != target.points.size()) throw InvalidInput("ICP: the target cloud needs a normal per point (point-to-plane)");
-  const CloudAdaptor adaptor{target.points};
-  const Tree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const PointsAdaptor adaptor{target.points};
+  const PointTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   const bool sourceNormals = source.normals.size() == source.points.size();
   IcpResult result;
   result.motion = initial;

@@ -1,10 +1,13 @@
 #include "sartor/scan/reconstruction.hpp"
 
 #include <algorithm>
+#include <array>
+#include <type_traits>
 #include <chrono>
 #include <cmath>
 #include <string>
 
+#include "point_tree.hpp"
 #include "sartor/geom/body_heading.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_components.hpp"
@@ -75,48 +78,66 @@ Eigen::Isometry3d levelling(const Plane& floor, const Eigen::Vector3d& centre) {
 // lies more than four point spacings from every point (Poisson closes over what no view saw:
 // those holes are filled as the fusion's are).
 geom::TriangleMesh poissonOfViews(const std::vector<ReconstructionView>& views, double range, const ReconstructionOptions& options, Reconstruction& out,
-                                  const geom::Progress& progress) {
+                                  PointCloud& coloured, const geom::Progress& progress) {
   const auto start = Clock::now();
+  const bool colour = options.colour && std::any_of(views.begin(), views.end(), [](const ReconstructionView& v) { return v.frame.hasColour() && v.frame.registered; });
   CloudOptions cloudOptions;
-  cloudOptions.normals = false, cloudOptions.colour = false;
+  cloudOptions.normals = false, cloudOptions.colour = colour;
   OrganisedCloudBuilder builder(cloudOptions);
   OrganisedCloud cloud;
   std::vector<Eigen::Vector3d> points, sensors;
+  std::vector<std::array<std::uint8_t, 3>> colours;  // where the views have colour
   for (size_t k = 0; k < views.size(); ++k) {
     progress.subRange(0.0, 0.05).report(static_cast<double>(k) / static_cast<double>(views.size()), "gathering the views' points");
-    builder.build(smoothDepth(views[k].frame, std::max(range, 2.0)), cloud);
-    for (const Eigen::Vector3f& p : cloud.points) {
+    DepthFrame smooth = smoothDepth(views[k].frame, std::max(range, 2.0));
+    if (!smooth.registered) smooth.colour = {};
+    builder.build(smooth, cloud);
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+      const Eigen::Vector3f& p = cloud.points[i];
       if (!std::isfinite(p.x())) continue;
       points.push_back(views[k].cameraToSubject * p.cast<double>());
       sensors.push_back(views[k].cameraToSubject.translation());
+      if (colour) {
+        const bool has = !cloud.colour.empty();
+        colours.push_back(has ? std::array<std::uint8_t, 3>{cloud.colour.data[3 * i], cloud.colour.data[3 * i + 1], cloud.colour.data[3 * i + 2]}
+                              : std::array<std::uint8_t, 3>{0, 0, 0});
+      }
     }
   }
-  const auto pick = [](const std::vector<Eigen::Vector3d>& from, const std::vector<std::size_t>& index) {
-    std::vector<Eigen::Vector3d> to;
+  const auto pick = [](auto& from, const std::vector<std::size_t>& index) {
+    std::remove_reference_t<decltype(from)> to;
     to.reserve(index.size());
     for (std::size_t i : index) to.push_back(from[i]);
-    return to;
+    from = std::move(to);
   };
-  const auto pickMask = [](const std::vector<Eigen::Vector3d>& from, const std::vector<std::uint8_t>& mask) {
-    std::vector<Eigen::Vector3d> to;
+  const auto pickMask = [](auto& from, const std::vector<std::uint8_t>& mask) {
+    std::remove_reference_t<decltype(from)> to;
     for (std::size_t i = 0; i < from.size(); ++i) {
       if (mask[i]) to.push_back(from[i]);
     }
-    return to;
+    from = std::move(to);
   };
   progress.report(0.05, "thinning the points");
   {
     const std::vector<std::size_t> coarse = geom::thinToBudget(points, 2 * options.pointBudget);
-    points = pick(points, coarse), sensors = pick(sensors, coarse);
+    pick(points, coarse), pick(sensors, coarse);
+    if (colour) pick(colours, coarse);
   }
   progress.report(0.1, "leaving out the outliers");
   {
     const std::vector<std::uint8_t> inliers = geom::statisticalInliers(points);
-    points = pickMask(points, inliers), sensors = pickMask(sensors, inliers);
+    pickMask(points, inliers), pickMask(sensors, inliers);
+    if (colour) pickMask(colours, inliers);
   }
   {
     const std::vector<std::size_t> budget = geom::thinToBudget(points, options.pointBudget);
-    points = pick(points, budget), sensors = pick(sensors, budget);
+    pick(points, budget), pick(sensors, budget);
+    if (colour) pick(colours, budget);
+  }
+  if (colour) {
+    coloured.points.clear();
+    for (const Eigen::Vector3d& p : points) coloured.points.push_back(p.cast<float>());
+    coloured.colours = colours;
   }
   progress.report(0.15, "estimating the normals");
   geom::OrientedPoints oriented;
@@ -274,8 +295,9 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   // σ 11 mm: the mannequin's waist and hip came out 11 and 7 mm short at 16 mm).
   geom::TriangleMesh fused;
   std::optional<TsdfVolume> volume;
+  PointCloud colouredPoints;  // Poisson's points with the colour they were seen in
   if (options.method == SurfaceMethod::Poisson) {
-    fused = poissonOfViews(kept, 3.0 * StructuredLightModel{}.sigma(medianDepth), options, out, progress.subRange(0.35, 0.85));
+    fused = poissonOfViews(kept, 3.0 * StructuredLightModel{}.sigma(medianDepth), options, out, colouredPoints, progress.subRange(0.35, 0.85));
   } else {
     TsdfOptions tsdf;
     tsdf.voxelSize = options.voxel;
@@ -308,8 +330,21 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   out.times.holes = msSince(holesStart);
   out.holes = filling.holes, out.holesFilled = filling.filled;
   out.mesh = std::move(filling.mesh);
-  // The colour the views saw at each vertex (the holes' patches that of the nearest seen).
-  if (volume && volume->options().colour) {
+  // The colour the views saw at each vertex: of the volume (the holes' patches that of the
+  // nearest seen), or of the nearest of Poisson's points.
+  if (!colouredPoints.colours.empty()) {
+    const PointsAdaptor adaptor{colouredPoints.points};
+    const PointTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    out.mesh.colours.resize(out.mesh.nVertices(), 3);
+    for (Eigen::Index v = 0; v < out.mesh.nVertices(); ++v) {
+      const Eigen::Vector3f q = out.mesh.vertices.row(v).transpose().cast<float>();
+      std::size_t nearest = 0;
+      float d2 = 0.0f;
+      tree.knnSearch(q.data(), 1, &nearest, &d2);
+      const auto& c = colouredPoints.colours[nearest];
+      out.mesh.colours.row(v) << c[0], c[1], c[2];
+    }
+  } else if (volume && volume->options().colour) {
     out.mesh.colours.resize(out.mesh.nVertices(), 3);
     constexpr std::array<std::uint8_t, 3> kUnseen{198, 178, 166};
     for (Eigen::Index v = 0; v < out.mesh.nVertices(); ++v) {
@@ -331,7 +366,8 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
       out.mesh.vertices.row(i) = v.transpose();
     }
     // Facing +Z: as calibrated, unless the feet say the subject stood turned from it.
-    if (const auto heading = geom::headingFromFeet(out.mesh)) {
+    // (Feet less than 15 mm before the ankles say nothing: a ball on the floor has none.)
+    if (const auto heading = geom::headingFromFeet(out.mesh); heading && heading->reach >= 15.0) {
       out.headingDeg = heading->angle * 180.0 / M_PI;
       if (std::abs(*out.headingDeg) > 30.0) {
         const Eigen::Vector3d middle = geom::boundingBox(out.mesh).center();

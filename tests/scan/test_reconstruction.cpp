@@ -257,24 +257,29 @@ TEST(Reconstruction, VerticesTakeTheColourTheViewsSaw) {
   // A ball's views may turn about its centre and still lie on it: registration would turn its
   // colours with them (a body has no such symmetry).
   options.refinePoses = false;
-  const Reconstruction r = reconstruct(views, options);
-  ASSERT_EQ(r.mesh.colours.rows(), r.mesh.nVertices());
-  int red = 0, blue = 0, wrong = 0;
-  for (Eigen::Index v = 0; v < r.mesh.nVertices(); ++v) {
-    const double x = r.mesh.vertices(v, 0) - centre.x();
-    if (std::abs(x) < 20.0) continue;  // the seam, blurred by the voxels and the fusion
-    // Round the poles no view sees the ball: the holes' patches there take the nearest seen
-    // colour, a guess (0.5 % of the vertices, all within 30° of a pole, came out the other
-    // half's).
-    if (std::abs(r.mesh.vertices(v, 1) - centre.y()) > 0.8 * 150.0) continue;
-    const bool looksRed = r.mesh.colours(v, 0) > r.mesh.colours(v, 2);
-    (x > 0.0 ? red : blue) += 1;
-    wrong += looksRed != (x > 0.0);
+  for (const SurfaceMethod method : {SurfaceMethod::Tsdf, SurfaceMethod::Poisson}) {
+    options.method = method, options.pointBudget = 30000;
+    const Reconstruction r = reconstruct(views, options);
+    ASSERT_EQ(r.mesh.colours.rows(), r.mesh.nVertices());
+    int red = 0, blue = 0, wrong = 0;
+    for (Eigen::Index v = 0; v < r.mesh.nVertices(); ++v) {
+      const double x = r.mesh.vertices(v, 0) - centre.x();
+      if (std::abs(x) < 20.0) continue;  // the seam, blurred by the voxels and the fusion
+      // Round the poles no view sees the ball: the holes' patches there take the nearest seen
+      // colour, a guess (0.5 % of the vertices, all within 30° of a pole, came out the other
+      // half's).
+      if (std::abs(r.mesh.vertices(v, 1) - centre.y()) > 0.8 * 150.0) continue;
+      const bool looksRed = r.mesh.colours(v, 0) > r.mesh.colours(v, 2);
+      (x > 0.0 ? red : blue) += 1;
+      wrong += looksRed != (x > 0.0);
+    }
+    std::printf("%s: %d vertices on the red half, %d on the blue, %d of them the other half's colour\n",
+                method == SurfaceMethod::Tsdf ? "fusion" : "Poisson", red, blue, wrong);
+    EXPECT_GT(red, 1000);
+    EXPECT_GT(blue, 1000);
+    EXPECT_LT(wrong, (red + blue) / 200);
   }
-  std::printf("%d vertices on the red half, %d on the blue, %d of them the other half's colour\n", red, blue, wrong);
-  EXPECT_GT(red, 1000);
-  EXPECT_GT(blue, 1000);
-  EXPECT_LT(wrong, (red + blue) / 200);
+  options.method = SurfaceMethod::Tsdf;
   // Without colour frames, no colours.
   for (auto& v : views) v.frame.colour = {};
   EXPECT_EQ(reconstruct(views, options).mesh.colours.rows(), 0);

@@ -52,8 +52,9 @@ struct ReconstructionOptions {
   /// each view's depth smoothed by smoothDepth); a view that does not register is left out.
   bool refinePoses = true;
   RegistrationOptions registration;
-  /// TSDF: the vertices coloured as the views' registered colour frames saw them, where the
-  /// views have colour (a patch no view saw takes the nearest seen colour).
+  /// The vertices coloured as the views' registered colour frames saw them, where the views
+  /// have colour: from the fusion's volume (a patch no view saw takes the nearest seen colour),
+  /// or from the nearest of Poisson's points.
   bool colour = true;
 };
 
