@@ -101,7 +101,15 @@ std::vector<Eigen::Vector2d> obliqueContourTo2d(const std::vector<Eigen::Vector3
   return q;
 }
 
-Girth measureGirth2d(const std::vector<Eigen::Vector2d>& q, const GirthOptions& options) {
+Girth measureGirth2d(const std::vector<Eigen::Vector2d>& loop, const GirthOptions& options) {
+  // A point repeated next to itself (two of a mesh's vertices at one place, as a filled hole's
+  // patch may leave them) is one point: the fits' chords between points must not be zero.
+  std::vector<Eigen::Vector2d> q;
+  q.reserve(loop.size());
+  for (const Eigen::Vector2d& p : loop) {
+    if (q.empty() || (p - q.back()).norm() > 1e-9) q.push_back(p);
+  }
+  while (q.size() > 1 && (q.front() - q.back()).norm() <= 1e-9) q.pop_back();
   if (static_cast<int>(q.size()) < 8 || options.typeValuePoints < 4) {
     throw InvalidInput("girth: a loop of " + std::to_string(q.size()) + " points and " + std::to_string(options.typeValuePoints) +
                        " type-value points; expected at least 8 and 4");

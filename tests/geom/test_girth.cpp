@@ -156,6 +156,28 @@ TEST(Girth, OneMillimetreOfNoiseIsSmoothedToWithinTwo) {
   }
 }
 
+// A noisy loop with points repeated next to themselves (two vertices at one place) measures as
+// the loop without the repeats: the fits see one point where there are two.
+TEST(Girth, PointsRepeatedInTheLoopCountOnce) {
+  std::mt19937 random(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<Eigen::Vector2d> loop;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector2d p = ellipse(k / 400.0);
+    loop.push_back(p + Eigen::Vector2d(noise(random), noise(random)));
+  }
+  std::vector<Eigen::Vector2d> repeated;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    repeated.push_back(loop[k]);
+    if (k % 37 == 0) repeated.push_back(loop[k]);
+  }
+  repeated.push_back(loop.front());  // closed by repeating the first
+  const Girth once = measureGirth2d(loop), twice = measureGirth2d(repeated);
+  EXPECT_EQ(once.fit, GirthFit::Approximation);
+  EXPECT_NEAR(twice.convexLength, once.convexLength, 1e-9);
+  EXPECT_NEAR(once.convexLength, ellipsePerimeter(kA, kB), 2.0);
+}
+
 TEST(Girth, AFortyMillimetreHoleIsBridgedToWithinThree) {
   TriangleMesh mesh = prism(ellipse, 420);
   // Take out the faces over 40 mm of the side (x > 0, |z| < 20) around the section's height.
