@@ -117,7 +117,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
       std::ostringstream text;
       text.precision(0);
       text << std::fixed << "wrote " << args->output << ": " << r.mesh.nVertices() << " vertices, " << r.mesh.nFaces() << " faces from " << r.viewsFused
-           << " of " << s.views.size() << " views (" << r.floorsRemoved << " with a floor removed); " << surfaceLine(r, args->voxel)
+           << " of " << s.views.size() << " views (" << r.floorsRemoved << " with a floor removed, " << r.outliersRemoved << " outlying returns left out); " << surfaceLine(r, args->voxel)
            << registrationLines(r) << std::setprecision(0) << "times: clean-up " << t.cleanUp << " ms, registration " << t.registration << " ms, "
            << (r.pointsUsed > 0 ? "points " : "fusion ") << t.fusion << " ms, surface " << t.surface << " ms, remeshing "
            << t.remeshing << " ms, holes " << t.holes << " ms\n"
@@ -157,6 +157,7 @@ void addScanReconstructCommand(CLI::App& scan, const Output& output, Action& act
                                  {"views_fused", r.viewsFused},
                                  {"views", s.views.size()},
                                  {"floors_removed", r.floorsRemoved},
+                                 {"outliers_removed", r.outliersRemoved},
                                  {"floor", floor},
                                  {"registration", registration},
                                  {"voxel_mm", args->voxel},

@@ -202,6 +202,22 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
       subject.joinWithin = 150.0;
       keep = segmentSubject(cloud, keep, subject).mask;
     }
+    // The returns that lie apart from their neighbours (statistical outlier removal, on CGAL's
+    // k-d tree): what flies off an edge, and speckle.
+    if (options.removeOutliers) {
+      std::vector<std::size_t> at;
+      std::vector<Eigen::Vector3d> seen;
+      for (size_t i = 0; i < cloud.points.size(); ++i) {
+        if (std::isfinite(cloud.points[i].x()) && (keep.empty() || keep[i])) at.push_back(i), seen.push_back(cloud.points[i].cast<double>());
+      }
+      if (seen.size() > 16) {
+        if (keep.empty()) keep.assign(cloud.points.size(), 1);
+        const std::vector<std::uint8_t> inliers = geom::statisticalInliers(seen, 8, 3.0);
+        for (size_t k = 0; k < at.size(); ++k) {
+          if (!inliers[k]) keep[at[k]] = 0, ++out.outliersRemoved;
+        }
+      }
+    }
     DepthFrame registrationFrame = options.refinePoses ? view.frame : DepthFrame{};
     std::size_t points = 0;
     Eigen::Vector3d middle = Eigen::Vector3d::Zero();

@@ -52,13 +52,14 @@ FramedTurntable framedTurntable(const Eigen::AlignedBox3d& box, const CameraIntr
   }
   FramedTurntable out{Turntable{{centre.x(), 0.0, centre.z()}, steps}, {}, distance};
   // Each sensor level with the middle of its band; of a column, the top one raised above the
-  // subject by a fifth of the distance, looking down at its band's middle, so that it sees
-  // the crown (level with the head, the top of the head is seen at grazing incidence or not
-  // at all, and filled as a hole: 2 mm too high from 1.5 m).
+  // subject by three tenths of the distance, looking down at its band's middle, so that it
+  // sees the crown (level with the head, the top of the head is seen at grazing incidence or
+  // not at all, and filled as a hole: 2 mm too high from 1.5 m; from a fifth above, 2.4 mm
+  // once the views' outliers are left out).
   std::vector<double> tilts;  // down from level (radians)
   for (int s = 0; s < sensors; ++s) {
     const Eigen::Vector3d level(centre.x(), box.min().y() + (s + 0.5) * band, centre.z());
-    const double height = sensors > 1 && s == sensors - 1 ? box.max().y() + 0.2 * distance : level.y();
+    const double height = sensors > 1 && s == sensors - 1 ? box.max().y() + 0.3 * distance : level.y();
     out.sensorPoses.push_back(lookAt(Eigen::Vector3d(centre.x(), height, centre.z() + distance), level));
     tilts.push_back(std::atan2(height - level.y(), distance));
   }

@@ -76,7 +76,10 @@ void expectTheBody(std::vector<ReconstructionView> views, const char* what, cons
   std::printf("floor seen: normal (%.5f, %.5f, %.5f), at Y = %.2f mm\n", r.floor->normal.x(), r.floor->normal.y(), r.floor->normal.z(), -r.floor->offset);
   EXPECT_GT(r.floor->normal.y(), std::cos(0.2 * M_PI / 180.0));
   EXPECT_NEAR(r.floor->offset, 0.0, 1.5);
-  EXPECT_NEAR(geom::boundingBox(r.mesh).min().y(), 0.0, 1e-9);
+  // On the floor: the fusion's soles bulge below it, and are set on it; Poisson's end a little
+  // above it, where the floor's band was cut away, and are closed there.
+  EXPECT_GE(geom::boundingBox(r.mesh).min().y(), 0.0);
+  EXPECT_LT(geom::boundingBox(r.mesh).min().y(), options.method == SurfaceMethod::Poisson ? 3.0 : 1e-9);
   // Facing +Z, as calibrated: the feet agree.
   ASSERT_TRUE(r.headingDeg);
   std::printf("  the feet point %+.2f° from +Z\n", *r.headingDeg);
@@ -184,17 +187,17 @@ TEST(Reconstruction, ABodyThatStoodTurnedIsTurnedToFacePlusZ) {
   }
 }
 
-// The same views by Poisson reconstruction, on 80,000 points (the default budget, 300,000,
-// takes 40 s: tests/bench/bench_reconstruct measures it). Its girths and stature within the
+// The same views by Poisson reconstruction, on 120,000 points (the default budget, 300,000,
+// takes 60 s: tests/bench/bench_reconstruct measures it). Its girths and stature within the
 // issue's limits; its surface further off the truth than the fusion's, most of all round the
 // soles (half the vertices over 4 mm off: Poisson rounds the feet where the floor's band was
 // cut away), then between the thighs, at the hands and under the arms: held at the 1.3 and
-// 5.1 mm it gives now.
+// 4.8 mm it gives now (80,000 points gave 1.3–1.6 and 5–7 mm, its hip up to 4.7 mm short).
 TEST(Reconstruction, TheMannequinByPoissonMeasuresAsItself) {
   ReconstructionOptions options;
   options.method = SurfaceMethod::Poisson;
-  options.pointBudget = 80000;
-  expectTheBody(capturedViews(), "Poisson on 80,000 points", options, {1.5, 6.0});
+  options.pointBudget = 120000;
+  expectTheBody(capturedViews(), "Poisson on 120,000 points", options, {1.5, 6.0});
 }
 
 // A calibration whose subject frame is tilted 1° and 15 mm low: the surface is levelled on the

@@ -122,20 +122,21 @@ TEST(FramedTurntable, AColumnOfSensorsCoversTheHeightInBands) {
   const FramedTurntable two = framedTurntable(body, k, 24, 1500.0, 2);
   ASSERT_EQ(two.sensorPoses.size(), 2u);
   EXPECT_EQ(two.turntable.steps, 24);
-  // The lower sensor level with the middle of the lower half; the upper 300 mm above the top,
+  // The lower sensor level with the middle of the lower half; the upper 450 mm above the top,
   // its optical axis through the middle of the upper half.
   const Eigen::Isometry3d& lower = two.sensorPoses[0];
   const Eigen::Isometry3d& upper = two.sensorPoses[1];
   EXPECT_TRUE(lower.translation().isApprox(Eigen::Vector3d(0, 425, 1500), 1e-12));
   EXPECT_NEAR((lower.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d(0, 0, -1)).norm(), 0.0, 1e-12);
-  EXPECT_TRUE(upper.translation().isApprox(Eigen::Vector3d(0, 2000, 1500), 1e-12));
+  EXPECT_TRUE(upper.translation().isApprox(Eigen::Vector3d(0, 2150, 1500), 1e-12));
   const Eigen::Vector3d axis = upper.linear() * Eigen::Vector3d::UnitZ();
   EXPECT_NEAR((upper.translation() + 1500.0 / -axis.z() * axis - Eigen::Vector3d(0, 1275, 0)).norm(), 0.0, 1e-9);
-  // From 0.8 m the lower view reaches 699 mm up the front (150 mm nearer than the axis), the
-  // upper down to 778 mm: a gap, which four sensors close; from 0.9 m two overlap.
-  EXPECT_THROW((void)framedTurntable(body, k, 24, 800.0, 2), InvalidInput);
-  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 800.0, 4));
-  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 900.0, 2));
+  // From 0.7 m the lower view reaches 656 mm up the front (150 mm nearer than the axis), the
+  // upper, looking down from 1910 mm, down to 729 mm: a gap, which four sensors close; from
+  // 0.8 m two overlap.
+  EXPECT_THROW((void)framedTurntable(body, k, 24, 700.0, 2), InvalidInput);
+  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 700.0, 4));
+  EXPECT_NO_THROW((void)framedTurntable(body, k, 24, 800.0, 2));
   EXPECT_THROW((void)framedTurntable(body, k, 24, 1500.0, 0), InvalidInput);
 }
 

@@ -48,6 +48,9 @@ struct ReconstructionOptions {
   /// Each view's returns cut down to the subject: the connected part of the image at its
   /// centre (segmentSubject), without the floor.
   bool segmentSubject = true;
+  /// Each view's returns that lie apart from their 8 nearest neighbours by more than 3σ of
+  /// such distances left out (geom::statisticalInliers): a flying pixel off an edge, speckle.
+  bool removeOutliers = true;
   /// The calibration's poses refined by registering the views together (registerViews, on
   /// each view's depth smoothed by smoothDepth); a view that does not register is left out.
   bool refinePoses = true;
@@ -63,6 +66,7 @@ struct Reconstruction {
   geom::TriangleMesh mesh;  ///< subject frame, mm
   int viewsFused = 0;
   int floorsRemoved = 0;
+  std::int64_t outliersRemoved = 0;  ///< returns, over all views
   double truncation = 0.0;  ///< mm, as used
   Eigen::Vector3i voxels = Eigen::Vector3i::Zero();
   int holes = 0, holesFilled = 0;

@@ -34,8 +34,8 @@ struct FramedTurntable {
 /// The turntable of `steps` steps under the subject that fills `subjectBox` (project frame,
 /// mm), and a column of `sensors` sensors of `intrinsics` `distance` mm from its axis, each
 /// looking at the middle of the k-th of `sensors` equal bands of the subject's height: level
-/// with it, but for a column's top sensor, which stands a fifth of the distance above the
-/// subject and looks down, so that it sees the crown. By default (distance 0) far enough that
+/// with it, but for a column's top sensor, which stands three tenths of the distance above
+/// the subject and looks down, so that it sees the crown. By default (distance 0) far enough that
 /// each band fills 90 % of a sensor's view however the subject is turned, within 500–3500 mm. A
 /// column nearer than that sees the subject with less noise (σ grows as the depth squared):
 /// two sensors at 1.5 m see a standing adult whole, as one sees it from 2.8 m.
