@@ -199,15 +199,7 @@ struct Peer {
 
 std::optional<Peer> runPeer(const fs::path& work, double truncation) {
   const fs::path session = work / "mannequin_session";
-  fs::remove_all(session);
-  scan::SessionWriter writer(session, scan::SessionSensor{"synth://turntable", "mannequin", mannequin().views.front().frame.intrinsics});
-  for (const auto& v : mannequin().views) {
-    scan::SessionView view;
-    view.cameraToSubject = v.cameraPoseInSubject;
-    view.turntableAngleDeg = v.angle * 180.0 / std::numbers::pi;
-    view.sensor = v.sensor == 0 ? "lower" : "upper";
-    writer.addFrame(writer.addView(view), v.frame);
-  }
+  bench::writeTurntableSession(session, "mannequin", mannequin().views);
   const Eigen::AlignedBox3d body = geom::boundingBox(mannequin().truth);
   Eigen::Vector3d low = body.min().array() - 2.0 * truncation, high = body.max().array() + 2.0 * truncation;
   low.y() = kVoxel;

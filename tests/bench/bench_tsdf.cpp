@@ -144,14 +144,7 @@ BENCHMARK(BM_TsdfMannequin24Views)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond
 // Open3D on the ball's frames, written as a capture session; none (and why) where it cannot run.
 std::optional<nlohmann::json> runPeer(const fs::path& work) {
   const fs::path session = work / "ball_session";
-  fs::remove_all(session);
-  scan::SessionWriter writer(session, scan::SessionSensor{"synth://turntable", "ball", ball().views.front().frame.intrinsics});
-  for (const auto& v : ball().views) {
-    scan::SessionView view;
-    view.cameraToSubject = v.cameraPoseInSubject;
-    view.turntableAngleDeg = v.angle * 180.0 / std::numbers::pi;
-    writer.addFrame(writer.addView(view), v.frame);
-  }
+  bench::writeTurntableSession(session, "ball", ball().views);
   return bench::runOpen3dPeer(work, "open3d_tsdf.py",
                               session.string() + " 2 8 " + std::to_string(kBallCentre.x()) + " " + std::to_string(kBallCentre.y()) + " " +
                                   std::to_string(kBallCentre.z()) + " " + std::to_string(kBallRadius));

@@ -4,12 +4,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <numbers>
 #include <string>
+#include <vector>
+
+#include "sartor/scan/capture_session.hpp"
+#include "sartor/scan/synthetic_capture.hpp"
 
 namespace sartor::bench {
 
@@ -31,6 +37,21 @@ inline std::optional<nlohmann::json> runOpen3dPeer(const std::filesystem::path& 
   }
   std::ifstream in(result);
   return nlohmann::json::parse(in);
+}
+
+/// Writes turntable views as a capture session in `folder` (emptied first) for a peer to read:
+/// each view's frame, its true pose and angle, and its sensor ("lower", "upper" of a column).
+inline void writeTurntableSession(const std::filesystem::path& folder, const std::string& name, const std::vector<scan::TurntableView>& views) {
+  std::filesystem::remove_all(folder);
+  scan::SessionWriter writer(folder, scan::SessionSensor{"synth://turntable", name, views.front().frame.intrinsics});
+  const bool column = std::any_of(views.begin(), views.end(), [](const scan::TurntableView& v) { return v.sensor > 0; });
+  for (const auto& v : views) {
+    scan::SessionView view;
+    view.cameraToSubject = v.cameraPoseInSubject;
+    view.turntableAngleDeg = v.angle * 180.0 / std::numbers::pi;
+    if (column) view.sensor = v.sensor == 0 ? "lower" : "upper";
+    writer.addFrame(writer.addView(view), v.frame);
+  }
 }
 
 }  // namespace sartor::bench
