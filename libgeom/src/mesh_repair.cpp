@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_length_cost.h>
@@ -90,6 +91,10 @@ HoleFilling fillHoles(const TriangleMesh& mesh, int largestHole, const Progress&
     const auto result = PMP::triangulate_refine_and_fair_hole(surface, loops[k], std::back_inserter(patch), std::back_inserter(added));
     if (std::get<0>(result)) ++out.filled;
   }
+  // A non-manifold edge split apart by the repair leaves two borders along one line (a slit of
+  // two edges, which no triangle fills): sewn back together.
+  PMP::stitch_borders(surface);
+  surface.collect_garbage();
   progress.report(1.0, "filling the holes");
   out.added = static_cast<Eigen::Index>(surface.number_of_faces()) - before;
   out.mesh = fromSurface(surface);

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <type_traits>
 #include <chrono>
 #include <cmath>
@@ -70,6 +74,88 @@ Eigen::Isometry3d levelling(const Plane& floor, const Eigen::Vector3d& centre) {
   return m;
 }
 
+
+// What the clean-up made of one view: its frame's depth cut to the subject (in place), and
+// what the rest of the reconstruction takes from it.
+struct CleanView {
+  std::size_t points = 0;  // returns kept
+  std::int64_t outliers = 0;
+  std::optional<SeenFloor> floor;
+  Eigen::AlignedBox3d box;     // of the returns kept, in the subject's frame
+  std::vector<float> depths;   // of every 16th return kept
+  DepthFrame forRegistration;  // the subject and the floor round it
+};
+
+// One view's clean-up: range; the floor (RANSAC, removed within three times its own noise);
+// the subject (the component at the image's centre and those beside it); the statistical
+// outliers. Its frame's depth keeps only what is left.
+CleanView cleanView(ReconstructionView& view, const ReconstructionOptions& options, OrganisedCloudBuilder& builder, OrganisedCloud& cloud) {
+  CleanView out;
+  builder.build(view.frame, cloud);
+  FloorOptions floorOptions;
+  floorOptions.up = view.cameraToSubject.linear().transpose() * Eigen::Vector3d::UnitY();
+  std::vector<std::uint8_t> keep;
+  std::optional<PlaneFit> floor = findFloor(cloud, floorOptions);
+  if (floor) {
+    // Just above the floor's noise: what is higher is the subject's (its soles are filled).
+    keep = aboveFloor(cloud, floor->plane, std::clamp(3.0 * floor->rms, 8.0, 20.0));
+    out.floor = SeenFloor{floor->plane, floor->rms};
+  }
+  // The subject alone: the floor's noisy far edge and what else stands in range are other
+  // components of the image than the one at its centre and those beside it (an arm before
+  // the trunk, apart from it in depth).
+  if (options.segmentSubject) {
+    SubjectOptions subject;
+    subject.joinWithin = 150.0;
+    keep = segmentSubject(cloud, keep, subject).mask;
+  }
+  // The returns that lie apart from their neighbours (statistical outlier removal, on CGAL's
+  // k-d tree): what flies off an edge, and speckle.
+  if (options.removeOutliers) {
+    std::vector<std::size_t> at;
+    std::vector<Eigen::Vector3d> seen;
+    for (size_t i = 0; i < cloud.points.size(); ++i) {
+      if (std::isfinite(cloud.points[i].x()) && (keep.empty() || keep[i])) at.push_back(i), seen.push_back(cloud.points[i].cast<double>());
+    }
+    if (seen.size() > 16) {
+      if (keep.empty()) keep.assign(cloud.points.size(), 1);
+      const std::vector<std::uint8_t> inliers = geom::statisticalInliers(seen, 8, 3.0);
+      for (size_t k = 0; k < at.size(); ++k) {
+        if (!inliers[k]) keep[at[k]] = 0, ++out.outliers;
+      }
+    }
+  }
+  if (options.refinePoses) out.forRegistration = view.frame;
+  Eigen::Vector3d middle = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    if (!std::isfinite(p.x()) || (!keep.empty() && !keep[i])) {
+      view.frame.depth.data[i] = 0;
+      continue;
+    }
+    out.box.extend(view.cameraToSubject * p.cast<double>());
+    middle += p.cast<double>();
+    if (++out.points % 16 == 0) out.depths.push_back(p.z());
+  }
+  if (options.refinePoses && out.points > 0) {
+    // The subject, and the floor within 350 mm round its middle: a plane every view sees
+    // where it is (the turntable turns it in itself), which holds each view's tilt and height
+    // where the subject alone holds them weakly (a leg slides along itself).
+    middle /= static_cast<double>(out.points);
+    std::vector<std::uint8_t> use(view.frame.depth.data.size(), 0);
+    for (size_t i = 0; i < use.size(); ++i) use[i] = view.frame.depth.data[i] != 0;
+    if (floor) {
+      for (std::size_t i : floor->inliers) {
+        const Eigen::Vector3d d = cloud.points[i].cast<double>() - middle;
+        if ((d - d.dot(floor->plane.normal) * floor->plane.normal).norm() < 350.0) use[i] = 1;
+      }
+    }
+    for (size_t i = 0; i < use.size(); ++i) {
+      if (!use[i]) out.forRegistration.depth.data[i] = 0;
+    }
+  }
+  return out;
+}
 
 // The Poisson surface of the views (Kazhdan et al. 2006, on CGAL): each view's subject, its
 // noise smoothed within `range` mm, as points in the subject's frame; thinned on a grid to
@@ -169,93 +255,59 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   }
   Reconstruction out;
   const auto start = Clock::now();
-  // Clean-up: each view's returns within the depth range, without the floor where one is
-  // seen; their points in the subject's frame give the box to fuse in.
-  CloudOptions cloudOptions;
-  cloudOptions.minDepth = options.minDepth, cloudOptions.maxDepth = options.maxDepth, cloudOptions.normals = false, cloudOptions.colour = false;
-  OrganisedCloudBuilder builder(cloudOptions);
-  OrganisedCloud cloud;
+  // Clean-up, view by view on two threads: each view's returns within the depth range,
+  // without the floor where one is seen, of the subject, without outliers; their points in the
+  // subject's frame give the box to fuse in.
+  std::vector<CleanView> cleaned(views.size());
+  CloudOptions cleanUpCloud;
+  cleanUpCloud.minDepth = options.minDepth, cleanUpCloud.maxDepth = options.maxDepth, cleanUpCloud.normals = false, cleanUpCloud.colour = false;
+  {
+    std::atomic<std::size_t> next{0}, done{0};
+    std::atomic<bool> stop{false};
+    std::exception_ptr failure;
+    std::mutex failureLock;
+    // The calling thread reports the progress (and so hears a cancel), the other only works.
+    const auto work = [&](bool reporting) {
+      OrganisedCloudBuilder builder(cleanUpCloud);
+      OrganisedCloud cloud;
+      for (std::size_t v = next++; v < views.size() && !stop; v = next++) {
+        try {
+          cleaned[v] = cleanView(views[v], options, builder, cloud);
+          ++done;
+          if (reporting) progress.subRange(0.0, 0.2).report(static_cast<double>(done) / static_cast<double>(views.size()), "cleaning up the views");
+        } catch (...) {
+          const std::lock_guard lock(failureLock);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+        }
+      }
+    };
+    std::thread other(work, false);
+    work(true);
+    other.join();
+    if (failure) std::rethrow_exception(failure);
+    progress.subRange(0.0, 0.2).report(1.0, "cleaning up the views");
+  }
   std::vector<ReconstructionView> kept;
   std::vector<float> depths;  // of every 16th return kept, for the median
   std::vector<std::optional<SeenFloor>> floors;  // each kept view's, in its camera's frame
   std::vector<DepthFrame> forRegistration;        // each kept view's subject and the floor round it
+  std::vector<Eigen::AlignedBox3d> boxes;         // each kept view's returns'
   Eigen::AlignedBox3d box;
   for (size_t v = 0; v < views.size(); ++v) {
-    progress.subRange(0.0, 0.2).report(static_cast<double>(v) / static_cast<double>(views.size()), "cleaning up the views");
-    ReconstructionView& view = views[v];
-    builder.build(view.frame, cloud);
-    FloorOptions floorOptions;
-    floorOptions.up = view.cameraToSubject.linear().transpose() * Eigen::Vector3d::UnitY();
-    std::vector<std::uint8_t> keep;
-    std::optional<SeenFloor> seen;
-    std::optional<PlaneFit> floor = findFloor(cloud, floorOptions);
-    if (floor) {
-      // Just above the floor's noise: what is higher is the subject's (its soles are filled).
-      keep = aboveFloor(cloud, floor->plane, std::clamp(3.0 * floor->rms, 8.0, 20.0)), ++out.floorsRemoved;
-      seen = SeenFloor{floor->plane, floor->rms};
-    }
-    // The subject alone: the floor's noisy far edge and what else stands in range are other
-    // components of the image than the one at its centre and those beside it (an arm before
-    // the trunk, apart from it in depth).
-    if (options.segmentSubject) {
-      SubjectOptions subject;
-      subject.joinWithin = 150.0;
-      keep = segmentSubject(cloud, keep, subject).mask;
-    }
-    // The returns that lie apart from their neighbours (statistical outlier removal, on CGAL's
-    // k-d tree): what flies off an edge, and speckle.
-    if (options.removeOutliers) {
-      std::vector<std::size_t> at;
-      std::vector<Eigen::Vector3d> seen;
-      for (size_t i = 0; i < cloud.points.size(); ++i) {
-        if (std::isfinite(cloud.points[i].x()) && (keep.empty() || keep[i])) at.push_back(i), seen.push_back(cloud.points[i].cast<double>());
-      }
-      if (seen.size() > 16) {
-        if (keep.empty()) keep.assign(cloud.points.size(), 1);
-        const std::vector<std::uint8_t> inliers = geom::statisticalInliers(seen, 8, 3.0);
-        for (size_t k = 0; k < at.size(); ++k) {
-          if (!inliers[k]) keep[at[k]] = 0, ++out.outliersRemoved;
-        }
-      }
-    }
-    DepthFrame registrationFrame = options.refinePoses ? view.frame : DepthFrame{};
-    std::size_t points = 0;
-    Eigen::Vector3d middle = Eigen::Vector3d::Zero();
-    for (size_t i = 0; i < cloud.points.size(); ++i) {
-      const Eigen::Vector3f& p = cloud.points[i];
-      if (!std::isfinite(p.x()) || (!keep.empty() && !keep[i])) {
-        view.frame.depth.data[i] = 0;
-        continue;
-      }
-      box.extend(view.cameraToSubject * p.cast<double>());
-      middle += p.cast<double>();
-      if (++points % 16 == 0) depths.push_back(p.z());
-    }
-    if (options.refinePoses && points > 0) {
-      // The subject, and the floor within 350 mm round its middle: a plane every view sees
-      // where it is (the turntable turns it in itself), which holds each view's tilt and height
-      // where the subject alone holds them weakly (a leg slides along itself).
-      middle /= static_cast<double>(points);
-      std::vector<std::uint8_t> use(view.frame.depth.data.size(), 0);
-      for (size_t i = 0; i < use.size(); ++i) use[i] = view.frame.depth.data[i] != 0;
-      if (floor) {
-        for (std::size_t i : floor->inliers) {
-          const Eigen::Vector3d d = cloud.points[i].cast<double>() - middle;
-          if ((d - d.dot(floor->plane.normal) * floor->plane.normal).norm() < 350.0) use[i] = 1;
-        }
-      }
-      for (size_t i = 0; i < use.size(); ++i) {
-        if (!use[i]) registrationFrame.depth.data[i] = 0;
-      }
-    }
-    if (points == 0) {
-      out.warnings.push_back("view " + std::to_string(view.number >= 0 ? view.number : static_cast<int>(v)) + ": no returns within " + std::to_string(static_cast<int>(options.minDepth)) + "–" +
-                             std::to_string(static_cast<int>(options.maxDepth)) + " mm above the floor (an empty room?): left out");
+    CleanView& c = cleaned[v];
+    out.floorsRemoved += c.floor.has_value(), out.outliersRemoved += c.outliers;
+    if (c.points == 0) {
+      out.warnings.push_back("view " + std::to_string(views[v].number >= 0 ? views[v].number : static_cast<int>(v)) + ": no returns within " +
+                             std::to_string(static_cast<int>(options.minDepth)) + "–" + std::to_string(static_cast<int>(options.maxDepth)) +
+                             " mm above the floor (an empty room?): left out");
       continue;
     }
-    kept.push_back(std::move(view));
-    floors.push_back(seen);
-    forRegistration.push_back(std::move(registrationFrame));
+    box.extend(c.box), boxes.push_back(c.box);
+    depths.insert(depths.end(), c.depths.begin(), c.depths.end());
+    kept.push_back(std::move(views[v]));
+    floors.push_back(c.floor);
+    forRegistration.push_back(std::move(c.forRegistration));
   }
   if (kept.empty()) {
     throw InvalidInput("reconstruction: none of the " + std::to_string(views.size()) + " views has returns within " +
@@ -273,9 +325,10 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   // registered together. A view that does not register is left out.
   if (options.refinePoses && kept.size() > 1) {
     const auto registrationStart = Clock::now();
-    CloudOptions withNormals = cloudOptions;
+    CloudOptions withNormals = cleanUpCloud;
     withNormals.normals = true;
     OrganisedCloudBuilder normalsBuilder(withNormals);
+    OrganisedCloud cloud;
     std::vector<PointCloud> clouds(kept.size());
     const double range = 3.0 * StructuredLightModel{}.sigma(medianDepth);
     for (size_t k = 0; k < kept.size(); ++k) {
@@ -286,7 +339,7 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
     out.registration = registerViews(clouds, options.registration, progress.subRange(0.25, 0.35));
     std::vector<ReconstructionView> registered;
     std::vector<std::optional<SeenFloor>> registeredFloors;
-    double moved = 0.0;  // the most a view's point moved: the box grows by that
+    box.setEmpty();  // of the views' boxes moved by their corrections
     for (size_t k = 0; k < kept.size(); ++k) {
       const ViewRegistration& r = out.registration->views[k];
       out.registeredViews.push_back(nameOf(kept[k], k));
@@ -296,12 +349,11 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
         continue;
       }
       kept[k].cameraToSubject = r.correction * kept[k].cameraToSubject;
-      moved = std::max(moved, r.shiftMm() + r.angleDeg() * M_PI / 180.0 * 0.5 * box.diagonal().norm());
+      for (int corner = 0; corner < 8; ++corner) box.extend(r.correction * boxes[k].corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
       registered.push_back(std::move(kept[k]));
       registeredFloors.push_back(floors[k]);
     }
     kept = std::move(registered), floors = std::move(registeredFloors);
-    box = Eigen::AlignedBox3d(box.min().array() - moved, box.max().array() + moved);
     out.times.registration = msSince(registrationStart);
   }
   out.viewsFused = static_cast<int>(kept.size());

@@ -151,9 +151,12 @@ TEST(Reconstruction, AViewInWhichTheSubjectMovedIsLeftOut) {
   }
   std::printf("the other views' overlaps: %.0f %% at least, %.0f %% the median; view 13's %.0f %%\n", 100.0 * least,
               100.0 * r.registration->medianOverlap, 100.0 * r.registration->views[13].overlap);
+  std::printf("%d of %d holes filled\n", r.holesFilled, r.holes);
   EXPECT_EQ(r.viewsFused, 47);
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("view 13 "), std::string::npos);
+  // Closed: here two borders along one line were left where the repair split a non-manifold
+  // edge of the fusion's surface, until fillHoles sewed them together.
   EXPECT_EQ(geom::countEdges(r.mesh).boundary, 0);
 }
 
