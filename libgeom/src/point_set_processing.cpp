@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "sartor/geom/error.hpp"
@@ -54,23 +55,29 @@ std::vector<std::uint8_t> statisticalInliers(std::span<const Eigen::Vector3d> po
   tree.build();
   // Each point's mean distance to its k nearest other points: the query returns the point
   // itself (or a duplicate of it, at the same distance 0) among k + 1, which is skipped.
+  // Two threads, each every other point: the tree, built, is only read.
   std::vector<double> mean(cgal.size());
-  for (std::size_t i = 0; i < cgal.size(); ++i) {
-    const NeighbourSearch search(tree, cgal[i], static_cast<unsigned int>(neighbours + 1));
-    double sum = 0.0;
-    bool selfSkipped = false;
-    int n = 0;
-    for (const auto& [q, squared] : search) {
-      if (!selfSkipped && squared == 0.0) {
-        selfSkipped = true;
-        continue;
+  const auto some = [&](std::size_t first) {
+    for (std::size_t i = first; i < cgal.size(); i += 2) {
+      const NeighbourSearch search(tree, cgal[i], static_cast<unsigned int>(neighbours + 1));
+      double sum = 0.0;
+      bool selfSkipped = false;
+      int n = 0;
+      for (const auto& [q, squared] : search) {
+        if (!selfSkipped && squared == 0.0) {
+          selfSkipped = true;
+          continue;
+        }
+        if (n == neighbours) break;
+        sum += std::sqrt(squared);
+        ++n;
       }
-      if (n == neighbours) break;
-      sum += std::sqrt(squared);
-      ++n;
+      mean[i] = sum / n;
     }
-    mean[i] = sum / n;
-  }
+  };
+  std::thread other(some, 1);
+  some(0);
+  other.join();
   // The statistics over all points, the sample standard deviation as PCL and Open3D take it.
   const double mu = std::accumulate(mean.begin(), mean.end(), 0.0) / static_cast<double>(mean.size());
   double squares = 0.0;

@@ -281,8 +281,9 @@ TEST(Reconstruction, VerticesTakeTheColourTheViewsSaw) {
     }
     std::printf("%s: %d vertices on the red half, %d on the blue, %d of them the other half's colour\n",
                 method == SurfaceMethod::Tsdf ? "fusion" : "Poisson", red, blue, wrong);
-    EXPECT_GT(red, 1000);
-    EXPECT_GT(blue, 1000);
+    // (Poisson's mesh is the coarser: some 500 vertices a half.)
+    EXPECT_GT(red, 300);
+    EXPECT_GT(blue, 300);
     EXPECT_LT(wrong, (red + blue) / 200);
   }
   options.method = SurfaceMethod::Tsdf;
