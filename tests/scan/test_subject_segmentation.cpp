@@ -43,13 +43,23 @@ TEST(SubjectSegmentation, MannequinIsCutFromItsFloor) {
   EXPECT_GT(joined.nPoints, subject.nPoints + 50000);
 }
 
-// Two frontal squares, a small one at the image centre and a large one off it.
-TEST(SubjectSegmentation, ChoosesTheComponentNearestTheCentreOrTheLargest) {
+namespace {
+
+// A 100 × 80 cloud without a return anywhere.
+OrganisedCloud emptyCloud() {
   OrganisedCloud cloud;
   cloud.width = 100;
   cloud.height = 80;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   cloud.points.assign(static_cast<std::size_t>(cloud.width * cloud.height), Eigen::Vector3f(nan, nan, nan));
+  return cloud;
+}
+
+}  // namespace
+
+// Two frontal squares, a small one at the image centre and a large one off it.
+TEST(SubjectSegmentation, ChoosesTheComponentNearestTheCentreOrTheLargest) {
+  OrganisedCloud cloud = emptyCloud();
   const auto square = [&](int u0, int v0, int size, float z) {
     for (int v = v0; v < v0 + size; ++v) {
       for (int u = u0; u < u0 + size; ++u) cloud.points[cloud.index(u, v)] = Eigen::Vector3f(u, v, z);
@@ -77,11 +87,7 @@ TEST(SubjectSegmentation, ChoosesTheComponentNearestTheCentreOrTheLargest) {
 // An arm held before the trunk is apart from it in the image by a jump in depth: joinWithin
 // keeps it with the trunk, where something standing a metre behind stays out.
 TEST(SubjectSegmentation, JoinsTheComponentsBesideTheChosenOne) {
-  OrganisedCloud cloud;
-  cloud.width = 100;
-  cloud.height = 80;
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  cloud.points.assign(static_cast<std::size_t>(cloud.width * cloud.height), Eigen::Vector3f(nan, nan, nan));
+  OrganisedCloud cloud = emptyCloud();
   // Points 5 mm apart, as a body's are 1.5 m away.
   const auto block = [&](int u0, int v0, int w, int h, float z) {
     for (int v = v0; v < v0 + h; ++v) {
