@@ -1,7 +1,5 @@
 #include "sartor/scan/multiview_registration.hpp"
 
-#include <nanoflann.hpp>
-
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "point_tree.hpp"
 #include "sartor/geom/error.hpp"
 
 namespace sartor::scan {
@@ -20,14 +19,7 @@ namespace {
 struct Points {
   std::vector<Eigen::Vector3f> at, normal;
   std::vector<int> view;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return at.size(); }
-  [[nodiscard]] float kdtree_get_pt(std::size_t i, std::size_t d) const { return at[i][static_cast<Eigen::Index>(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
 };
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Points>, Points, 3, std::size_t>;
 
 // Up to `n` of the view's points with a normal, evenly spread over its list.
 std::vector<std::size_t> sample(const PointCloud& view, std::size_t n) {
@@ -85,7 +77,8 @@ Registration registerViews(const std::vector<PointCloud>& views, const Registrat
         points.view.push_back(v);
       }
     }
-    const Tree tree(3, points, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    const PointsAdaptor adaptor{points.at};
+    const PointTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
     // Each view's points as they are, and its centroid (the views turn about their centroids).
     std::vector<Eigen::Vector3d> centre(views.size(), Eigen::Vector3d::Zero());
     std::vector<std::size_t> first(views.size() + 1, 0);

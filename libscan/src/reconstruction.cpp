@@ -163,10 +163,9 @@ CleanView cleanView(ReconstructionView& view, const ReconstructionOptions& optio
 // by PCA turned towards the sensor each was seen from; the surface through them, less what
 // lies more than four point spacings from every point (Poisson closes over what no view saw:
 // those holes are filled as the fusion's are).
-geom::TriangleMesh poissonOfViews(const std::vector<ReconstructionView>& views, double range, const ReconstructionOptions& options, Reconstruction& out,
-                                  PointCloud& coloured, const geom::Progress& progress) {
+geom::TriangleMesh poissonOfViews(const std::vector<ReconstructionView>& views, double range, bool colour, const ReconstructionOptions& options,
+                                  Reconstruction& out, PointCloud& coloured, const geom::Progress& progress) {
   const auto start = Clock::now();
-  const bool colour = options.colour && std::any_of(views.begin(), views.end(), [](const ReconstructionView& v) { return v.frame.hasColour() && v.frame.registered; });
   CloudOptions cloudOptions;
   cloudOptions.normals = false, cloudOptions.colour = colour;
   OrganisedCloudBuilder builder(cloudOptions);
@@ -295,11 +294,13 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   std::vector<DepthFrame> forRegistration;        // each kept view's subject and the floor round it
   std::vector<Eigen::AlignedBox3d> boxes;         // each kept view's returns'
   Eigen::AlignedBox3d box;
+  // What warnings call a view: its number in the session, else its place in the list.
+  const auto nameOf = [](const ReconstructionView& view, std::size_t place) { return view.number >= 0 ? view.number : static_cast<int>(place); };
   for (size_t v = 0; v < views.size(); ++v) {
     CleanView& c = cleaned[v];
     out.floorsRemoved += c.floor.has_value(), out.outliersRemoved += c.outliers;
     if (c.points == 0) {
-      out.warnings.push_back("view " + std::to_string(views[v].number >= 0 ? views[v].number : static_cast<int>(v)) + ": no returns within " +
+      out.warnings.push_back("view " + std::to_string(nameOf(views[v], v)) + ": no returns within " +
                              std::to_string(static_cast<int>(options.minDepth)) + "–" + std::to_string(static_cast<int>(options.maxDepth)) +
                              " mm above the floor (an empty room?): left out");
       continue;
@@ -317,9 +318,11 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   }
   if (kept.size() == 1) out.warnings.emplace_back("one view only: its surface is what that side of the subject shows, open behind");
   out.times.cleanUp = msSince(start);
-  const auto nameOf = [&](const ReconstructionView& view, std::size_t place) { return view.number >= 0 ? view.number : static_cast<int>(place); };
   std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2), depths.end());
   const double medianDepth = depths.empty() ? 0.0 : depths[depths.size() / 2];
+  // Three σ of the sensor's noise at the views' median depth: the smoothing's range, the
+  // fusion's least band.
+  const double noiseBand = 3.0 * StructuredLightModel{}.sigma(medianDepth);
 
   // The poses refined: each view's subject, its noise smoothed (within three σ of the
   // sensor's noise at the views' median depth), as points with normals at its pose, all
@@ -331,10 +334,9 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
     OrganisedCloudBuilder normalsBuilder(withNormals);
     OrganisedCloud cloud;
     std::vector<PointCloud> clouds(kept.size());
-    const double range = 3.0 * StructuredLightModel{}.sigma(medianDepth);
     for (size_t k = 0; k < kept.size(); ++k) {
       progress.subRange(0.2, 0.25).report(static_cast<double>(k) / static_cast<double>(kept.size()), "smoothing the views for registration");
-      normalsBuilder.build(smoothDepth(forRegistration[k], std::max(range, 2.0)), cloud);
+      normalsBuilder.build(smoothDepth(forRegistration[k], std::max(noiseBand, 2.0)), cloud);
       appendValidPoints(cloud, kept[k].cameraToSubject, clouds[k]);
     }
     out.registration = registerViews(clouds, options.registration, progress.subRange(0.25, 0.35));
@@ -365,14 +367,15 @@ Reconstruction reconstruct(std::vector<ReconstructionView> views, const Reconstr
   geom::TriangleMesh fused;
   std::optional<TsdfVolume> volume;
   PointCloud colouredPoints;  // Poisson's points with the colour they were seen in
+  const bool colour = options.colour && std::any_of(kept.begin(), kept.end(), [](const ReconstructionView& v) { return v.frame.hasColour() && v.frame.registered; });
   if (options.method == SurfaceMethod::Poisson) {
-    fused = poissonOfViews(kept, 3.0 * StructuredLightModel{}.sigma(medianDepth), options, out, colouredPoints, progress.subRange(0.35, 0.85));
+    fused = poissonOfViews(kept, noiseBand, colour, options, out, colouredPoints, progress.subRange(0.35, 0.85));
   } else {
     TsdfOptions tsdf;
     tsdf.voxelSize = options.voxel;
-    tsdf.truncation = options.truncation > 0.0 ? options.truncation : std::max(4.0 * options.voxel, 3.0 * StructuredLightModel{}.sigma(medianDepth));
+    tsdf.truncation = options.truncation > 0.0 ? options.truncation : std::max(4.0 * options.voxel, noiseBand);
     tsdf.maxDepth = options.maxDepth;
-    tsdf.colour = options.colour && std::any_of(kept.begin(), kept.end(), [](const ReconstructionView& v) { return v.frame.hasColour() && v.frame.registered; });
+    tsdf.colour = colour;
     out.truncation = tsdf.truncation;
     box = Eigen::AlignedBox3d(box.min().array() - 2.0 * tsdf.truncation, box.max().array() + 2.0 * tsdf.truncation);
     const auto fuseStart = Clock::now();

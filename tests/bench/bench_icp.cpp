@@ -104,8 +104,7 @@ int main(int argc, char** argv) {
   if (gMs == 0.0) return 0;
   std::printf("\ntwo views, %zu and %zu points, 5° and 30 mm off, every point paired: ours %.1f ms, left %.3f° and %.2f mm at the points (target 0.5°, 2 mm)\n",
               views().source.points.size(), views().target.points.size(), gMs, gAngle, gWorst);
-  const fs::path work = fs::path(SARTOR_BENCH_WORK_DIR) / "open3d_peer";
-  fs::create_directories(work);
+  const fs::path work = bench::peerWorkDir();
   const auto found = runPeer(work);
   if (!found) return 0;
   const nlohmann::json& peer = *found;

@@ -254,8 +254,7 @@ int main(int argc, char** argv) {
   if (!gTsdfRan) return 0;
   const Ours& o = gTsdf;
 
-  const fs::path work = fs::path(SARTOR_BENCH_WORK_DIR) / "open3d_peer";
-  fs::create_directories(work);
+  const fs::path work = bench::peerWorkDir();
   const std::optional<Peer> found = runPeer(work, o.truncation);
   PeerSurface uniform, blocks;
   if (found) {

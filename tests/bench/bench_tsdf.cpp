@@ -160,8 +160,7 @@ int main(int argc, char** argv) {
   if (gBallMs == 0.0) return 0;
   std::printf("\nball, 24 views from 1.5 m, 2 mm voxels, 8 mm truncation: ours %.0f ms (fuse + surface), mean %.3f mm, 95th percentile %.3f mm\n",
               gBallMs, gBallMean, gBallP95);
-  const fs::path work = fs::path(SARTOR_BENCH_WORK_DIR) / "open3d_peer";
-  fs::create_directories(work);
+  const fs::path work = bench::peerWorkDir();
   const auto found = runPeer(work);
   if (!found) return 0;
   const nlohmann::json& peer = *found;

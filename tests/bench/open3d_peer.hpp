@@ -39,6 +39,13 @@ inline std::optional<nlohmann::json> runOpen3dPeer(const std::filesystem::path& 
   return nlohmann::json::parse(in);
 }
 
+/// The folder the Open3D peers work in (its venv, their inputs and outputs), made where missing.
+inline std::filesystem::path peerWorkDir() {
+  const std::filesystem::path work = std::filesystem::path(SARTOR_BENCH_WORK_DIR) / "open3d_peer";
+  std::filesystem::create_directories(work);
+  return work;
+}
+
 /// Writes turntable views as a capture session in `folder` (emptied first) for a peer to read:
 /// each view's frame, its true pose and angle, and its sensor ("lower", "upper" of a column).
 inline void writeTurntableSession(const std::filesystem::path& folder, const std::string& name, const std::vector<scan::TurntableView>& views) {

@@ -195,7 +195,7 @@ TEST(Reconstruction, ABodyThatStoodTurnedIsTurnedToFacePlusZ) {
 // issue's limits; its surface further off the truth than the fusion's, most of all round the
 // soles (half the vertices over 4 mm off: Poisson rounds the feet where the floor's band was
 // cut away), then between the thighs, at the hands and under the arms: held at the 1.3 and
-// 4.8 mm it gives now (80,000 points gave 1.3–1.6 and 5–7 mm, its hip up to 4.7 mm short).
+// 5.1 mm it gives now (80,000 points gave 1.3–1.6 and 5–7 mm, its hip up to 4.7 mm short).
 TEST(Reconstruction, TheMannequinByPoissonMeasuresAsItself) {
   ReconstructionOptions options;
   options.method = SurfaceMethod::Poisson;
