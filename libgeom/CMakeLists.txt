@@ -64,6 +64,7 @@ add_library(sartor_geom
   src/plane.cpp
   src/point_set_processing.cpp
   src/poisson_surface.cpp
+  src/ply_bytes.cpp
   src/ply_io.cpp
   src/polygon_mesh.cpp
   src/polygon_soup.cpp

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   addMannequinCommand(app, output, action);
   addScanCommand(app, output, action);
   addCalibrateCommand(app, output, action);
+  addProjectCommand(app, output, action);
 
   try {
     app.parse(argc, argv);

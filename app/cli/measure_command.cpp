@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "sartor/core/measurement_report.hpp"
 #include "input_frame_options.hpp"
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/atomic_file.hpp"
@@ -13,40 +14,6 @@
 
 namespace sartor::cli {
 namespace {
-
-nlohmann::json toJson(const geom::BodyMeasurement& body) {
-  nlohmann::json landmarks = nlohmann::json::object();
-  for (const auto& [name, l] : body.landmarks.found) {
-    landmarks[name] = {{"position", {l.position.x(), l.position.y(), l.position.z()}}, {"confidence", l.confidence}};
-    if (!l.note.empty()) landmarks[name]["note"] = l.note;  // placed by a fallback, and how
-  }
-  nlohmann::json missing = nlohmann::json::array();
-  for (const auto& [name, why] : body.landmarks.missing) missing.push_back({{"name", name}, {"reason", why}});
-  nlohmann::json measurements = nlohmann::json::object();
-  for (const auto& [key, m] : body.measurements.values) {
-    measurements[key] = {{"value_mm", m.valueMm}, {"method", std::string(geom::toString(m.method))}, {"landmarks", m.landmarks}};
-  }
-  nlohmann::json notMeasured = nlohmann::json::object();
-  for (const auto& [key, why] : body.measurements.notMeasured) notMeasured[key] = why;
-  return {{"units", "mm"},
-          {"landmarks", landmarks},
-          {"missing_landmarks", missing},
-          {"measurements", measurements},
-          {"not_measured", notMeasured}};
-}
-
-std::string toCsv(const geom::BodyMeasurement& body) {
-  std::ostringstream csv;
-  csv << "key,value_mm,method,landmarks\n" << std::fixed << std::setprecision(2);
-  for (const geom::MeasurementDefinition& d : geom::bodyMeasurementKeys()) {
-    const auto it = body.measurements.values.find(std::string(d.key));
-    if (it == body.measurements.values.end()) continue;
-    std::string landmarks;
-    for (const auto& l : it->second.landmarks) landmarks += (landmarks.empty() ? "" : " ") + l;
-    csv << d.key << ',' << it->second.valueMm << ',' << geom::toString(it->second.method) << ',' << landmarks << '\n';
-  }
-  return csv.str();
-}
 
 std::string toText(const geom::BodyMeasurement& body) {
   std::ostringstream text;
@@ -102,7 +69,10 @@ void addMeasureCommand(CLI::App& app, const Output& output, Action& action) {
         std::cerr << "wrote " << args->output << '\n';
         return 0;
       }
-      const std::string result = format == "json" ? toJson(body).dump(2) + "\n" : format == "csv" ? toCsv(body) : toText(body);
+      const core::Measurements taken{body.measurements, {}};
+      const std::string result = format == "json"  ? core::measurementReportJson(body.landmarks, taken).dump(2) + "\n"
+                                 : format == "csv" ? core::measurementReportCsv(taken, false)
+                                                   : toText(body);
       if (args->output.empty()) {
         std::cout << result;
       } else {

@@ -4,8 +4,6 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/Simple_cartesian.h>
 
-#include <bit>
-#include <cstdint>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -141,32 +139,13 @@ TriangleMesh readPly(const std::filesystem::path& path) {
 }
 
 // Binary little-endian PLY, written here rather than by CGAL, whose polygon-soup writer has no
-// vertex colours (a scan's texture was dropped): double coordinates, the colours as uchar red,
-// green, blue where the mesh has one per vertex, triangles as uchar-counted int lists.
+// vertex colours (a scan's texture was dropped): the bytes of plyBytes (ply_bytes.cpp).
 void writePly(const std::filesystem::path& path, const TriangleMesh& mesh) {
-  static_assert(std::endian::native == std::endian::little, "the PLY writer writes the machine's bytes as little-endian");
   checkIndices(mesh, path.string());
-  const bool colours = mesh.colours.rows() == mesh.nVertices() && mesh.nVertices() > 0;
+  const std::string bytes = plyBytes(mesh);
   writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
     std::ofstream out(temporary, std::ios::binary);
-    out << "ply\nformat binary_little_endian 1.0\ncomment Sartor\nelement vertex " << mesh.nVertices()
-        << "\nproperty double x\nproperty double y\nproperty double z\n";
-    if (colours) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-    out << "element face " << mesh.nFaces() << "\nproperty list uchar int vertex_indices\nend_header\n";
-    for (Eigen::Index i = 0; i < mesh.nVertices(); ++i) {
-      const double xyz[3] = {mesh.vertices(i, 0), mesh.vertices(i, 1), mesh.vertices(i, 2)};
-      out.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
-      if (colours) {
-        const unsigned char rgb[3] = {mesh.colours(i, 0), mesh.colours(i, 1), mesh.colours(i, 2)};
-        out.write(reinterpret_cast<const char*>(rgb), sizeof rgb);
-      }
-    }
-    for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
-      const unsigned char three = 3;
-      const std::int32_t corners[3] = {mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2)};
-      out.write(reinterpret_cast<const char*>(&three), 1);
-      out.write(reinterpret_cast<const char*>(corners), sizeof corners);
-    }
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     if (!out.flush()) fail(path, "writing the PLY file failed");
   });
 }

@@ -67,8 +67,14 @@ TEST(Cli, DemoWritesItsOutputsAndNamesTheFolder) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   EXPECT_EQ(fs::path(json["folder"].get<std::string>()), fs::absolute(folder));
-  for (const auto& o : json["outputs"]) EXPECT_TRUE(fs::is_regular_file(o["path"].get<std::string>())) << o;
+  for (const auto& o : json["outputs"]) EXPECT_TRUE(fs::is_regular_file(o["path"].get<std::string>()) || fs::is_directory(o["path"].get<std::string>())) << o;
   EXPECT_NE(r.err.find("100%"), std::string::npos) << "no progress on stderr: " << r.err;
+  // The demo project opens: the customer's capture workflow done but for the calibration.
+  const CliRun info = cli("project info " + (folder / "demo.sartor").string() + " --json");
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const auto project = nlohmann::json::parse(info.out);
+  EXPECT_EQ(project["objects"].size(), 8u);  // customer, mannequin + 2, capture, reconstruction + 2
+  for (const auto& [customer, flows] : project["workflows"].items()) EXPECT_EQ(flows["capture"].back()["state"], "done") << customer;
   // The body's capture reconstructed: 24 views, about as tall as the body (its crown filled, not seen).
   EXPECT_EQ(json["scan"]["views"], 24);
   EXPECT_NEAR(json["scan"]["stature_mm"].get<double>(), json["body"]["stature_mm"].get<double>(), 10.0);

@@ -1,3 +1,11 @@
 sartor_add_gtest(test_core unit
-  test_demo.cpp)
+  test_demo.cpp
+  test_document.cpp
+  test_project_file.cpp
+  test_recovery.cpp)
 target_link_libraries(test_core PRIVATE sartor::core nlohmann_json::nlohmann_json)
+
+# The archive tests also write hostile archives with libzip directly.
+pkg_check_modules(libzip REQUIRED IMPORTED_TARGET libzip>=1.7)
+sartor_add_gtest(test_core_archive unit test_zip_archive.cpp)
+target_link_libraries(test_core_archive PRIVATE sartor::core PkgConfig::libzip)

@@ -6,6 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "sartor/core/demo.hpp"
+#include "sartor/core/project_file.hpp"
+#include "sartor/core/workflow.hpp"
+#include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
@@ -19,9 +22,9 @@ TEST(Demo, WritesTheSampleBodyAndAReportThatAgree) {
                                               progress.push_back(f);
                                               return true;
                                             }));
-  ASSERT_EQ(report.outputs.size(), 6u);
+  ASSERT_EQ(report.outputs.size(), 8u);
   EXPECT_GT(report.nSections, 25);
-  for (const auto& o : report.outputs) EXPECT_TRUE(fs::is_regular_file(o.path)) << o.path;
+  for (const auto& o : report.outputs) EXPECT_TRUE(fs::is_regular_file(o.path) || fs::is_directory(o.path)) << o.path;
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
   EXPECT_EQ(progress.back(), 1.0);
 
@@ -41,6 +44,27 @@ TEST(Demo, WritesTheSampleBodyAndAReportThatAgree) {
   EXPECT_EQ(a.size(), b.size());
   EXPECT_EQ(json["scan"]["views"], 24);
   EXPECT_NEAR(json["scan"]["stature_mm"].get<double>(), report.statureMm, 10.0);
+
+  // The demo project: the customer, the mannequin and the scan, each body measured as the
+  // engine measures the files the demo wrote beside it, the capture its session folder.
+  const sartor::core::Project project = sartor::core::loadProject(folder / "demo.sartor");
+  using sartor::core::ObjectKind;
+  ASSERT_EQ(project.ofKind(ObjectKind::Customer).size(), 1u);
+  ASSERT_EQ(project.ofKind(ObjectKind::Body).size(), 2u);
+  ASSERT_EQ(project.ofKind(ObjectKind::MeasurementSet).size(), 2u);
+  const auto* capture = project.ofKind(ObjectKind::CaptureSession).front()->as<sartor::core::CaptureSession>();
+  EXPECT_EQ(capture->frames, 48);
+  EXPECT_TRUE(capture->files.count("session.json"));
+  const char* files[] = {"body.off", "scan.ply"};
+  for (int i = 0; i < 2; ++i) {
+    const auto& set = project.ofKind(ObjectKind::MeasurementSet)[static_cast<size_t>(i)]->as<sartor::core::Measurements>()->computed;
+    const auto measured = sartor::geom::measureBody(sartor::geom::readMesh(folder / files[i]).mesh).measurements;
+    EXPECT_EQ(set.values.size(), measured.values.size()) << files[i];
+    for (const auto& [key, m] : measured.values) EXPECT_NEAR(set.valueMm(key).value_or(-1.0), m.valueMm, 1e-6) << files[i] << " " << key;
+  }
+  const auto workflow = sartor::core::captureWorkflow(project, project.ofKind(ObjectKind::Customer).front()->id);
+  EXPECT_EQ(workflow.steps[1].state, sartor::core::StepState::NotStarted);  // the synthetic turntable's poses need no calibration
+  for (size_t s = 2; s < workflow.steps.size(); ++s) EXPECT_EQ(workflow.steps[s].state, sartor::core::StepState::Done) << workflow.steps[s].name;
 }
 
 TEST(Demo, CancelStopsTheWork) {

@@ -7,7 +7,13 @@
 #include <system_error>
 
 #include "sartor/core/build_info.hpp"
+#include "sartor/core/derivation.hpp"
+#include "sartor/core/edits.hpp"
+#include "sartor/core/project_file.hpp"
+#include "sartor/core/project_operations.hpp"
 #include "sartor/core/section_measurement.hpp"
+#include "sartor/geom/body_measurement.hpp"
+#include "sartor/scan/capture_session.hpp"
 #include "sartor/geom/atomic_file.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_io.hpp"
@@ -68,6 +74,22 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
   writeJson(sectionsPath, sectionsOf(body, report.statureMm, report.nSections));
   report.outputs.push_back({sectionsPath, "horizontal sections every 50 mm with their girths by every method"});
 
+  Project project;
+  UndoStack edits(project);
+  edits.push(addCustomer(project, "Demo customer", Consent{nowIso8601().substr(0, 10), "synthetic demo data"}));
+  const std::string customer = project.objects().back().id;
+  progress.report(0.32, "measuring the standard mannequin");
+  const geom::BodyMeasurement measured = geom::measureBody(body);
+  ProjectObject mannequin;
+  mannequin.name = "Standard mannequin (female)";
+  mannequin.provenance = {operation::kMannequin, {}, {{"sex", "female"}, {"edge_mm", 0.0}}};
+  mannequin.data = Body{BodyKind::Mannequin, std::make_shared<const geom::TriangleMesh>(body)};
+  edits.push(ObjectsEdit::make("Add the standard mannequin", project, [&](Project& p) {
+    mannequin.id = p.newId(ObjectKind::Body), mannequin.created = nowIso8601();
+    ProjectObject landmarks = landmarksObject(p, mannequin, measured);
+    ProjectObject measurements = measurementsObject(p, mannequin, landmarks, measured);
+    p.insert(mannequin), p.insert(std::move(landmarks)), p.insert(std::move(measurements));
+  }));
   if (options.scan) {
     // The body standing on a turntable before a column of two synthetic sensors 1.5 m away,
     // and the views fused back into a body.
@@ -77,21 +99,39 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
     sensorOptions.colour = sensorOptions.infrared = false;
     const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24, 1500.0, 2);
     const auto captured = scan::captureTurntable(sensorOptions, scan::prepareForRendering(scan::standingOnFloor(body)), framed);
-    std::vector<scan::ReconstructionView> views;
-    for (const auto& v : captured) views.push_back({v.frame, v.cameraPoseInSubject});
-    const scan::Reconstruction r = scan::reconstruct(std::move(views), {}, progress.subRange(0.4, 0.75));
+    // The capture as a session folder, kept in the demo project with the body made from it.
+    const auto sessionFolder = report.folder / "capture";
+    std::filesystem::remove_all(sessionFolder);
+    {
+      scan::SessionWriter writer(sessionFolder, {"synth://turntable", "synthetic turntable, two sensors", sensorOptions.intrinsics});
+      for (const auto& v : captured) {
+        const int view = writer.addView({v.cameraPoseInSubject, v.angle * 180.0 / 3.14159265358979323846, "sensor " + std::to_string(v.sensor), {}});
+        writer.addFrame(view, v.frame);
+      }
+    }
+    report.outputs.push_back({sessionFolder, "the turntable capture: session.json and its 16-bit PNG depth frames"});
+    edits.push(addCapture(project, sessionFolder, customer, std::nullopt, "Turntable capture"));
+    edits.push(reconstructCapture(project, project.objects().back().id, nlohmann::json::object(), progress.subRange(0.4, 0.75)));
+    const auto& bodies = project.ofKind(ObjectKind::Body);
+    const geom::TriangleMesh& reconstructed = *bodyOf(*bodies.back()).mesh;
     const auto scanPath = report.folder / "scan.ply";
-    geom::writeMesh(scanPath, r.mesh);
+    geom::writeMesh(scanPath, reconstructed);
     report.outputs.push_back({scanPath, "the body reconstructed from 24 synthetic turntable views by two sensors (TSDF), PLY (millimetres)"});
-    report.scan.made = true, report.scan.views = framed.turntable.steps, report.scan.frames = r.viewsFused, report.scan.nFaces = r.mesh.nFaces();
-    report.scan.statureMm = geom::boundingBox(r.mesh).max().y();
+    report.scan.made = true, report.scan.views = framed.turntable.steps, report.scan.frames = static_cast<int>(captured.size()), report.scan.nFaces = reconstructed.nFaces();
+    report.scan.statureMm = geom::boundingBox(reconstructed).max().y();
     progress.report(0.75, "measuring the scan's sections");
     int count = 0;
     const auto scanSections = report.folder / "scan_sections.json";
-    writeJson(scanSections, sectionsOf(r.mesh, report.scan.statureMm, count));
+    writeJson(scanSections, sectionsOf(reconstructed, report.scan.statureMm, count));
     report.outputs.push_back({scanSections, "the reconstruction's sections at the same heights, to compare with sections.json"});
     report.scan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+
+  const auto projectPath = report.folder / "demo.sartor";
+  saveProject(project, projectPath);
+  report.outputs.push_back({projectPath, std::string("the demo project: a customer and the standard mannequin") +
+                                             (options.scan ? ", the capture and the body reconstructed from it" : "") +
+                                             ", each body with its landmarks and measurements"});
 
   progress.report(0.9, "writing the report");
   nlohmann::json json;

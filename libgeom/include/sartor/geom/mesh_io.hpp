@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sartor/geom/input_frame.hpp"
@@ -46,6 +47,21 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh);
 void writeOff(const std::filesystem::path& path, const TriangleMesh& mesh);
 [[nodiscard]] TriangleMesh readPly(const std::filesystem::path& path);
 void writePly(const std::filesystem::path& path, const TriangleMesh& mesh);
+
+/// The mesh as the bytes of a binary PLY file (what writePly writes). O(#V + #F).
+/// Throws sartor::InvalidInput (checkIndices) for a face index out of range or a non-finite vertex.
+[[nodiscard]] std::string plyBytes(const TriangleMesh& mesh);
+/// A mesh from the bytes of a binary little-endian PLY: vertices with x, y, z as float or double
+/// (other fixed-size scalar properties skipped, uchar red/green/blue kept as colours), faces as a
+/// list with a uchar or int count and int or uint indices (polygons split into a fan of
+/// triangles); other elements after the faces (fixed-size only) ignored. `name` names the data
+/// in messages. Throws sartor::FileError ("<name>: ...") for anything else (text PLY,
+/// big-endian, a count the bytes cannot hold, truncated data, an index out of range, a
+/// non-finite coordinate) — never reads past the end, never allocates from a header count
+/// before checking it against the byte count. O(#V + #F); bytes after the last element are
+/// ignored.
+[[nodiscard]] TriangleMesh meshFromPlyBytes(std::string_view bytes, std::string_view name);
+
 [[nodiscard]] TriangleMesh readStl(const std::filesystem::path& path);
 void writeStl(const std::filesystem::path& path, const TriangleMesh& mesh);
 [[nodiscard]] TriangleMesh readObj(const std::filesystem::path& path, const std::vector<std::string>& groups,

@@ -1,0 +1,148 @@
+#include "sartor/core/derivation.hpp"
+
+#include <fstream>
+#include <random>
+
+#include "sartor/geom/error.hpp"
+#include "sartor/geom/mannequin_fit.hpp"
+#include "sartor/scan/reconstruction.hpp"
+
+namespace sartor::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+const ProjectObject& source(const Project& project, const ProjectObject& object, size_t i, ObjectKind kind) {
+  const auto& sources = object.provenance.sources;
+  if (i >= sources.size()) {
+    throw InvalidInput(object.id + ": its operation '" + object.provenance.operation + "' needs " + std::to_string(i + 1) + " sources, it has " +
+                       std::to_string(sources.size()));
+  }
+  const ProjectObject* s = project.find(sources[i]);
+  if (!s) throw InvalidInput(object.id + ": its source '" + sources[i] + "' is no longer in the project");
+  if (s->kind() != kind) throw InvalidInput(object.id + ": its source '" + s->id + "' is a " + std::string(toString(s->kind())) + ", not a " + std::string(toString(kind)));
+  return *s;
+}
+
+// A capture's files written out as the session folder reconstruction reads, removed after.
+class SessionFolder {
+ public:
+  explicit SessionFolder(const CaptureSession& capture) {
+    std::random_device random;
+    folder_ = fs::temp_directory_path() / ("sartor-session-" + std::to_string(random()));
+    for (const auto& [path, bytes] : capture.files) {
+      const fs::path file = folder_ / path;
+      fs::create_directories(file.parent_path());
+      std::ofstream out(file, std::ios::binary);
+      out.write(bytes->data(), static_cast<std::streamsize>(bytes->size()));
+      if (!out.flush()) throw FileError(file.string() + ": cannot write the capture's frame for reconstruction");
+    }
+  }
+  ~SessionFolder() {
+    std::error_code ec;
+    fs::remove_all(folder_, ec);
+  }
+  SessionFolder(const SessionFolder&) = delete;
+  SessionFolder& operator=(const SessionFolder&) = delete;
+  [[nodiscard]] const fs::path& folder() const { return folder_; }
+
+ private:
+  fs::path folder_;
+};
+
+Body reconstructed(const Project& project, const ProjectObject& object, const geom::Progress& progress) {
+  const ProjectObject& capture = source(project, object, 0, ObjectKind::CaptureSession);
+  const SessionFolder folder(*capture.as<CaptureSession>());
+  const nlohmann::json& p = object.provenance.parameters;
+  scan::ReconstructionOptions options;
+  options.voxel = p.value("voxel_mm", options.voxel);
+  options.edge = p.value("edge_mm", options.edge);
+  if (p.value("method", "tsdf") == "poisson") options.method = scan::SurfaceMethod::Poisson;
+  scan::Reconstruction r = scan::reconstruct(scan::readSession(folder.folder()), options, progress);
+  return Body{BodyKind::Reconstruction, std::make_shared<const geom::TriangleMesh>(std::move(r.mesh))};
+}
+
+Body mannequin(const Project& project, const ProjectObject& object, const geom::Progress& progress) {
+  const nlohmann::json& p = object.provenance.parameters;
+  const geom::Sex sex = p.value("sex", "female") == "male" ? geom::Sex::Male : geom::Sex::Female;
+  std::map<std::string, double> request;
+  if (!object.provenance.sources.empty()) {
+    const Measurements& m = *source(project, object, 0, ObjectKind::MeasurementSet).as<Measurements>();
+    for (const std::string& key : geom::steeredMeasurementKeys()) {
+      if (const auto v = m.valueMm(key)) request[key] = *v;
+    }
+  }
+  geom::MannequinFitOptions options;
+  options.maxEdgeLength = p.value("edge_mm", 0.0);
+  geom::MannequinFit fit = geom::fitMannequin(sex, request, options, progress);
+  return Body{BodyKind::Mannequin, std::make_shared<const geom::TriangleMesh>(std::move(fit.mesh))};
+}
+
+}  // namespace
+
+const Body& bodyOf(const ProjectObject& object) {
+  const Body* b = object.as<Body>();
+  if (!b) throw InvalidInput("'" + object.id + "' is a " + std::string(toString(object.kind())) + ", not a body");
+  if (!b->mesh) throw InvalidInput("the body '" + object.id + "' has no mesh");
+  return *b;
+}
+
+const geom::BodyMeasurement& DerivationCache::measurementOf(const ProjectObject& body, const geom::Progress& progress) {
+  const Body& b = bodyOf(body);
+  if (const auto it = measured_.find(b.mesh.get()); it != measured_.end()) return *it->second;
+  put(body, geom::measureBody(*b.mesh, {}, progress));
+  return *measured_.at(b.mesh.get());
+}
+
+void DerivationCache::put(const ProjectObject& body, geom::BodyMeasurement measurement) {
+  const Body& b = bodyOf(body);
+  keep_[b.mesh.get()] = b.mesh;
+  measured_[b.mesh.get()] = std::make_shared<const geom::BodyMeasurement>(std::move(measurement));
+}
+
+ObjectData derive(const Project& project, const ProjectObject& object, DerivationCache& cache, const geom::Progress& progress) {
+  const std::string& op = object.provenance.operation;
+  if (op == operation::kFindLandmarks) {
+    const geom::BodyMeasurement& m = cache.measurementOf(source(project, object, 0, ObjectKind::Body), progress);
+    Landmarks now{m.landmarks, {}};
+    if (const Landmarks* was = object.as<Landmarks>()) {
+      for (const std::string& name : was->moved) {
+        if (const geom::Landmark* l = was->set.find(name)) now.set.found[name] = *l, now.set.missing.erase(name), now.moved.insert(name);
+      }
+    }
+    return now;
+  }
+  if (op == operation::kMeasure) {
+    source(project, object, 1, ObjectKind::LandmarkSet);  // still there
+    const geom::BodyMeasurement& m = cache.measurementOf(source(project, object, 0, ObjectKind::Body), progress);
+    Measurements now{m.measurements, {}};
+    if (const Measurements* was = object.as<Measurements>()) now.overrides = was->overrides;
+    return now;
+  }
+  if (op == operation::kReconstruct) return reconstructed(project, object, progress);
+  if (op == operation::kMannequin) return mannequin(project, object, progress);
+  throw InvalidInput(object.id + ": '" + (op.empty() ? std::string("made by hand") : op) + "' is not an operation that can be run again");
+}
+
+ProjectObject landmarksObject(Project& project, const ProjectObject& body, const geom::BodyMeasurement& measured) {
+  ProjectObject o;
+  o.id = project.newId(ObjectKind::LandmarkSet);
+  o.name = "Landmarks of " + body.name;
+  o.created = nowIso8601();
+  o.provenance = {operation::kFindLandmarks, {body.id}, nlohmann::json::object()};
+  o.data = Landmarks{measured.landmarks, {}};
+  return o;
+}
+
+ProjectObject measurementsObject(Project& project, const ProjectObject& body, const ProjectObject& landmarks,
+                                 const geom::BodyMeasurement& measured) {
+  ProjectObject o;
+  o.id = project.newId(ObjectKind::MeasurementSet);
+  o.name = "Measurements of " + body.name;
+  o.created = nowIso8601();
+  o.provenance = {operation::kMeasure, {body.id, landmarks.id}, nlohmann::json::object()};
+  o.data = Measurements{measured.measurements, {}};
+  return o;
+}
+
+}  // namespace sartor::core
