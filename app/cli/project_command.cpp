@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "input_frame_options.hpp"
 #include "sartor/core/customer_data.hpp"
+#include "sartor/core/derivation.hpp"
 #include "sartor/core/edits.hpp"
 #include "sartor/core/measurement_report.hpp"
 #include "sartor/core/project_file.hpp"
@@ -56,16 +57,6 @@ const core::ProjectObject& bodyNamed(const core::Project& p, const std::string& 
     if (b->name == name || b->id == name) return *b;
   }
   throw InvalidInput("the project has no body '" + name + "'");
-}
-
-// The newest object of `kind` derived from `from`.
-const core::ProjectObject* derivedFrom(const core::Project& p, core::ObjectKind kind, const std::string& from) {
-  const core::ProjectObject* found = nullptr;
-  for (const core::ProjectObject& o : p.objects()) {
-    const auto& s = o.provenance.sources;
-    if (o.kind() == kind && std::find(s.begin(), s.end(), from) != s.end()) found = &o;
-  }
-  return found;
 }
 
 std::string stateOf(const core::ProjectObject& o) { return o.error ? "failed" : o.stale ? "stale" : "up to date"; }
@@ -203,8 +194,7 @@ void addAdd(CLI::App& project, Action& action) {
         options.name = args->name;
         if (!args->fromMeasurements.empty()) {
           const core::ProjectObject& body = bodyNamed(p, args->fromMeasurements);
-          const core::ProjectObject* landmarks = derivedFrom(p, core::ObjectKind::LandmarkSet, body.id);
-          const core::ProjectObject* set = landmarks ? derivedFrom(p, core::ObjectKind::MeasurementSet, landmarks->id) : nullptr;
+          const core::ProjectObject* set = core::resultsOf(p, body.id).measurements;
           if (!set) throw InvalidInput("the body '" + body.name + "' has no measurements");
           options.measurements = set->id;
         }
@@ -267,8 +257,7 @@ void addExport(CLI::App& project, Action& action) {
     action = [args, ext] {
       const core::Project p = core::loadProject(args->file);
       const core::ProjectObject& body = bodyNamed(p, args->body);
-      const core::ProjectObject* landmarks = derivedFrom(p, core::ObjectKind::LandmarkSet, body.id);
-      const core::ProjectObject* set = landmarks ? derivedFrom(p, core::ObjectKind::MeasurementSet, landmarks->id) : nullptr;
+      const auto [landmarks, set] = core::resultsOf(p, body.id);
       if (!set) throw InvalidInput("the body '" + body.name + "' has no measurements");
       if (set->stale) Output::warning(set->name + " is stale: a source changed since it was measured (project recompute)");
       const core::Measurements& m = *set->as<core::Measurements>();

@@ -8,6 +8,7 @@ add_library(sartor_core
   src/demo.cpp
   src/derivation.cpp
   src/edits.cpp
+  src/measurement_drawing.cpp
   src/measurement_report.cpp
   src/measurement_request.cpp
   src/project.cpp

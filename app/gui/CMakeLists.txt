@@ -1,9 +1,15 @@
 # sartor — the Qt 5 Widgets + VTK 9 workstation. Holds no geometry algorithm.
 add_library(sartor_gui_lib STATIC
   about_dialog.cpp
+  background_job.cpp
   body_viewport.cpp
   main_window.cpp
-  mesh_to_vtk.cpp)
+  main_window_project.cpp
+  measurements_panel.cpp
+  mesh_to_vtk.cpp
+  project_document.cpp
+  project_tree.cpp
+  properties_panel.cpp)
 set_target_properties(sartor_gui_lib PROPERTIES AUTOMOC ON)
 target_include_directories(sartor_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sartor_gui_lib

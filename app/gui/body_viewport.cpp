@@ -11,6 +11,16 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <vtkCellArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyLine.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+
 #include "mesh_to_vtk.hpp"
 
 namespace sartor::gui {
@@ -41,6 +51,84 @@ BodyViewport::BodyViewport(QWidget* parent)
 }
 
 BodyViewport::~BodyViewport() = default;
+
+void BodyViewport::setLandmarks(const std::vector<LandmarkMarker>& landmarks) {
+  nLandmarks_ = landmarks.size();
+  if (landmarks_) renderer_->RemoveActor(landmarks_), landmarks_ = nullptr;
+  if (landmarks.empty()) {
+    window_->Render();
+    return;
+  }
+  // One sphere glyph a landmark, coloured by confidence (green sure, amber a fallback).
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetNumberOfComponents(3);
+  colours->SetName("confidence");
+  for (const LandmarkMarker& l : landmarks) {
+    points->InsertNextPoint(l.position.x(), l.position.y(), l.position.z());
+    const double c = std::clamp(l.confidence, 0.0, 1.0);
+    const unsigned char rgb[3] = {static_cast<unsigned char>(255 * (1.0 - c) + 40 * c), static_cast<unsigned char>(170 + 40 * c),
+                                  static_cast<unsigned char>(40)};
+    colours->InsertNextTypedTuple(rgb);
+  }
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  cloud->GetPointData()->SetScalars(colours);
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetRadius(9.0);
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
+  glyphs->SetInputData(cloud);
+  glyphs->SetSourceConnection(sphere->GetOutputPort());
+  glyphs->SetScaleModeToDataScalingOff();
+  glyphs->SetColorModeToColorByScalar();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(glyphs->GetOutputPort());
+  landmarks_ = vtkSmartPointer<vtkActor>::New();
+  landmarks_->SetMapper(mapper);
+  renderer_->AddActor(landmarks_);
+  window_->Render();
+  update();
+}
+
+namespace {
+
+vtkSmartPointer<vtkActor> polylineActor(const std::vector<Eigen::Vector3d>& path, const double rgb[3], double width) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto line = vtkSmartPointer<vtkPolyLine>::New();
+  line->GetPointIds()->SetNumberOfIds(static_cast<vtkIdType>(path.size()));
+  for (size_t i = 0; i < path.size(); ++i) {
+    points->InsertNextPoint(path[i].x(), path[i].y(), path[i].z());
+    line->GetPointIds()->SetId(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->InsertNextCell(line);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetLines(cells);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+  actor->GetProperty()->SetLighting(false);
+  return actor;
+}
+
+}  // namespace
+
+void BodyViewport::setMeasurementPath(const std::vector<Eigen::Vector3d>& tape, const std::vector<Eigen::Vector3d>& section) {
+  for (auto* actor : {&tape_, &section_}) {
+    if (*actor) renderer_->RemoveActor(*actor), *actor = nullptr;
+  }
+  constexpr double kTape[3] = {0.10, 0.35, 0.95}, kSection[3] = {0.95, 0.25, 0.20};
+  if (tape.size() >= 2) renderer_->AddActor(tape_ = polylineActor(tape, kTape, 4.0));
+  if (section.size() >= 2) renderer_->AddActor(section_ = polylineActor(section, kSection, 2.0));
+  window_->Render();
+  update();
+}
 
 void BodyViewport::setBody(const geom::TriangleMesh& mesh) {
   // Smooth shading needs vertex normals; they are a rendering concern, computed here.

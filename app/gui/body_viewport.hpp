@@ -8,9 +8,19 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <string>
+#include <vector>
+
 #include "sartor/geom/mesh.hpp"
 
 namespace sartor::gui {
+
+/// A landmark as the viewport marks it: a small sphere, paler where the finder was less sure.
+struct LandmarkMarker {
+  std::string name;
+  Eigen::Vector3d position;  ///< mm, project frame
+  double confidence = 1.0;
+};
 
 /// The camera directions a pattern maker names a view of the body by.
 enum class ViewPreset { Front, Back, Left, Right, Top };
@@ -26,6 +36,12 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
 
   /// Shows `mesh` (mm, project frame) in place of what was shown, and frames it.
   void setBody(const geom::TriangleMesh& mesh);
+  /// Marks the landmarks on the body (none: no marks).
+  void setLandmarks(const std::vector<LandmarkMarker>& landmarks);
+  [[nodiscard]] size_t nLandmarks() const { return nLandmarks_; }
+  /// Draws a measurement's tape path on the body (a girth's convex envelope, a straight
+  /// line), and the raw section beside it where there is one; empty paths: nothing drawn.
+  void setMeasurementPath(const std::vector<Eigen::Vector3d>& tape, const std::vector<Eigen::Vector3d>& section = {});
   /// Looks at the body from a preset direction, framing all of it.
   void setView(ViewPreset preset);
   /// Frames the body without changing the direction.
@@ -40,6 +56,10 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
   vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkActor> landmarks_;
+  vtkSmartPointer<vtkActor> tape_;
+  vtkSmartPointer<vtkActor> section_;
+  size_t nLandmarks_ = 0;
 };
 
 }  // namespace sartor::gui

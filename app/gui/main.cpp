@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include "main_window.hpp"
@@ -20,11 +21,17 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription(QStringLiteral("CAD workstation for garments and bodies"));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("body"), QStringLiteral("A body mesh to open (.off, .gltf, .glb)"));
+  parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A project to open (.sartor), or a body mesh to view (.ply, .obj, .off, .stl, .gltf, .glb)"));
   parser.process(app);
 
   sartor::gui::MainWindow window;
-  if (!parser.positionalArguments().isEmpty()) window.openBody(parser.positionalArguments().front());
   window.show();
+  if (!parser.positionalArguments().isEmpty()) {
+    const QString file = parser.positionalArguments().front();
+    if (file.endsWith(QLatin1String(".sartor"))) window.openFile(file, false);
+    else window.openBody(file);
+  }
+  // After a crash: the work autosaved before it, offered once the window is up.
+  QTimer::singleShot(0, &window, &sartor::gui::MainWindow::offerRecovery);
   return QApplication::exec();
 }

@@ -23,8 +23,12 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include <QStandardPaths>
+
 #include "about_dialog.hpp"
 #include "body_viewport.hpp"
+#include "measurements_panel.hpp"
+#include "project_document.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "sartor/core/measurement_request.hpp"
 #include "sartor/geom/error.hpp"
@@ -52,16 +56,24 @@ QString describe(const geom::TriangleMesh& mesh) {
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), undoStack_(new QUndoStack(this)) {
-  setWindowTitle(tr("Sartor"));
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      document_(new ProjectDocument(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery"), this)) {
   viewport_ = new BodyViewport(this);
   setCentralWidget(viewport_);
   bodyStatus_ = new QLabel(this);
   statusBar()->addPermanentWidget(bodyStatus_);
+  setAcceptDrops(true);
+  createDocks();
   createMenus();
+  connect(document_, &ProjectDocument::changed, this, &MainWindow::documentChanged);
+  connect(document_, &ProjectDocument::titleChanged, this, &MainWindow::updateTitle);
   restoreSettings();
+  documentChanged();
   showSampleBody();
 }
+
+QUndoStack* MainWindow::undoStack() const { return document_->undoStack(); }
 
 MainWindow::~MainWindow() {
   if (sampleBuild_.joinable()) sampleBuild_.join();
@@ -69,13 +81,19 @@ MainWindow::~MainWindow() {
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open Body…"), this, &MainWindow::openBodyDialog);
-  open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("&New Project"), this, &MainWindow::newProject)->setShortcut(QKeySequence::New);
+  file->addAction(tr("&Open…"), this, &MainWindow::openDialog)->setShortcut(QKeySequence::Open);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(tr("&Save"), this, &MainWindow::saveProject)->setShortcut(QKeySequence::Save);
+  file->addAction(tr("Save &As…"), this, &MainWindow::saveAsDialog)->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  file->addAction(tr("&Import Body…"), this, &MainWindow::importDialog)->setShortcut(QKeySequence(QStringLiteral("Ctrl+I")));
+  file->addAction(tr("&View Body File…"), this, &MainWindow::openBodyDialog);
   file->addAction(tr("&Standard Mannequin"), this, &MainWindow::showSampleBody);
   QAction* fitMannequin = file->addAction(tr("Mannequin from &Measurements…"), this, &MainWindow::fitMannequinDialog);
   fitMannequin->setShortcut(QKeySequence(tr("Ctrl+M")));
   file->addSeparator();
+  file->addAction(tr("Export Measure&ments…"), this, &MainWindow::exportMeasurementsDialog);
   QAction* exportImage = file->addAction(tr("&Export Viewport Image…"), this, &MainWindow::exportViewportImage);
   exportImage->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
   file->addSeparator();
@@ -83,12 +101,15 @@ void MainWindow::createMenus() {
   quit->setShortcut(QKeySequence::Quit);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+  QAction* undo = undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+  QAction* redo = undoStack()->createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("Re&compute"), this, &MainWindow::recomputeStale)->setShortcut(QKeySequence(QStringLiteral("F5")));
+  edit->addAction(tr("&Delete"), this, &MainWindow::deleteSelected)->setShortcut(QKeySequence::Delete);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   struct Preset {
@@ -106,6 +127,8 @@ void MainWindow::createMenus() {
   view->addSeparator();
   QAction* fit = view->addAction(tr("Fit &All"), this, [this] { viewport_->fitAll(); });
   fit->setShortcut(QKeySequence(QStringLiteral("F")));
+  view->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Sartor"), this, [this] { AboutDialog(this).exec(); });
@@ -130,9 +153,13 @@ bool MainWindow::openBody(const QString& path) {
 
 void MainWindow::showBody(const geom::TriangleMesh& body, const QString& title) {
   ++shownBodies_;
+  shownBody_.clear();
   viewport_->setBody(body);
+  viewport_->setLandmarks({});
   bodyStatus_->setText(describe(body));
-  setWindowTitle(title);
+  bodyTitle_ = title;
+  bodyTitle_.remove(QStringLiteral(" — Sartor"));
+  updateTitle();
 }
 
 void MainWindow::showSampleBody() {
@@ -328,7 +355,10 @@ void MainWindow::rememberRecent(const QString& path) {
 void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
   for (const QString& path : recentFiles_) {
-    recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { openBody(path); })->setToolTip(path);
+    recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+      if (path.endsWith(QLatin1String(".sartor"))) openFile(path);
+      else openBody(path);
+    })->setToolTip(path);
   }
   recentMenu_->setEnabled(!recentFiles_.isEmpty());
 }
@@ -338,6 +368,7 @@ void MainWindow::restoreSettings() {
   if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1200, 800);
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
   recentFiles_ = settings.value(QStringLiteral("files/recent")).toStringList();
+  measurements_->setUnit(static_cast<DisplayUnit>(std::clamp(settings.value(QStringLiteral("measurements/unit"), 1).toInt(), 0, 2)));
   rebuildRecentMenu();
 }
 
@@ -346,9 +377,14 @@ void MainWindow::saveSettings() const {
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
   settings.setValue(QStringLiteral("files/recent"), recentFiles_);
+  settings.setValue(QStringLiteral("measurements/unit"), static_cast<int>(measurements_->unit()));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (busy_ || !maybeSave()) {
+    event->ignore();
+    return;
+  }
   saveSettings();
   event->accept();
 }

@@ -3,6 +3,8 @@
 #include <QMainWindow>
 #include <QStringList>
 #include <memory>
+#include <optional>
+#include <vector>
 #include <thread>
 
 class QAction;
@@ -11,6 +13,8 @@ class QLabel;
 class QMenu;
 class QTableWidget;
 class QUndoStack;
+class QDragEnterEvent;
+class QDropEvent;
 
 namespace sartor::geom {
 enum class Sex;
@@ -18,12 +22,23 @@ struct MannequinFit;
 struct TriangleMesh;
 }  // namespace sartor::geom
 
+namespace sartor::core {
+struct RecoveryCopy;
+}
+
 namespace sartor::gui {
 
 class BodyViewport;
+class MeasurementsPanel;
+class ProjectDocument;
+class ProjectTree;
+class PropertiesPanel;
 
-/// The workstation's main window: the 3D viewport in the centre, menus, status bar.
-/// Window geometry and recent files are kept in QSettings.
+/// The workstation's main window: the 3D viewport in the centre; docks for the project tree,
+/// the selected object's properties and its body's measurements; menus, status bar. The
+/// document is a project (ProjectDocument): New/Open/Save/Save As, undo and redo of every
+/// change, autosave and recovery after a crash, a question before unsaved work is closed.
+/// Window geometry and state, recent files, the last folder and the unit are kept in QSettings.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -32,7 +47,11 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   [[nodiscard]] BodyViewport* viewport() const { return viewport_; }
-  [[nodiscard]] QUndoStack* undoStack() const { return undoStack_; }
+  [[nodiscard]] QUndoStack* undoStack() const;
+  [[nodiscard]] ProjectDocument* document() const { return document_; }
+  [[nodiscard]] ProjectTree* projectTree() const { return tree_; }
+  [[nodiscard]] PropertiesPanel* propertiesPanel() const { return properties_; }
+  [[nodiscard]] MeasurementsPanel* measurementsPanel() const { return measurements_; }
   [[nodiscard]] QStringList recentFiles() const { return recentFiles_; }
   /// The Measurements dock's table: key, requested, achieved, difference (mm), fitted.
   [[nodiscard]] QTableWidget* measurementTable() const { return measurementTable_; }
@@ -52,7 +71,32 @@ class MainWindow : public QMainWindow {
   /// requested and achieved values when done (mannequinFitted), says why when it cannot.
   void fitMannequinTo(const QString& path, sartor::geom::Sex sex);
 
+  /// Opens a project file (.sartor) in place of the open one; a body mesh is imported into
+  /// the open project instead. On failure says why and keeps the open project. Asks first
+  /// about unsaved work (unless `askFirst` is false); returns whether it opened.
+  bool openFile(const QString& path, bool askFirst = true);
+  /// Imports a body mesh into the project (landmarks found, measured) on a worker thread with
+  /// progress and Cancel; jobFinished tells when it has ended.
+  void importBody(const QString& path);
+  /// Recomputes every stale object, in order, on a worker thread (Edit ▸ Recompute, F5).
+  void recomputeStale();
+  /// Saves to the project's file, or asks for one; false when not saved.
+  bool saveProject();
+  bool saveProjectAs(const QString& path);
+  /// Shows the object (its body in the viewport, its measurements, its properties).
+  void selectObject(const QString& id);
+  /// Draws a measurement of the shown body's set on the body (its tape and raw section);
+  /// returns whether there was something to draw.
+  bool drawMeasurement(const QString& key);
+  /// The copies of unsaved work that a program which crashed left; recover() opens one as
+  /// unsaved work of its file and removes it. offerRecovery() asks the user about each.
+  [[nodiscard]] std::vector<sartor::core::RecoveryCopy> recoverableWork() const;
+  bool recover(const sartor::core::RecoveryCopy& copy);
+  void offerRecovery();
+
  signals:
+  /// A background job (import, recompute) has ended: `ok` false when it failed or was cancelled.
+  void jobFinished(bool ok);
   /// A fit has ended: `ok` false when it failed or was cancelled.
   void mannequinFitted(bool ok);
   /// The standard mannequin's build has ended (shown, or kept while another body is shown).
@@ -60,9 +104,25 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void createMenus();
+  void createDocks();
+  void documentChanged();
+  void updateTitle();
+  /// Asks whether to save unsaved work: false when the user cancels.
+  bool maybeSave();
+  void newProject();
+  void openDialog();
+  bool saveAsDialog();
+  void importDialog();
+  void deleteSelected();
+  void overrideMeasurement(const QString& set, const QString& key, std::optional<double> valueMm);
+  void exportMeasurementsDialog();
+  QString lastFolder() const;
+  void rememberFolder(const QString& path);
   void openBodyDialog();
   void fitMannequinDialog();
   void showFit(const sartor::geom::MannequinFit& fit, const QString& path);
@@ -74,7 +134,13 @@ class MainWindow : public QMainWindow {
   void saveSettings() const;
 
   BodyViewport* viewport_ = nullptr;
-  QUndoStack* undoStack_ = nullptr;
+  ProjectDocument* document_ = nullptr;
+  ProjectTree* tree_ = nullptr;
+  PropertiesPanel* properties_ = nullptr;
+  MeasurementsPanel* measurements_ = nullptr;
+  QString shownBody_;  // the project body in the viewport
+  QString bodyTitle_;  // what the viewport shows, for the title
+  bool busy_ = false;  // a background job runs
   QMenu* recentMenu_ = nullptr;
   QLabel* bodyStatus_ = nullptr;
   QDockWidget* measurementDock_ = nullptr;

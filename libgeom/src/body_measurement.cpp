@@ -654,7 +654,9 @@ class BodyMeasurer {
     put("back_neck_to_waist", tapeOverProfile(st), {"cervicale", "waist_side_left"});
   }
 
-  void put(const std::string& key, double value, std::vector<std::string> landmarks) { record_.put(key, value, std::move(landmarks)); }
+  void put(const std::string& key, double value, std::vector<std::string> landmarks, std::vector<Eigen::Vector3d> path = {}) {
+    record_.put(key, value, std::move(landmarks), std::move(path));
+  }
   void cannot(const std::string& key, const std::string& why) { record_.cannot(key, why); }
 
   void measureHeights() {
@@ -677,20 +679,32 @@ class BodyMeasurer {
     else cannot("cervicale_height", "no cervicale");
   }
 
+  // A girth as taken: the tape's length and where it lies (the convex envelope, closed).
+  struct Tape {
+    double length = 0.0;
+    std::vector<Eigen::Vector3d> path;
+  };
+  static Tape tapeOf(const Girth& g, const Plane& plane) {
+    Tape t{g.convexLength, {}};
+    for (const Eigen::Vector2d& c : g.envelope) t.path.push_back(plane.fromPlane(c));
+    if (!t.path.empty()) t.path.push_back(t.path.front());
+    return t;
+  }
+
   // The tape girth of the trunk at height y.
-  std::optional<double> trunkGirth(double y) const {
+  std::optional<Tape> trunkGirth(double y) const {
     const Level l = sweep_.levelAt(y);
     const auto t = sweep_.trunk(l);
     if (!t) return std::nullopt;
-    return measureGirth(l.section.contours[l.loops[*t].contour], l.section.plane, options_.girth).convexLength;
+    return tapeOf(measureGirth(l.section.contours[l.loops[*t].contour], l.section.plane, options_.girth), l.section.plane);
   }
   // The leg's girth at y; with `wholeOnly`, none where a hole had to be bridged (a widest or
   // smallest girth must not come from a loop that a hole cut short).
-  std::optional<double> legGirth(double y, int s, bool wholeOnly = false) const {
+  std::optional<Tape> legGirth(double y, int s, bool wholeOnly = false) const {
     const Level l = sweep_.levelAt(y);
     const auto leg = sweep_.leg(l, s);
     if (!leg || (wholeOnly && l.loops[*leg].bridged)) return std::nullopt;
-    return measureGirth(l.section.contours[l.loops[*leg].contour], l.section.plane, options_.girth).convexLength;
+    return tapeOf(measureGirth(l.section.contours[l.loops[*leg].contour], l.section.plane, options_.girth), l.section.plane);
   }
 
   // The chest girth at y, between the armpits' sides (x). The level is 10-20 mm below the
@@ -698,10 +712,10 @@ class BodyMeasurer {
   // the tape over the trunk's pieces of the section as the mesh gives them (bridging may
   // join the trunk's open ends to an arm's across the hole, or leave them open), those whose
   // middle lies between the armpits' sides.
-  std::optional<double> chestGirth(double y, double right, double left) const {
+  std::optional<Tape> chestGirth(double y, double right, double left) const {
     const Level l = sweep_.levelAt(y);
     if (const auto t = sweep_.trunk(l); t && !l.loops[*t].bridged) {
-      return measureGirth(l.section.contours[l.loops[*t].contour], l.section.plane, options_.girth).convexLength;
+      return tapeOf(measureGirth(l.section.contours[l.loops[*t].contour], l.section.plane, options_.girth), l.section.plane);
     }
     const Section pieces = sweep_.slicer().section(l.section.plane, {.maxGap = 0.0});
     std::vector<Eigen::Vector2d> points;
@@ -714,12 +728,12 @@ class BodyMeasurer {
     }
     // (Most of the way round: a hole or two, not a trunk seen from one side only.)
     if (points.size() < 16 || !(length > 0.8 * convexEnvelope(points).length)) return std::nullopt;
-    return measureGirth2d(orderByAngle(points), options_.girth).convexLength;
+    return tapeOf(measureGirth2d(orderByAngle(points), options_.girth), pieces.plane);
   }
 
   void girthAt(const std::string& key, double y, std::vector<std::string> landmarks) {
     if (const auto g = trunkGirth(y)) {
-      put(key, *g, std::move(landmarks));
+      put(key, g->length, std::move(landmarks), g->path);
     } else {
       cannot(key, "no trunk section at its level");
     }
@@ -729,7 +743,7 @@ class BodyMeasurer {
     const auto al = at("armpit_left"), ar = at("armpit_right");
     if (al && ar) {
       // At the armpits, under the arms: just below where they leave the trunk.
-      if (const auto g = chestGirth(0.5 * (al->y() + ar->y()) - 15.0, ar->x(), al->x())) put("chest_girth", *g, {"armpit_left", "armpit_right"});
+      if (const auto g = chestGirth(0.5 * (al->y() + ar->y()) - 15.0, ar->x(), al->x())) put("chest_girth", g->length, {"armpit_left", "armpit_right"}, g->path);
       else cannot("chest_girth", "no trunk section at its level");
     } else {
       cannot("chest_girth", "needs both armpits");
@@ -834,20 +848,21 @@ class BodyMeasurer {
       return;
     }
     measureThighGirth(BodyInputs{mesh_, sweep_, stature_, options_.girth}, record_);
-    if (const auto k = at("knee_right"); k && legGirth(k->y(), kRight)) put("knee_girth", *legGirth(k->y(), kRight), {"knee_right"});
+    const auto knee = at("knee_right") ? legGirth(at("knee_right")->y(), kRight) : std::nullopt;
+    if (knee) put("knee_girth", knee->length, {"knee_right"}, knee->path);
     else cannot("knee_girth", at("knee_right") ? "no right leg loop at the knee" : record_.whyMissing("knee_right"));
-    std::optional<double> calf, ankle;
+    std::optional<Tape> calf, ankle;
     if (const auto y = legLevel(0.16 * stature_, 0.24 * stature_, true)) calf = legGirth(*y, kRight);
     if (const auto a = at("ankle_right")) ankle = legGirth(a->y(), kRight);
-    if (calf) put("calf_girth", *calf, {});
+    if (calf) put("calf_girth", calf->length, {}, calf->path);
     else cannot("calf_girth", "no right leg at calf height");
-    if (ankle) put("ankle_girth", *ankle, {"ankle_right"});
+    if (ankle) put("ankle_girth", ankle->length, {"ankle_right"}, ankle->path);
     else cannot("ankle_girth", "no right leg at ankle height");
   }
 
   void measureBreadths() {
     const auto bl = at("bust_point_left"), br = at("bust_point_right");
-    if (bl && br) put("bust_point_to_bust_point", straightLength(*bl, *br, StraightLength::Breadth), {"bust_point_left", "bust_point_right"});
+    if (bl && br) put("bust_point_to_bust_point", straightLength(*bl, *br, StraightLength::Breadth), {"bust_point_left", "bust_point_right"}, {*bl, *br});
     else cannot("bust_point_to_bust_point", "needs both bust points");
   }
 

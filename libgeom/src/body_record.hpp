@@ -32,9 +32,11 @@ struct BodyRecord {
     const auto it = result.landmarks.missing.find(name);
     return it == result.landmarks.missing.end() ? "not found" : name + ": " + it->second;
   }
-  void put(const std::string& key, double value, std::vector<std::string> landmarks) {
+  /// A measurement; `path` (floored frame) where the tape lies, for drawing it.
+  void put(const std::string& key, double value, std::vector<std::string> landmarks, std::vector<Eigen::Vector3d> path = {}) {
     const MeasurementDefinition* d = findMeasurement(key);
-    result.measurements.values[key] = Measurement{value, d ? d->method : MeasurementMethod::Height, std::move(landmarks)};
+    for (Eigen::Vector3d& p : path) p.y() += floor;
+    result.measurements.values[key] = Measurement{value, d ? d->method : MeasurementMethod::Height, std::move(landmarks), std::move(path)};
   }
   void cannot(const std::string& key, const std::string& why) { result.measurements.notMeasured[key] = why; }
 };

@@ -156,7 +156,7 @@ void Collector::add(const XMLElement& at, const std::string& name, double valueM
   if (key) {
     const auto [other, isNew] = nameOfKey_.emplace(*key, name);
     if (isNew) {
-      file_.set.values[*key] = Measurement{valueMm, findMeasurement(*key)->method, {}};
+      file_.set.values[*key] = Measurement{valueMm, findMeasurement(*key)->method, {}, {}};
       return;
     }
     file_.warnings.push_back(in_.name() + ": '" + name + "' and '" + other->second + "' both give " +

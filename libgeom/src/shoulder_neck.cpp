@@ -648,7 +648,7 @@ void measureShoulderAndNeck(const BodyInputs& body, BodyRecord& record) {
 
   if (have(record, {"acromion_left", "acromion_right"}, "shoulder_width")) {
     record.put("shoulder_width", straightLength(*record.at("acromion_left"), *record.at("acromion_right"), StraightLength::Breadth),
-               {"acromion_left", "acromion_right"});
+               {"acromion_left", "acromion_right"}, {*record.at("acromion_left"), *record.at("acromion_right")});
   }
 
   // Side neck point to acromion over the top of the right shoulder: the vertical plane

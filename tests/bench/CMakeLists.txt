@@ -54,3 +54,6 @@ target_link_libraries(bench_reconstruct PRIVATE sartor::scan sartor::geom nlohma
 target_compile_definitions(bench_reconstruct PRIVATE
   SARTOR_PEERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/peers"
   SARTOR_BENCH_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+sartor_add_benchmark(bench_project bench_project.cpp)
+target_link_libraries(bench_project PRIVATE sartor::core sartor::geom)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <thread>
 
+#include "error_message.hpp"
 #include "raw_zip.hpp"
 #include "sample_project.hpp"
 #include "sartor/core/project_file.hpp"
@@ -20,6 +21,7 @@
 namespace fs = std::filesystem;
 using namespace sartor;
 using namespace sartor::core;
+using sartor::test::messageOf;
 
 namespace {
 
@@ -33,22 +35,21 @@ void writeFile(const fs::path& file, const std::string& bytes) {
   out << bytes;
 }
 
-template <class E, class F>
-std::string messageOf(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "nothing was thrown";
-  return {};
-}
-
 // A project file of these entries, written with the project's own zip writer.
 void writeArchive(const fs::path& file, const std::vector<std::pair<std::string, std::string>>& entries) {
   ZipWriter zip(file);
   for (const auto& [name, bytes] : entries) zip.add(name, bytes);
   zip.close();
+}
+
+// `file`: the project file `good` with its project.json replaced by `json`, and `extra` entries.
+void rewrite(const fs::path& good, const fs::path& file, const nlohmann::json& json, std::vector<std::pair<std::string, std::string>> extra = {}) {
+  const ZipReader r(good);
+  extra.insert(extra.begin(), {"project.json", json.dump()});
+  for (const ZipEntry& e : r.entries()) {
+    if (e.name != "project.json") extra.emplace_back(e.name, r.read(e.name));
+  }
+  writeArchive(file, extra);
 }
 
 class ProjectFile : public ::testing::Test {
@@ -187,12 +188,7 @@ TEST_F(ProjectFile, AHostileArchiveIsRefusedWithAClearMessage) {
     if (o["kind"] == "body") o["body"]["faces"] = 5;
   }
   const fs::path counts = folder_ / "counts.sartor";
-  ZipReader r(good);
-  std::vector<std::pair<std::string, std::string>> entries{{"project.json", lying.dump()}};
-  for (const ZipEntry& e : r.entries()) {
-    if (e.name != "project.json") entries.emplace_back(e.name, r.read(e.name));
-  }
-  writeArchive(counts, entries);
+  rewrite(good, counts, lying);
   EXPECT_NE(messageOf<InvalidInput>([&] { (void)loadProject(counts); }).find("5 faces"), std::string::npos);
 }
 
@@ -206,12 +202,7 @@ TEST_F(ProjectFile, AnOlderVersionIsMigratedStepByStep) {
     if (o["kind"] == "customer") o["customer"].erase("consent");
   }
   const fs::path file = folder_ / "old.sartor";
-  ZipReader r(good);
-  std::vector<std::pair<std::string, std::string>> entries{{"project.json", old.dump()}};
-  for (const ZipEntry& e : r.entries()) {
-    if (e.name != "project.json") entries.emplace_back(e.name, r.read(e.name));
-  }
-  writeArchive(file, entries);
+  rewrite(good, file, old);
   const Project migrated = loadProject(file);
   const ProjectObject& customer = *migrated.ofKind(ObjectKind::Customer).front();
   EXPECT_FALSE(customer.as<Customer>()->consent.has_value());
@@ -232,13 +223,8 @@ TEST_F(ProjectFile, ANewerMinorVersionKeepsWhatThisVersionDoesNotKnow) {
   for (auto& o : newer["objects"]) {
     if (o["kind"] == "body") o["body"]["posture"] = "A-pose";
   }
-  ZipReader r(good);
   const fs::path file = folder_ / "newer.sartor";
-  std::vector<std::pair<std::string, std::string>> entries{{"project.json", newer.dump()}, {"thumbnails/front.png", "PNG bytes"}};
-  for (const ZipEntry& e : r.entries()) {
-    if (e.name != "project.json") entries.emplace_back(e.name, r.read(e.name));
-  }
-  writeArchive(file, entries);
+  rewrite(good, file, newer, {{"thumbnails/front.png", "PNG bytes"}});
   Project loaded = loadProject(file);
   UndoStack stack(loaded);
   stack.push(renameObject(loaded, loaded.objects().back().id, "renamed"));

@@ -11,6 +11,7 @@
 #include <optional>
 #include <random>
 
+#include "error_message.hpp"
 #include "raw_zip.hpp"
 #include "sartor/core/zip_archive.hpp"
 #include "sartor/geom/error.hpp"
@@ -47,17 +48,7 @@ std::string repeated(std::string_view text, int times) {
   return out;
 }
 
-/// The message of the E that `f` throws (a failure if it throws nothing).
-template <class E, class F>
-std::string messageOf(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "nothing was thrown";
-  return {};
-}
+using sartor::test::messageOf;
 
 void expectMentions(const std::string& message, std::initializer_list<std::string_view> words) {
   for (const auto word : words) EXPECT_NE(message.find(word), std::string::npos) << "'" << word << "' not in: " << message;

@@ -79,7 +79,7 @@ MeasurementSet everyKey() {
   MeasurementSet set;
   double value = 101.125;
   for (const MeasurementDefinition& d : bodyMeasurementKeys()) {
-    set.values[std::string(d.key)] = Measurement{value, d.method, {}};
+    set.values[std::string(d.key)] = Measurement{value, d.method, {}, {}};
     value = value * 1.37 + 0.1;  // values with many digits
   }
   return set;
@@ -122,8 +122,8 @@ TEST(SeamlyMeasurements, VitRoundTripsEveryKeyInEachUnit) {
 
 TEST(SeamlyMeasurements, VitWritesSeamlyNamesAndCustomForTheRest) {
   MeasurementSet set;
-  set.values["stature"] = {1700.0, MeasurementMethod::Height, {"vertex"}};
-  set.values["inside_leg_length"] = {781.3, MeasurementMethod::Height, {}};
+  set.values["stature"] = {1700.0, MeasurementMethod::Height, {"vertex"}, {}};
+  set.values["inside_leg_length"] = {781.3, MeasurementMethod::Height, {}, {}};
   const fs::path path = scratch("names.vit");
   writeVit(path, set, {SeamlyUnit::Cm, "", {}});
   std::ifstream in(path);
@@ -264,7 +264,7 @@ TEST(SeamlyMeasurements, BadInputNamesWhatIsWrong) {
 
 TEST(SeamlyMeasurements, WriteRefusesWhatTheFormatCannotHold) {
   MeasurementSet set;
-  set.values["stature"] = {std::nan(""), MeasurementMethod::Height, {}};
+  set.values["stature"] = {std::nan(""), MeasurementMethod::Height, {}, {}};
   EXPECT_THROW(writeVit(scratch("nan.vit"), set), sartor::InvalidInput);
   EXPECT_FALSE(fs::exists(scratch("nan.vit")));
   set.values["stature"].valueMm = 1700.0;

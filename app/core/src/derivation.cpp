@@ -80,6 +80,19 @@ Body mannequin(const Project& project, const ProjectObject& object, const geom::
 
 }  // namespace
 
+BodyResults resultsOf(const Project& project, std::string_view id) {
+  const ProjectObject* o = project.find(id);
+  if (!o) return {};
+  if (o->kind() == ObjectKind::MeasurementSet) {
+    const auto& s = o->provenance.sources;
+    return {s.size() > 1 ? project.find(s[1]) : nullptr, o};
+  }
+  if (o->kind() == ObjectKind::LandmarkSet) return {o, project.newestDerivedFrom(ObjectKind::MeasurementSet, o->id)};
+  if (o->kind() != ObjectKind::Body) return {};
+  const ProjectObject* landmarks = project.newestDerivedFrom(ObjectKind::LandmarkSet, o->id);
+  return {landmarks, landmarks ? project.newestDerivedFrom(ObjectKind::MeasurementSet, landmarks->id) : nullptr};
+}
+
 const Body& bodyOf(const ProjectObject& object) {
   const Body* b = object.as<Body>();
   if (!b) throw InvalidInput("'" + object.id + "' is a " + std::string(toString(object.kind())) + ", not a body");

@@ -73,6 +73,15 @@ const ProjectObject* Project::customerOf(std::string_view id) const {
   return nullptr;
 }
 
+const ProjectObject* Project::newestDerivedFrom(ObjectKind kind, std::string_view source) const {
+  const ProjectObject* found = nullptr;
+  for (const ProjectObject& o : objects_) {
+    const auto& s = o.provenance.sources;
+    if (o.kind() == kind && std::find(s.begin(), s.end(), source) != s.end()) found = &o;
+  }
+  return found;
+}
+
 std::string Project::newId(ObjectKind kind) {
   std::string id;
   do {

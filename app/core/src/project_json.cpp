@@ -112,6 +112,24 @@ geom::Landmark readLandmark(const Fields& f) {
   return l;
 }
 
+// A tape's path as [x, y, z, x, y, z, ...] (mm): a girth's envelope has a few hundred corners.
+json pathJson(const std::vector<Eigen::Vector3d>& path) {
+  json flat = json::array();
+  for (const Eigen::Vector3d& p : path) flat.push_back(p.x()), flat.push_back(p.y()), flat.push_back(p.z());
+  return flat;
+}
+
+std::vector<Eigen::Vector3d> readPath(const Fields& f) {
+  const json& flat = f.array("path");
+  if (flat.size() % 3 != 0) f.fail("'path' does not hold whole points (x, y, z)");
+  std::vector<Eigen::Vector3d> path;
+  for (size_t i = 0; i < flat.size(); i += 3) {
+    if (!flat[i].is_number() || !flat[i + 1].is_number() || !flat[i + 2].is_number()) f.fail("'path' holds something that is not a number");
+    path.emplace_back(flat[i].get<double>(), flat[i + 1].get<double>(), flat[i + 2].get<double>());
+  }
+  return path;
+}
+
 json dataJson(const ProjectObject& o) {
   return std::visit(
       [&](const auto& d) -> json {
@@ -133,6 +151,7 @@ json dataJson(const ProjectObject& o) {
           json computed = json::object();
           for (const auto& [key, m] : d.computed.values) {
             computed[key] = {{"value_mm", m.valueMm}, {"method", std::string(geom::toString(m.method))}, {"landmarks", m.landmarks}};
+            if (!m.path.empty()) computed[key]["path"] = pathJson(m.path);
           }
           return {{"computed", computed}, {"not_measured", d.computed.notMeasured}, {"overrides", d.overrides}};
         }
@@ -200,7 +219,7 @@ ObjectData readData(ObjectKind kind, const Fields& f, const std::string& folder,
         const Fields v(value, f.where() + ".computed." + key);
         const auto method = geom::parseMeasurementMethod(v.string("method"));
         if (!method) v.fail("'method' is '" + v.string("method") + "', not a measurement method");
-        m.computed.values[key] = geom::Measurement{v.number("value_mm"), *method, v.strings("landmarks")};
+        m.computed.values[key] = geom::Measurement{v.number("value_mm"), *method, v.strings("landmarks"), v.has("path") ? readPath(v) : std::vector<Eigen::Vector3d>{}};
       }
       m.computed.notMeasured = stringMap(f, "not_measured");
       for (const auto& [key, value] : f.object("overrides").items()) {

@@ -16,7 +16,7 @@ bool sameLandmark(const geom::Landmark& a, const geom::Landmark& b) {
 }
 
 bool sameMeasurement(const geom::Measurement& a, const geom::Measurement& b) {
-  return a.valueMm == b.valueMm && a.method == b.method && a.landmarks == b.landmarks;
+  return a.valueMm == b.valueMm && a.method == b.method && a.landmarks == b.landmarks && a.path == b.path;
 }
 
 template <class Map, class Same>

@@ -7,20 +7,6 @@
 namespace sartor::core {
 namespace {
 
-bool derivesFrom(const ProjectObject& o, const std::string& id) {
-  const auto& s = o.provenance.sources;
-  return std::find(s.begin(), s.end(), id) != s.end();
-}
-
-// The newest object of `kind` derived directly from `from`.
-const ProjectObject* newestFrom(const Project& p, ObjectKind kind, const std::string& from) {
-  const ProjectObject* found = nullptr;
-  for (const ProjectObject& o : p.objects()) {
-    if (o.kind() == kind && derivesFrom(o, from)) found = &o;
-  }
-  return found;
-}
-
 WorkflowStep stepOf(std::string name, std::string label, const ProjectObject* o, std::string missing) {
   WorkflowStep s{std::move(name), std::move(label), StepState::NotStarted, {}, {}};
   if (!o) {
@@ -60,7 +46,7 @@ Workflow captureWorkflow(const Project& project, const std::string& customerId) 
   if (!customer.as<Customer>()->consent) first.state = StepState::NotStarted, first.detail = "no consent recorded";
   w.steps.push_back(first);
 
-  const ProjectObject* capture = newestFrom(project, ObjectKind::CaptureSession, customer.id);
+  const ProjectObject* capture = project.newestDerivedFrom(ObjectKind::CaptureSession, customer.id);
   // The calibration the capture used, or before a capture the newest in the project.
   const ProjectObject* calibration = nullptr;
   if (capture) {
@@ -71,11 +57,11 @@ Workflow captureWorkflow(const Project& project, const std::string& customerId) 
   if (!calibration && !project.ofKind(ObjectKind::Calibration).empty()) calibration = project.ofKind(ObjectKind::Calibration).back();
   w.steps.push_back(stepOf("calibration", "Calibrate the camera", calibration, "no calibration in the project"));
   w.steps.push_back(stepOf("capture", "Capture the customer", capture, "no capture of this customer"));
-  const ProjectObject* body = capture ? newestFrom(project, ObjectKind::Body, capture->id) : nullptr;
+  const ProjectObject* body = capture ? project.newestDerivedFrom(ObjectKind::Body, capture->id) : nullptr;
   w.steps.push_back(stepOf("reconstruction", "Reconstruct the body", body, capture ? "the capture is not reconstructed" : "needs a capture"));
-  const ProjectObject* landmarks = body ? newestFrom(project, ObjectKind::LandmarkSet, body->id) : nullptr;
+  const ProjectObject* landmarks = body ? project.newestDerivedFrom(ObjectKind::LandmarkSet, body->id) : nullptr;
   w.steps.push_back(stepOf("landmarks", "Review the landmarks", landmarks, body ? "the body's landmarks are not found" : "needs a body"));
-  const ProjectObject* measurements = landmarks ? newestFrom(project, ObjectKind::MeasurementSet, landmarks->id) : nullptr;
+  const ProjectObject* measurements = landmarks ? project.newestDerivedFrom(ObjectKind::MeasurementSet, landmarks->id) : nullptr;
   w.steps.push_back(stepOf("measurements", "Measure the body", measurements, landmarks ? "the body is not measured" : "needs landmarks"));
   return w;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <map>
 #include <optional>
 #include <string>
@@ -28,6 +29,10 @@ struct Measurement {
   double valueMm = 0.0;
   MeasurementMethod method = MeasurementMethod::Height;
   std::vector<std::string> landmarks;
+  /// Where the tape lies on the body (mm, the measured mesh's frame), for drawing it: a
+  /// girth's convex envelope as a closed polyline, a breadth's two ends; empty where the
+  /// engine does not record it.
+  std::vector<Eigen::Vector3d> path;
 };
 
 /// A set of body measurements by key (the keys of bodyMeasurementKeys()), and, for those

@@ -44,6 +44,15 @@ class DerivationCache {
 [[nodiscard]] ProjectObject measurementsObject(Project& project, const ProjectObject& body, const ProjectObject& landmarks,
                                                const geom::BodyMeasurement& measured);
 
+/// What was taken of a body: its newest landmarks and the newest measurements from them.
+struct BodyResults {
+  const ProjectObject* landmarks = nullptr;
+  const ProjectObject* measurements = nullptr;
+};
+/// The results of the body `body`, or of the body a landmark or measurement set `body` was
+/// taken from; none where there are none.
+[[nodiscard]] BodyResults resultsOf(const Project& project, std::string_view body);
+
 /// The body data of `object`; throws sartor::InvalidInput naming it when it is not a body with a mesh.
 [[nodiscard]] const Body& bodyOf(const ProjectObject& object);
 

@@ -31,6 +31,9 @@ class Project {
   /// The customer an object belongs to (itself, or one its provenance leads back to), if any.
   [[nodiscard]] const ProjectObject* customerOf(std::string_view id) const;
 
+  /// The newest object of `kind` derived directly from `source`, or none.
+  [[nodiscard]] const ProjectObject* newestDerivedFrom(ObjectKind kind, std::string_view source) const;
+
   /// A new id for an object of `kind` ("body-4"), never given before in this project.
   [[nodiscard]] std::string newId(ObjectKind kind);
   [[nodiscard]] int nextSerial() const { return nextSerial_; }

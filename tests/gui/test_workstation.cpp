@@ -1,0 +1,281 @@
+// The technician's workstation on a project under Xvfb: a body imported is measured, the
+// measurements table shows what `sartor-cli measure` gives for the same file, a value entered
+// by hand is undone and redone, landmarks and a girth are drawn on the body, the project is
+// saved and reopened as it was, unsaved work is asked about and recovered after a crash.
+#include <QAbstractButton>
+#include <QApplication>
+#include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMessageBox>
+#include <QProcess>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QUndoStack>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QtTest>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "body_viewport.hpp"
+#include "main_window.hpp"
+#include "measurements_panel.hpp"
+#include "project_document.hpp"
+#include "project_tree.hpp"
+#include "properties_panel.hpp"
+#include "sartor/core/derivation.hpp"
+#include "sartor/core/recovery.hpp"
+#include "sartor/geom/mannequin.hpp"
+#include "sartor/geom/mesh_io.hpp"
+
+using sartor::gui::DisplayUnit;
+using sartor::gui::MainWindow;
+
+namespace {
+
+QString outputPath(const QString& name) {
+  const QString dir = QStringLiteral(SARTOR_TEST_OUTPUT_DIR);
+  QDir().mkpath(dir);
+  return dir + QLatin1Char('/') + name;
+}
+
+// Answers the next message box with `button` and records its text.
+void answerNextMessageBox(QMessageBox::StandardButton button, QString* text) {
+  QTimer::singleShot(300, [button, text] {
+    for (QWidget* w : QApplication::topLevelWidgets()) {
+      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) {
+        if (text) *text = box->text();
+        box->button(button)->click();
+        return;
+      }
+    }
+  });
+}
+
+// The values (mm) of a column of the measurements table, by key.
+std::map<QString, double> tableValues(const sartor::gui::MeasurementsPanel& panel) {
+  std::map<QString, double> values;
+  const double per = sartor::gui::millimetresPer(panel.unit());
+  for (int r = 0; r < panel.table()->rowCount(); ++r) {
+    bool ok = false;
+    const double v = panel.table()->item(r, 1)->text().toDouble(&ok);
+    if (ok) values[panel.table()->item(r, 0)->data(Qt::UserRole).toString()] = v * per;
+  }
+  return values;
+}
+
+bool importInto(MainWindow& window, const QString& path) {
+  QSignalSpy done(&window, &MainWindow::jobFinished);
+  window.importBody(path);
+  if (!done.wait(60000)) return false;
+  return done.front().front().toBool();
+}
+
+}  // namespace
+
+class WorkstationTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir_.path());
+    body_ = dir_.filePath(QStringLiteral("customer.ply"));
+    sartor::geom::writeMesh(body_.toStdString(), sartor::geom::buildMannequin(sartor::geom::defaultMannequin(sartor::geom::Sex::Female)));
+  }
+
+  void anImportedBodyShowsTheMeasurementsThatMeasureGives() {
+    MainWindow window;
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(importInto(window, body_));
+    const sartor::core::Project& project = window.document()->project();
+    QCOMPARE(project.objects().size(), size_t(3));  // body, landmarks, measurements
+    QVERIFY(window.document()->isModified());
+    QVERIFY(window.windowTitle().contains(QStringLiteral("Untitled")));
+    auto* panel = window.measurementsPanel();
+    panel->setUnit(DisplayUnit::Millimetre);
+    // `sartor-cli measure` on the same file: the truth the table must show.
+    QProcess cli;
+    cli.start(QStringLiteral(SARTOR_CLI), {QStringLiteral("measure"), body_, QStringLiteral("--format"), QStringLiteral("json")});
+    QVERIFY(cli.waitForFinished(60000));
+    QCOMPARE(cli.exitCode(), 0);
+    const QJsonObject truth = QJsonDocument::fromJson(cli.readAllStandardOutput()).object()[QStringLiteral("measurements")].toObject();
+    QVERIFY(truth.size() > 25);
+    const auto shown = tableValues(*panel);
+    double worst = 0.0;
+    for (const QString& key : truth.keys()) {
+      const double v = truth[key].toObject()[QStringLiteral("value_mm")].toDouble();
+      QVERIFY2(shown.count(key), qPrintable(key + QStringLiteral(" is not in the table")));
+      worst = std::max(worst, std::abs(shown.at(key) - v));
+    }
+    qInfo("%d measurements in the table, largest difference from `measure`: %.3f mm (the table shows 0.1 mm)", static_cast<int>(truth.size()), worst);
+    QVERIFY(worst <= 0.05 + 1e-9);
+    // In centimetres, the same values.
+    panel->setUnit(DisplayUnit::Centimetre);
+    const auto inCm = tableValues(*panel);
+    QVERIFY(std::abs(inCm.at(QStringLiteral("waist_girth")) - shown.at(QStringLiteral("waist_girth"))) <= 0.05);
+    // The tree holds the body with its results under it; the properties show the body's size.
+    QCOMPARE(window.projectTree()->topLevelItemCount(), 1);
+    QCOMPARE(window.projectTree()->topLevelItem(0)->childCount(), 2);  // its landmarks, its measurements
+    window.selectObject(QString::fromStdString(project.ofKind(sartor::core::ObjectKind::Body).front()->id));
+    QVERIFY(window.propertiesPanel()->valueOf(QStringLiteral("Triangles")).size() > 0);
+  }
+
+  void aValueEnteredByHandIsUndoneAndRedone() {
+    MainWindow window;
+    window.show();
+    QVERIFY(importInto(window, body_));
+    auto* panel = window.measurementsPanel();
+    panel->setUnit(DisplayUnit::Centimetre);
+    const int row = panel->rowOf(QStringLiteral("waist_girth"));
+    QVERIFY(row >= 0);
+    const QString computed = panel->table()->item(row, 1)->text();
+    panel->table()->item(row, 1)->setText(QStringLiteral("75.5"));  // as typed, in cm
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 1)->text(), QStringLiteral("75.50"));
+    QVERIFY(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 3)->text().startsWith(QStringLiteral("manual")));
+    const auto* set = window.document()->project().ofKind(sartor::core::ObjectKind::MeasurementSet).front()->as<sartor::core::Measurements>();
+    QCOMPARE(set->overrides.at("waist_girth"), 755.0);
+    window.undoStack()->undo();
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 1)->text(), computed);
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 3)->text(), QStringLiteral("computed"));
+    window.undoStack()->redo();
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 1)->text(), QStringLiteral("75.50"));
+    // Not a number: nothing changes.
+    const int commands = window.undoStack()->count();
+    panel->table()->item(panel->rowOf(QStringLiteral("hip_girth")), 1)->setText(QStringLiteral("wide"));
+    QCOMPARE(window.undoStack()->count(), commands);
+  }
+
+  void landmarksAndAGirthAreDrawnOnTheBody() {
+    MainWindow window;
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(importInto(window, body_));
+    const sartor::core::Project& project = window.document()->project();
+    const auto* landmarks = project.ofKind(sartor::core::ObjectKind::LandmarkSet).front()->as<sartor::core::Landmarks>();
+    QCOMPARE(window.viewport()->nLandmarks(), landmarks->set.found.size());
+    const QImage before = window.viewport()->grabViewport();
+    QVERIFY(window.drawMeasurement(QStringLiteral("waist_girth")));
+    QTest::qWait(200);
+    const QImage image = window.viewport()->grabViewport();
+    QVERIFY(image.save(outputPath(QStringLiteral("workstation_landmarks_waist_girth.png"))));
+    QVERIFY(window.grab().save(outputPath(QStringLiteral("workstation_whole.png"))));
+    // Not blank: the body's warm skin, the landmarks' green, and the tape's blue where it was not before.
+    int skin = 0, green = 0, tape = 0, tapeBefore = 0;
+    for (int y = 0; y < image.height(); ++y) {
+      for (int x = 0; x < image.width(); ++x) {
+        const QColor c = image.pixelColor(x, y), b = before.pixelColor(x, y);
+        if (c.red() - c.blue() > 25 && c.green() < c.red()) ++skin;
+        if (c.green() > 150 && c.green() > c.red() + 40 && c.green() > c.blue() + 60) ++green;
+        if (c.blue() > 180 && c.blue() > c.red() + 100) ++tape;
+        if (b.blue() > 180 && b.blue() > b.red() + 100) ++tapeBefore;
+      }
+    }
+    qInfo("viewport %dx%d: skin %d px, landmark marks %d px, tape %d px (%d before it was drawn)", image.width(), image.height(), skin, green, tape, tapeBefore);
+    QVERIFY(skin > 5000);
+    QVERIFY(green > 50);
+    QVERIFY(tape > tapeBefore + 50);
+    // The drawing is the engine's: the tape's length is the girth.
+    const auto& waist = project.ofKind(sartor::core::ObjectKind::MeasurementSet).front()->as<sartor::core::Measurements>()->computed.values.at("waist_girth");
+    double length = 0.0;
+    for (size_t i = 1; i < waist.path.size(); ++i) length += (waist.path[i] - waist.path[i - 1]).norm();
+    qInfo("waist girth %.2f mm, its drawn tape %.2f mm", waist.valueMm, length);
+    QVERIFY(std::abs(length - waist.valueMm) < 0.5);
+  }
+
+  void aSavedProjectReopensAsItWas() {
+    const QString file = dir_.filePath(QStringLiteral("Ann.sartor"));
+    std::map<QString, double> values;
+    {
+      MainWindow window;
+      window.show();
+      QVERIFY(importInto(window, body_));
+      window.measurementsPanel()->setUnit(DisplayUnit::Millimetre);
+      values = tableValues(*window.measurementsPanel());
+      QVERIFY(window.saveProjectAs(file));
+      QVERIFY(!window.document()->isModified());
+      QVERIFY(!window.isWindowModified());
+      QVERIFY(window.windowTitle().contains(QStringLiteral("Ann.sartor")));
+      QCOMPARE(window.recentFiles().front(), QFileInfo(file).absoluteFilePath());
+    }
+    MainWindow reopened;
+    reopened.show();
+    QVERIFY(reopened.openFile(file, false));
+    QCOMPARE(reopened.document()->project().objects().size(), size_t(3));
+    reopened.measurementsPanel()->setUnit(DisplayUnit::Millimetre);
+    const auto again = tableValues(*reopened.measurementsPanel());
+    QCOMPARE(again.size(), values.size());
+    for (const auto& [key, v] : values) QCOMPARE(again.at(key), v);
+    // A file that is not a project: said, and the open project kept.
+    QString said;
+    answerNextMessageBox(QMessageBox::Ok, &said);
+    QVERIFY(!reopened.openFile(body_ + QStringLiteral(".sartor"), false));
+    QVERIFY2(said.contains(QStringLiteral(".sartor")), qPrintable(said));
+    QCOMPARE(reopened.document()->project().objects().size(), size_t(3));
+  }
+
+  void closingWithUnsavedChangesAsksFirst() {
+    MainWindow window;
+    window.show();
+    QVERIFY(importInto(window, body_));
+    QString asked;
+    answerNextMessageBox(QMessageBox::Cancel, &asked);
+    QVERIFY(!window.close());
+    QVERIFY(window.isVisible());
+    QVERIFY2(asked.contains(QStringLiteral("not saved")), qPrintable(asked));
+    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    QVERIFY(window.close());
+  }
+
+  void unsavedWorkOfAProgramThatCrashedIsRecovered() {
+    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery");
+    QDir(folder).removeRecursively();
+    sartor::core::Project project;
+    {
+      MainWindow window;
+      QVERIFY(importInto(window, body_));
+      project = window.document()->project();
+    }
+    // Another program autosaves that work and dies.
+    const pid_t child = fork();
+    QVERIFY(child >= 0);
+    if (child == 0) {
+      sartor::core::RecoveryStore(folder.toStdString()).write(project, (dir_.path() + QStringLiteral("/lost.sartor")).toStdString());
+      _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    MainWindow window;
+    window.show();
+    const auto copies = window.recoverableWork();
+    QCOMPARE(copies.size(), size_t(1));
+    QVERIFY(window.recover(copies.front()));
+    QVERIFY(window.document()->project() == project);
+    QVERIFY(window.document()->isModified());  // recovered work is unsaved until saved
+    QCOMPARE(window.document()->filePath(), dir_.path() + QStringLiteral("/lost.sartor"));
+    QVERIFY(window.recoverableWork().empty());
+    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    window.close();
+  }
+
+ private:
+  QTemporaryDir dir_;
+  QString body_;
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("SartorTest"));
+  QApplication::setApplicationName(QStringLiteral("SartorWorkstationTest"));
+  QStandardPaths::setTestModeEnabled(true);  // the recovery folder under ~/.qttest
+  WorkstationTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_workstation.moc"
