@@ -3,6 +3,7 @@
 # fails unless the zipcmp, zipmerge and ziptool packages are installed too.
 pkg_check_modules(libzip REQUIRED IMPORTED_TARGET libzip>=1.7)
 add_library(sartor_core
+  src/capture.cpp
   src/command.cpp
   src/customer_data.cpp
   src/demo.cpp

@@ -3,6 +3,7 @@ add_library(sartor_gui_lib STATIC
   about_dialog.cpp
   background_job.cpp
   body_viewport.cpp
+  capture_wizard.cpp
   main_window.cpp
   main_window_project.cpp
   measurements_panel.cpp

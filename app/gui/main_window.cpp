@@ -87,6 +87,7 @@ void MainWindow::createMenus() {
   file->addAction(tr("&Save"), this, &MainWindow::saveProject)->setShortcut(QKeySequence::Save);
   file->addAction(tr("Save &As…"), this, &MainWindow::saveAsDialog)->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
+  file->addAction(tr("&Capture Customer…"), this, &MainWindow::captureCustomer)->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+C")));
   file->addAction(tr("&Import Body…"), this, &MainWindow::importDialog)->setShortcut(QKeySequence(QStringLiteral("Ctrl+I")));
   file->addAction(tr("&View Body File…"), this, &MainWindow::openBodyDialog);
   file->addAction(tr("&Standard Mannequin"), this, &MainWindow::showSampleBody);

@@ -85,6 +85,9 @@ class MainWindow : public QMainWindow {
   bool saveProjectAs(const QString& path);
   /// Shows the object (its body in the viewport, its measurements, its properties).
   void selectObject(const QString& id);
+  /// The capture wizard (File ▸ Capture Customer): modal; the body it made is shown and the
+  /// project saved when it finishes.
+  void captureCustomer();
   /// Draws a measurement of the shown body's set on the body (its tape and raw section);
   /// returns whether there was something to draw.
   bool drawMeasurement(const QString& key);

@@ -13,6 +13,7 @@
 #include <QUndoStack>
 
 #include "background_job.hpp"
+#include "capture_wizard.hpp"
 #include "body_viewport.hpp"
 #include "main_window.hpp"
 #include "measurements_panel.hpp"
@@ -131,6 +132,13 @@ void MainWindow::selectObject(const QString& id) {
     for (const auto& [name, l] : results.landmarks->as<core::Landmarks>()->set.found) markers.push_back({name, l.position, l.confidence});
   }
   viewport_->setLandmarks(markers);
+}
+
+void MainWindow::captureCustomer() {
+  CaptureWizard wizard(*document_, this);
+  const int result = wizard.exec();
+  if (!wizard.bodyId().isEmpty()) selectObject(wizard.bodyId());
+  if (result == QDialog::Accepted) saveProject();  // into the customer's project
 }
 
 bool MainWindow::maybeSave() {

@@ -8,7 +8,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMessageBox>
+#include <QLabel>
 #include <QProcess>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
@@ -21,6 +23,7 @@
 #include <unistd.h>
 
 #include "body_viewport.hpp"
+#include "capture_wizard.hpp"
 #include "main_window.hpp"
 #include "measurements_panel.hpp"
 #include "project_document.hpp"
@@ -28,6 +31,7 @@
 #include "properties_panel.hpp"
 #include "sartor/core/derivation.hpp"
 #include "sartor/core/recovery.hpp"
+#include "sartor/core/workflow.hpp"
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
@@ -230,6 +234,81 @@ class WorkstationTest : public QObject {
     QVERIFY2(asked.contains(QStringLiteral("not saved")), qPrintable(asked));
     answerNextMessageBox(QMessageBox::Discard, nullptr);
     QVERIFY(window.close());
+  }
+
+  // The technician's flow end to end on the synthetic sensor: customer and consent, device,
+  // live depth, capture, reconstruction, review; saved, reopened, and measured as
+  // `sartor-cli measure` measures the reconstructed body's file.
+  void theCaptureWizardRunsEndToEndOnTheSyntheticSensor() {
+    const QString file = dir_.filePath(QStringLiteral("captured.sartor"));
+    std::map<QString, double> shown;
+    QString bodyFile = dir_.filePath(QStringLiteral("reconstructed.ply"));
+    {
+      MainWindow window;
+      window.show();
+      sartor::gui::CaptureWizard wizard(*window.document(), &window);
+      wizard.show();
+      wizard.setCustomer(QStringLiteral("Ann Example"), QString());
+      QString refused;
+      answerNextMessageBox(QMessageBox::Ok, &refused);
+      wizard.next();
+      QVERIFY2(refused.contains(QStringLiteral("consent")), qPrintable(refused));
+      QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kCustomer));  // no consent, no capture
+      wizard.setCustomer(QStringLiteral("Ann Example"), QStringLiteral("capture and keep body measurements"));
+      wizard.next();
+      QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kDevice));
+      QVERIFY(!wizard.customerId().isEmpty());
+      wizard.setSyntheticTurntable(12, 2);
+      wizard.next();
+      QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kPreview));
+      const QLabel* preview = wizard.currentPage()->findChild<QLabel*>();
+      QVERIFY(preview && !preview->pixmap(Qt::ReturnByValue).isNull());
+      QVERIFY(wizard.grab().save(outputPath(QStringLiteral("capture_wizard_preview.png"))));
+      wizard.next();
+      QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kCapture));
+      QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());  // nothing captured yet
+      QSignalSpy captured(&wizard, &sartor::gui::CaptureWizard::captureFinished);
+      wizard.currentPage()->findChild<QPushButton*>()->click();
+      QVERIFY(captured.wait(60000));
+      QVERIFY(captured.front().front().toBool());
+      QVERIFY(wizard.button(QWizard::NextButton)->isEnabled());
+      QSignalSpy reconstructed(&wizard, &sartor::gui::CaptureWizard::reconstructionFinished);
+      wizard.next();
+      QVERIFY(reconstructed.wait(120000));
+      QVERIFY(reconstructed.front().front().toBool());
+      wizard.next();
+      QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kReview));
+      QVERIFY(wizard.measurementTable()->rowCount() > 25);
+      QVERIFY(wizard.grab().save(outputPath(QStringLiteral("capture_wizard_review.png"))));
+      wizard.accept();
+      window.selectObject(wizard.bodyId());
+      QVERIFY(window.saveProjectAs(file));
+      sartor::geom::writeMesh(bodyFile.toStdString(), *sartor::core::bodyOf(window.document()->project().at(wizard.bodyId().toStdString())).mesh);
+    }
+    MainWindow reopened;
+    reopened.show();
+    QVERIFY(reopened.openFile(file, false));
+    const sartor::core::Project& p = reopened.document()->project();
+    QCOMPARE(p.ofKind(sartor::core::ObjectKind::Customer).size(), size_t(1));
+    QCOMPARE(p.ofKind(sartor::core::ObjectKind::CaptureSession).front()->as<sartor::core::CaptureSession>()->frames, 24);
+    const auto steps = sartor::core::captureWorkflow(p, p.ofKind(sartor::core::ObjectKind::Customer).front()->id).steps;
+    for (size_t i = 2; i < steps.size(); ++i) QVERIFY2(steps[i].state == sartor::core::StepState::Done, steps[i].name.c_str());
+    reopened.measurementsPanel()->setUnit(DisplayUnit::Millimetre);
+    shown = tableValues(*reopened.measurementsPanel());
+    QProcess cli;
+    cli.start(QStringLiteral(SARTOR_CLI), {QStringLiteral("measure"), bodyFile, QStringLiteral("--format"), QStringLiteral("json")});
+    QVERIFY(cli.waitForFinished(60000));
+    const QJsonObject truth = QJsonDocument::fromJson(cli.readAllStandardOutput()).object()[QStringLiteral("measurements")].toObject();
+    QVERIFY(truth.size() > 25);
+    double worst = 0.0;
+    for (const QString& key : truth.keys()) {
+      QVERIFY2(shown.count(key), qPrintable(key));
+      worst = std::max(worst, std::abs(shown.at(key) - truth[key].toObject()[QStringLiteral("value_mm")].toDouble()));
+    }
+    qInfo("the reconstruction's %d measurements in the reopened project: within %.3f mm of `measure` on its file", static_cast<int>(truth.size()), worst);
+    QVERIFY(worst <= 0.05 + 1e-9);
+    QVERIFY(reopened.drawMeasurement(QStringLiteral("hip_girth")));
+    QVERIFY(reopened.viewport()->grabViewport().save(outputPath(QStringLiteral("capture_reconstruction_hip_girth.png"))));
   }
 
   void unsavedWorkOfAProgramThatCrashedIsRecovered() {

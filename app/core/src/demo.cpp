@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "sartor/core/build_info.hpp"
+#include "sartor/core/capture.hpp"
 #include "sartor/core/derivation.hpp"
 #include "sartor/core/edits.hpp"
 #include "sartor/core/project_file.hpp"
@@ -94,21 +95,11 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
     // The body standing on a turntable before a column of two synthetic sensors 1.5 m away,
     // and the views fused back into a body.
     const auto start = std::chrono::steady_clock::now();
-    progress.report(0.35, "capturing the body on a turntable");
-    scan::SyntheticSensorOptions sensorOptions;
-    sensorOptions.colour = sensorOptions.infrared = false;
-    const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(body), sensorOptions.intrinsics, 24, 1500.0, 2);
-    const auto captured = scan::captureTurntable(sensorOptions, scan::prepareForRendering(scan::standingOnFloor(body)), framed);
-    // The capture as a session folder, kept in the demo project with the body made from it.
     const auto sessionFolder = report.folder / "capture";
     std::filesystem::remove_all(sessionFolder);
-    {
-      scan::SessionWriter writer(sessionFolder, {"synth://turntable", "synthetic turntable, two sensors", sensorOptions.intrinsics});
-      for (const auto& v : captured) {
-        const int view = writer.addView({v.cameraPoseInSubject, v.angle * 180.0 / 3.14159265358979323846, "sensor " + std::to_string(v.sensor), {}});
-        writer.addFrame(view, v.frame);
-      }
-    }
+    CaptureOptions capture;
+    capture.subject = std::make_shared<const geom::TriangleMesh>(body);
+    const scan::CaptureSession session = captureSession(capture, sessionFolder, progress.subRange(0.33, 0.4));
     report.outputs.push_back({sessionFolder, "the turntable capture: session.json and its 16-bit PNG depth frames"});
     edits.push(addCapture(project, sessionFolder, customer, std::nullopt, "Turntable capture"));
     edits.push(reconstructCapture(project, project.objects().back().id, nlohmann::json::object(), progress.subRange(0.4, 0.75)));
@@ -117,7 +108,7 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
     const auto scanPath = report.folder / "scan.ply";
     geom::writeMesh(scanPath, reconstructed);
     report.outputs.push_back({scanPath, "the body reconstructed from 24 synthetic turntable views by two sensors (TSDF), PLY (millimetres)"});
-    report.scan.made = true, report.scan.views = framed.turntable.steps, report.scan.frames = static_cast<int>(captured.size()), report.scan.nFaces = reconstructed.nFaces();
+    report.scan.made = true, report.scan.views = capture.turntableSteps, report.scan.frames = static_cast<int>(session.nFrames()), report.scan.nFaces = reconstructed.nFaces();
     report.scan.statureMm = geom::boundingBox(reconstructed).max().y();
     progress.report(0.75, "measuring the scan's sections");
     int count = 0;

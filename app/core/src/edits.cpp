@@ -26,7 +26,7 @@ std::unique_ptr<Command> addObjects(const Project& project, std::vector<ProjectO
   });
 }
 
-std::unique_ptr<Command> addCustomer(Project& project, const std::string& name, std::optional<Consent> consent) {
+std::unique_ptr<Command> addCustomer(const Project& project, const std::string& name, std::optional<Consent> consent) {
   if (name.empty()) throw InvalidInput("a customer needs a name");
   return ObjectsEdit::make("Add customer " + name, project, [&](Project& p) {
     ProjectObject o;

@@ -18,7 +18,7 @@ namespace sartor::core {
 [[nodiscard]] std::unique_ptr<Command> addObjects(const Project& project, std::vector<ProjectObject> objects, std::string text);
 
 /// A new customer; `consent` may be recorded later.
-[[nodiscard]] std::unique_ptr<Command> addCustomer(Project& project, const std::string& name, std::optional<Consent> consent = std::nullopt);
+[[nodiscard]] std::unique_ptr<Command> addCustomer(const Project& project, const std::string& name, std::optional<Consent> consent = std::nullopt);
 
 [[nodiscard]] std::unique_ptr<Command> renameObject(const Project& project, const std::string& id, const std::string& name);
 
