@@ -11,7 +11,9 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <QMouseEvent>
 #include <vtkCellArray.h>
+#include <vtkCellPicker.h>
 #include <vtkGlyph3D.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -20,6 +22,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "mesh_to_vtk.hpp"
 
@@ -53,9 +56,15 @@ BodyViewport::BodyViewport(QWidget* parent)
 BodyViewport::~BodyViewport() = default;
 
 void BodyViewport::setLandmarks(const std::vector<LandmarkMarker>& landmarks) {
-  nLandmarks_ = landmarks.size();
+  markers_ = landmarks;
+  dragging_.reset();
+  drawLandmarks();
+}
+
+void BodyViewport::drawLandmarks() {
+  nLandmarks_ = markers_.size();
   if (landmarks_) renderer_->RemoveActor(landmarks_), landmarks_ = nullptr;
-  if (landmarks.empty()) {
+  if (markers_.empty()) {
     window_->Render();
     return;
   }
@@ -64,7 +73,7 @@ void BodyViewport::setLandmarks(const std::vector<LandmarkMarker>& landmarks) {
   auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colours->SetNumberOfComponents(3);
   colours->SetName("confidence");
-  for (const LandmarkMarker& l : landmarks) {
+  for (const LandmarkMarker& l : markers_) {
     points->InsertNextPoint(l.position.x(), l.position.y(), l.position.z());
     const double c = std::clamp(l.confidence, 0.0, 1.0);
     const unsigned char rgb[3] = {static_cast<unsigned char>(255 * (1.0 - c) + 40 * c), static_cast<unsigned char>(170 + 40 * c),
@@ -87,9 +96,86 @@ void BodyViewport::setLandmarks(const std::vector<LandmarkMarker>& landmarks) {
   mapper->SetInputConnection(glyphs->GetOutputPort());
   landmarks_ = vtkSmartPointer<vtkActor>::New();
   landmarks_->SetMapper(mapper);
+  landmarks_->PickableOff();  // a drag picks the body under them
   renderer_->AddActor(landmarks_);
   window_->Render();
   update();
+}
+
+Eigen::Vector2d BodyViewport::toDisplay(const Eigen::Vector3d& world) {
+  renderer_->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);
+  renderer_->WorldToDisplay();
+  double d[3];
+  renderer_->GetDisplayPoint(d);
+  return {d[0], d[1]};
+}
+
+std::optional<QPointF> BodyViewport::screenPositionOf(const std::string& name) {
+  for (const LandmarkMarker& m : markers_) {
+    if (m.name != name) continue;
+    const Eigen::Vector2d d = toDisplay(m.position);
+    const double ratio = devicePixelRatioF();
+    return QPointF(d.x() / ratio, (window_->GetSize()[1] - 1 - d.y()) / ratio);
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::Vector3d> BodyViewport::surfacePointAt(const QPointF& at) {
+  const double ratio = devicePixelRatioF();
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.0005);
+  picker->PickFromListOn();
+  picker->AddPickList(actor_);
+  if (!picker->Pick(at.x() * ratio, window_->GetSize()[1] - 1 - at.y() * ratio, 0.0, renderer_)) return std::nullopt;
+  double p[3];
+  picker->GetPickPosition(p);
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+void BodyViewport::mousePressEvent(QMouseEvent* event) {
+  if (event->button() == Qt::LeftButton && event->modifiers() == Qt::NoModifier && !markers_.empty()) {
+    // The nearest marker within 12 px of the press, if any: a drag of it, not of the camera.
+    constexpr double kReach = 12.0;
+    double best = kReach;
+    for (size_t i = 0; i < markers_.size(); ++i) {
+      if (const auto at = screenPositionOf(markers_[i].name)) {
+        const double d = std::hypot(at->x() - event->localPos().x(), at->y() - event->localPos().y());
+        if (d < best) best = d, dragging_ = i;
+      }
+    }
+    if (dragging_) {
+      dragMoved_ = false;
+      setCursor(Qt::ClosedHandCursor);
+      event->accept();
+      return;
+    }
+  }
+  QVTKOpenGLNativeWidget::mousePressEvent(event);
+}
+
+void BodyViewport::mouseMoveEvent(QMouseEvent* event) {
+  if (!dragging_) {
+    QVTKOpenGLNativeWidget::mouseMoveEvent(event);
+    return;
+  }
+  if (const auto p = surfacePointAt(event->localPos())) {
+    markers_[*dragging_].position = *p;
+    dragMoved_ = true;
+    drawLandmarks();
+  }
+  event->accept();
+}
+
+void BodyViewport::mouseReleaseEvent(QMouseEvent* event) {
+  if (!dragging_) {
+    QVTKOpenGLNativeWidget::mouseReleaseEvent(event);
+    return;
+  }
+  const LandmarkMarker marker = markers_[*dragging_];
+  dragging_.reset();
+  unsetCursor();
+  event->accept();
+  if (dragMoved_) emit landmarkDragged(QString::fromStdString(marker.name), marker.position);
 }
 
 namespace {

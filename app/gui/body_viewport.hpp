@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ struct LandmarkMarker {
 enum class ViewPreset { Front, Back, Left, Right, Top };
 
 /// The 3D viewport: one lit body, orbit (left drag), pan (middle drag or Shift+left),
-/// zoom (wheel or right drag), and the view presets.
+/// zoom (wheel or right drag), and the view presets. A landmark marker dragged with the left
+/// button slides over the body's surface and is reported where it was let go.
 class BodyViewport : public QVTKOpenGLNativeWidget {
   Q_OBJECT
 
@@ -36,6 +38,8 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
 
   /// Shows `mesh` (mm, project frame) in place of what was shown, and frames it.
   void setBody(const geom::TriangleMesh& mesh);
+  /// Where a landmark's marker is on the screen (widget pixels), if it is marked.
+  [[nodiscard]] std::optional<QPointF> screenPositionOf(const std::string& name);
   /// Marks the landmarks on the body (none: no marks).
   void setLandmarks(const std::vector<LandmarkMarker>& landmarks);
   [[nodiscard]] size_t nLandmarks() const { return nLandmarks_; }
@@ -51,7 +55,20 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
   [[nodiscard]] QImage grabViewport();
   [[nodiscard]] vtkRenderer* renderer() const { return renderer_; }
 
+ signals:
+  /// A landmark's marker was dragged over the body and let go at `position` (mm).
+  void landmarkDragged(const QString& name, const Eigen::Vector3d& position);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+
  private:
+  void drawLandmarks();
+  [[nodiscard]] Eigen::Vector2d toDisplay(const Eigen::Vector3d& world);
+  [[nodiscard]] std::optional<Eigen::Vector3d> surfacePointAt(const QPointF& widgetPosition);
+
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
@@ -60,6 +77,9 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
   vtkSmartPointer<vtkActor> tape_;
   vtkSmartPointer<vtkActor> section_;
   size_t nLandmarks_ = 0;
+  std::vector<LandmarkMarker> markers_;
+  std::optional<size_t> dragging_;  // the marker being dragged
+  bool dragMoved_ = false;
 };
 
 }  // namespace sartor::gui

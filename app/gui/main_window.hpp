@@ -143,6 +143,7 @@ class MainWindow : public QMainWindow {
   MeasurementsPanel* measurements_ = nullptr;
   QString shownBody_;  // the project body in the viewport
   QString bodyTitle_;  // what the viewport shows, for the title
+  QString shownLandmarks_;  // the landmark set marked on it
   bool busy_ = false;  // a background job runs
   QMenu* recentMenu_ = nullptr;
   QLabel* bodyStatus_ = nullptr;

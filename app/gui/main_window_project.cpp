@@ -70,6 +70,15 @@ void MainWindow::createDocks() {
   connect(measurements_, &MeasurementsPanel::unitChanged, this, [this] { saveSettings(); });
   connect(measurements_, &MeasurementsPanel::exportRequested, this, &MainWindow::exportMeasurementsDialog);
   connect(measurements_, &MeasurementsPanel::measurementSelected, this, [this](const QString&, const QString& key) { drawMeasurement(key); });
+  connect(viewport_, &BodyViewport::landmarkDragged, this, [this](const QString& name, const Eigen::Vector3d& position) {
+    if (shownLandmarks_.isEmpty()) return;
+    try {
+      document_->push(core::moveLandmark(document_->project(), shownLandmarks_.toStdString(), name.toStdString(), position));
+      statusBar()->showMessage(tr("Moved %1: the measurements taken from it follow").arg(name), 5000);
+    } catch (const std::exception& e) {
+      QMessageBox::warning(this, tr("Cannot move the landmark"), QString::fromStdString(e.what()));
+    }
+  });
 }
 
 bool MainWindow::drawMeasurement(const QString& key) {
@@ -128,6 +137,7 @@ void MainWindow::selectObject(const QString& id) {
     shownBody_ = bodyId;
   }
   std::vector<LandmarkMarker> markers;
+  shownLandmarks_ = results.landmarks ? QString::fromStdString(results.landmarks->id) : QString();
   if (results.landmarks) {
     for (const auto& [name, l] : results.landmarks->as<core::Landmarks>()->set.found) markers.push_back({name, l.position, l.confidence});
   }

@@ -4,9 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 
 #include "sartor/core/derivation.hpp"
+#include "sartor/core/edits.hpp"
 #include "sartor/core/project_file.hpp"
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/mannequin.hpp"
@@ -65,6 +67,29 @@ void BM_SaveProjectWithAMillionTriangleBody(benchmark::State& state) {
 }
 BENCHMARK(BM_SaveProjectWithAMillionTriangleBody)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// A landmark dragged on the million-triangle body: the command that moves it and re-takes
+// the measurements from it (the waist's side: the waist height and the waist girth, a new
+// section of the whole body), made and done. The target: under 50 ms.
+void BM_LandmarkDragOnAMillionTriangleBody(benchmark::State& state) {
+  core::Project p = project();
+  const std::string landmarks = p.ofKind(core::ObjectKind::LandmarkSet).front()->id;
+  const Eigen::Vector3d start = p.at(landmarks).as<core::Landmarks>()->set.found.at("waist_side_left").position;
+  int step = 0;
+  size_t retaken = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d to = start + Eigen::Vector3d(0, (step++ % 2 ? 5.0 : -5.0), 0);
+    auto command = core::moveLandmark(p, landmarks, "waist_side_left", to);
+    command->redo(p);
+    benchmark::DoNotOptimize(p);
+    retaken = 0;
+    for (const auto& [key, m] : p.ofKind(core::ObjectKind::MeasurementSet).front()->as<core::Measurements>()->computed.values) {
+      retaken += std::find(m.landmarks.begin(), m.landmarks.end(), "waist_side_left") != m.landmarks.end();
+    }
+  }
+  state.counters["measurements_from_it"] = static_cast<double>(retaken);
+}
+BENCHMARK(BM_LandmarkDragOnAMillionTriangleBody)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 // Inside the load: the body's binary PLY decoded from memory.
 void BM_DecodeAMillionTrianglePly(benchmark::State& state) {
   const std::string bytes = geom::plyBytes(*core::bodyOf(*project().ofKind(core::ObjectKind::Body).front()).mesh);
@@ -81,6 +106,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   std::filesystem::remove(file());
-  std::printf("target: a project with a 1,000,000-triangle body and its measurements loaded into the document in under 1 s\n");
+  std::printf("targets: a project with a 1,000,000-triangle body and its measurements loaded into the document in under 1 s; "
+              "a landmark drag re-taking the measurements from it in under 50 ms\n");
   return 0;
 }

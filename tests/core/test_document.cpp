@@ -24,7 +24,11 @@ namespace {
 // The whole document as text: any difference in any field shows.
 std::string dump(const Project& p) { return projectJson(p).dump(1); }
 
-const ProjectObject& last(const Project& p, ObjectKind kind) { return *p.ofKind(kind).back(); }
+// The newest object of `kind`, or the one `back` before it.
+const ProjectObject& last(const Project& p, ObjectKind kind, size_t back = 0) {
+  const auto all = p.ofKind(kind);
+  return *all[all.size() - 1 - back];
+}
 
 class Document : public ::testing::Test {
  protected:
@@ -70,12 +74,13 @@ TEST_F(Document, UndoOfEveryCommandRestoresTheDocumentExactly) {
   pushAndCheckUndo(overrideMeasurement(project_, measurements, "waist_girth", std::nullopt));
   pushAndCheckUndo(moveLandmark(project_, landmarks, "cervicale", project_.at(landmarks).as<Landmarks>()->set.found.at("cervicale").position +
                                                                    Eigen::Vector3d(0, 6, -2)));
-  pushAndCheckUndo(recompute(project_));
   pushAndCheckUndo(addMannequin(project_, {geom::Sex::Female, measurements, 0.0, {}}));
+  pushAndCheckUndo(overrideMeasurement(project_, measurements, "hip_girth", 1010.0));  // the mannequin goes stale
+  pushAndCheckUndo(recompute(project_));
   pushAndCheckUndo(removeObjects(project_, {last(project_, ObjectKind::Body).id}));
   pushAndCheckUndo(setConsent(project_, customer, std::nullopt));
   pushAndCheckUndo(deleteCustomer(project_, customer));
-  EXPECT_EQ(checked_, 14);
+  EXPECT_EQ(checked_, 15);
   // And all the way back: the empty document.
   while (stack_.canUndo()) stack_.undo();
   EXPECT_TRUE(project_ == Project{});
@@ -106,13 +111,45 @@ TEST_F(Document, AChangeMakesWhatWasDerivedFromItStaleAndRecomputeTakesItInOrder
   std::printf("waist asked %.1f mm, the recomputed mannequin's %.1f mm (error %+.2f mm)\n", waist + 40.0, fitted, fitted - waist - 40.0);
   EXPECT_NEAR(fitted, waist + 40.0, 2.0);
 
-  // A landmark moved by hand: recompute keeps it where it was put.
-  const std::string landmarks = last(project_, ObjectKind::LandmarkSet).id;
-  const Eigen::Vector3d moved = project_.at(landmarks).as<Landmarks>()->set.found.at("acromion_left").position + Eigen::Vector3d(4, -3, 0);
-  stack_.push(moveLandmark(project_, landmarks, "acromion_left", moved));
-  EXPECT_EQ(recomputeOrder(project_), std::vector<std::string>{mannequinMeasurements});
+  // A landmark moved by hand: what was taken from it is taken again at once (the shoulder
+  // width between the acromions as moved: the closed form), nothing goes stale, and a
+  // recompute keeps the landmark where it was put and the measurement taken from it.
+  const auto shoulder = [&] { return project_.at(mannequinMeasurements).as<Measurements>()->computed.values.at("shoulder_width").valueMm; };
+  const auto& found = project_.at(mannequinLandmarks).as<Landmarks>()->set.found;
+  const Eigen::Vector3d moved = found.at("acromion_left").position + Eigen::Vector3d(7, -3, 0);
+  const Eigen::Vector3d right = found.at("acromion_right").position;
+  stack_.push(moveLandmark(project_, mannequinLandmarks, "acromion_left", moved));
+  EXPECT_NEAR(shoulder(), std::abs(moved.x() - right.x()), 1e-9);
+  EXPECT_TRUE(recomputeOrder(project_).empty());
+  stack_.push(overrideMeasurement(project_, measurements, "waist_girth", waist + 30.0));
   stack_.push(recompute(project_));
-  EXPECT_EQ(project_.at(landmarks).as<Landmarks>()->set.found.at("acromion_left").position, moved);
+  EXPECT_EQ(project_.at(mannequinLandmarks).as<Landmarks>()->set.found.at("acromion_left").position, moved);
+  EXPECT_NEAR(shoulder(), std::abs(moved.x() - project_.at(mannequinLandmarks).as<Landmarks>()->set.found.at("acromion_right").position.x()), 1e-9);
+}
+
+// Moving a landmark re-takes the measurements from it against independent truths: a height
+// rises by the landmark's rise; a girth taken at the hip's level is the engine's hip girth.
+TEST_F(Document, AMovedLandmarkRetakesWhatWasMeasuredFromIt) {
+  test::buildSampleProject(project_, stack_, folder_);
+  const std::string landmarks = last(project_, ObjectKind::LandmarkSet).id, set = last(project_, ObjectKind::MeasurementSet).id;
+  const auto value = [&](const char* key) { return project_.at(set).as<Measurements>()->computed.values.at(key).valueMm; };
+  const auto position = [&](const char* name) { return project_.at(landmarks).as<Landmarks>()->set.found.at(name).position; };
+  const double cervicale = value("cervicale_height"), hip = value("hip_girth");
+  stack_.push(moveLandmark(project_, landmarks, "cervicale", position("cervicale") + Eigen::Vector3d(0, 12.5, 0)));
+  std::printf("cervicale raised 12.5 mm: cervicale height %+.6f mm\n", value("cervicale_height") - cervicale);
+  EXPECT_NEAR(value("cervicale_height") - cervicale, 12.5, 1e-9);
+  const double hipY = position("hip_back").y();
+  for (const char* side : {"waist_side_left", "waist_side_right"}) {
+    Eigen::Vector3d p = position(side);
+    p.y() = hipY;
+    stack_.push(moveLandmark(project_, landmarks, side, p));
+  }
+  std::printf("waist landmarks moved to the hip's level: waist girth %.2f mm, the engine's hip girth %.2f mm (%+.3f)\n", value("waist_girth"), hip,
+              value("waist_girth") - hip);
+  EXPECT_NEAR(value("waist_girth"), hip, 0.5);
+  // Undo puts the measurements back as they were.
+  stack_.undo(), stack_.undo(), stack_.undo();
+  EXPECT_EQ(value("cervicale_height"), cervicale);
 }
 
 TEST_F(Document, RecomputeOrderFollowsProvenanceNotTheListAndRefusesACircle) {
@@ -186,8 +223,13 @@ TEST_F(Document, TheCaptureWorkflowFollowsTheDocument) {
   stack_.push(ObjectsEdit::make("as if reconstructed", project_, [&](Project& p) { p.replace(b); }));
   EXPECT_EQ(states(), (std::vector<S>{S::Done, S::Done, S::Done, S::Done, S::Done, S::Done}));
   EXPECT_EQ(captureWorkflow(project_, customer).next(), nullptr);
-  stack_.push(moveLandmark(project_, last(project_, ObjectKind::LandmarkSet).id, "crotch", Eigen::Vector3d(0, 760, 0)));
-  EXPECT_EQ(states().back(), S::Stale);
+  // A landmark moved: what was taken from it follows at once; what derives from the
+  // measurements goes stale.
+  const std::string set = last(project_, ObjectKind::MeasurementSet).id;
+  stack_.push(addMannequin(project_, {geom::Sex::Female, set, 0.0, {}}));
+  stack_.push(moveLandmark(project_, last(project_, ObjectKind::LandmarkSet, 1).id, "crotch", Eigen::Vector3d(0, 760, 0)));
+  EXPECT_EQ(states().back(), S::Done);
+  EXPECT_TRUE(project_.at(last(project_, ObjectKind::Body).id).stale);
 }
 
 TEST_F(Document, DeletingACustomerRemovesAllOfTheirsFromTheProjectAndItsBackup) {

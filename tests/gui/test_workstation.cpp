@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <QMessageBox>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
@@ -190,6 +191,56 @@ class WorkstationTest : public QObject {
     for (size_t i = 1; i < waist.path.size(); ++i) length += (waist.path[i] - waist.path[i - 1]).norm();
     qInfo("waist girth %.2f mm, its drawn tape %.2f mm", waist.valueMm, length);
     QVERIFY(std::abs(length - waist.valueMm) < 0.5);
+  }
+
+  // A landmark dragged on the body with the mouse moves, and the measurements from it follow:
+  // the waist height by the landmark's fall, as the closed form says; undo puts both back.
+  void draggingALandmarkMovesItAndItsMeasurementsFollow() {
+    MainWindow window;
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(importInto(window, body_));
+    QTest::qWait(200);
+    const sartor::core::Project& project = window.document()->project();
+    const std::string landmarks = project.ofKind(sartor::core::ObjectKind::LandmarkSet).front()->id;
+    const std::string set = project.ofKind(sartor::core::ObjectKind::MeasurementSet).front()->id;
+    const auto landmark = [&] { return project.at(landmarks).as<sartor::core::Landmarks>()->set.found.at("waist_side_left").position; };
+    const auto height = [&] { return project.at(set).as<sartor::core::Measurements>()->computed.values.at("waist_height").valueMm; };
+    const Eigen::Vector3d before = landmark();
+    const double heightBefore = height();
+    auto* viewport = window.viewport();
+    const auto at = viewport->screenPositionOf("waist_side_left");
+    QVERIFY(at.has_value());
+    // Press on the marker, drag 25 px down the body's side, let go.
+    const QPointF to = *at + QPointF(-2.0, 25.0);
+    QMouseEvent press(QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &press);
+    for (int i = 1; i <= 5; ++i) {
+      QMouseEvent move(QEvent::MouseMove, *at + (to - *at) * (i / 5.0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &move);
+    }
+    QMouseEvent release(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &release);
+    QCOMPARE(window.undoStack()->undoText(), QStringLiteral("Move landmark waist_side_left"));
+    const Eigen::Vector3d after = landmark();
+    qInfo("waist_side_left dragged from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f); waist height %.2f -> %.2f mm", before.x(), before.y(), before.z(),
+          after.x(), after.y(), after.z(), heightBefore, height());
+    QVERIFY(after.y() < before.y() - 10.0);  // down the body
+    // The waist height follows the mean of its two landmarks' fall (the right one stayed).
+    QVERIFY(std::abs((height() - heightBefore) - 0.5 * (after.y() - before.y())) < 1e-9);
+    QVERIFY(viewport->grabViewport().save(outputPath(QStringLiteral("workstation_landmark_dragged.png"))));
+    window.undoStack()->undo();
+    QCOMPARE(landmark(), before);
+    QCOMPARE(height(), heightBefore);
+    // A press away from every marker turns the camera, moving nothing.
+    const int commands = window.undoStack()->count();
+    QMouseEvent elsewhere(QEvent::MouseButtonPress, QPointF(5, 5), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &elsewhere);
+    QMouseEvent up(QEvent::MouseButtonRelease, QPointF(5, 5), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &up);
+    QCOMPARE(window.undoStack()->count(), commands);
+    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    window.close();
   }
 
   void aSavedProjectReopensAsItWas() {

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "sartor/geom/error.hpp"
+#include "sartor/geom/landmark_remeasure.hpp"
 #include "sartor/geom/mannequin_fit.hpp"
 #include "sartor/scan/reconstruction.hpp"
 
@@ -126,9 +127,18 @@ ObjectData derive(const Project& project, const ProjectObject& object, Derivatio
     return now;
   }
   if (op == operation::kMeasure) {
-    source(project, object, 1, ObjectKind::LandmarkSet);  // still there
-    const geom::BodyMeasurement& m = cache.measurementOf(source(project, object, 0, ObjectKind::Body), progress);
+    const Landmarks& landmarks = *source(project, object, 1, ObjectKind::LandmarkSet).as<Landmarks>();
+    const ProjectObject& body = source(project, object, 0, ObjectKind::Body);
+    const geom::BodyMeasurement& m = cache.measurementOf(body, progress);
     Measurements now{m.measurements, {}};
+    // Landmarks moved by hand: what was taken from them, taken again where they were put.
+    std::map<std::string, Eigen::Vector3d> found;
+    for (const std::string& name : landmarks.moved) {
+      if (const geom::Landmark* l = m.landmarks.find(name)) found[name] = l->position;
+    }
+    if (!found.empty()) {
+      for (auto& [key, value] : geom::remeasureAfterMoves(*bodyOf(body).mesh, now.computed, landmarks.set, found).values) now.computed.values[key] = std::move(value);
+    }
     if (const Measurements* was = object.as<Measurements>()) now.overrides = was->overrides;
     return now;
   }

@@ -1,6 +1,7 @@
 #include "sartor/core/edits.hpp"
 
 #include "sartor/geom/error.hpp"
+#include "sartor/geom/landmark_remeasure.hpp"
 
 namespace sartor::core {
 namespace {
@@ -81,14 +82,33 @@ std::unique_ptr<Command> moveLandmark(const Project& project, const std::string&
   return ObjectsEdit::make("Move landmark " + name, project, [&](Project& p) {
     ProjectObject o = p.at(landmarks);
     Landmarks& l = *o.as<Landmarks>();
+    const geom::Landmark* was = l.set.find(name);
+    std::map<std::string, Eigen::Vector3d> previous;
+    if (was) previous[name] = was->position;
     geom::Landmark& moved = l.set.found[name];
     moved.position = position;
     moved.confidence = 1.0;  // placed by a person
     moved.note = "moved by hand";
     l.set.missing.erase(name);
     l.moved.insert(name);
+    const geom::LandmarkSet corrected = l.set;
     p.replace(std::move(o));
-    p.markDependentsStale(landmarks);
+    // The measurements taken from this set: those of the landmark taken again at once (what a
+    // drag shows); what was derived from them goes stale.
+    for (const std::string& id : p.dependentsOf(landmarks)) {
+      ProjectObject d = p.at(id);
+      Measurements* m = d.as<Measurements>();
+      const auto& s = d.provenance.sources;
+      const ProjectObject* body = s.size() > 1 && s[1] == landmarks ? p.find(s[0]) : nullptr;
+      if (!m || !body || !body->as<Body>() || !body->as<Body>()->mesh) {
+        if (!d.stale) d.stale = true, p.replace(std::move(d));
+        continue;
+      }
+      for (auto& [key, value] : geom::remeasureAfterMoves(*body->as<Body>()->mesh, m->computed, corrected, previous).values) {
+        m->computed.values[key] = std::move(value);
+      }
+      p.replace(std::move(d));
+    }
   });
 }
 
