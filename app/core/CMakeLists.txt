@@ -20,6 +20,7 @@ add_library(sartor_core
   src/recompute.cpp
   src/recovery.cpp
   src/schema_migration.cpp
+  src/tape.cpp
   src/section_measurement.cpp
   src/workflow.cpp
   src/zip_archive.cpp)

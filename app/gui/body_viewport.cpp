@@ -11,7 +11,11 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <QKeyEvent>
 #include <QMouseEvent>
+#include <vtkDoubleArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPlaneSource.h>
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkGlyph3D.h>
@@ -133,6 +137,19 @@ std::optional<Eigen::Vector3d> BodyViewport::surfacePointAt(const QPointF& at) {
 }
 
 void BodyViewport::mousePressEvent(QMouseEvent* event) {
+  if (pickCount_ > 0 && event->button() == Qt::LeftButton) {
+    // The tape tool: a click on the body is a point.
+    if (const auto p = surfacePointAt(event->localPos())) {
+      picked_.push_back(*p);
+      if (static_cast<int>(picked_.size()) == pickCount_) {
+        const std::vector<Eigen::Vector3d> points = picked_;
+        pickPoints(0);
+        emit pointsPicked(points);
+      }
+    }
+    event->accept();
+    return;
+  }
   if (event->button() == Qt::LeftButton && event->modifiers() == Qt::NoModifier && !markers_.empty()) {
     // The nearest marker within 12 px of the press, if any: a drag of it, not of the camera.
     constexpr double kReach = 12.0;
@@ -223,8 +240,77 @@ void BodyViewport::setBody(const geom::TriangleMesh& mesh) {
   normals->SplittingOff();
   normals->ConsistencyOff();
   normals->Update();
-  mapper_->SetInputData(normals->GetOutput());
+  surface_ = normals->GetOutput();
+  mapper_->SetInputData(surface_);
+  mapper_->ScalarVisibilityOff();
+  drawFloorGrid();
   setView(ViewPreset::Front);
+}
+
+void BodyViewport::drawFloorGrid() {
+  if (grid_) renderer_->RemoveActor(grid_), grid_ = nullptr;
+  if (!gridVisible_) return;
+  // 1.2 m square, 100 mm cells, centred under the body.
+  auto plane = vtkSmartPointer<vtkPlaneSource>::New();
+  plane->SetOrigin(-600, 0, -600);
+  plane->SetPoint1(600, 0, -600);
+  plane->SetPoint2(-600, 0, 600);
+  plane->SetResolution(12, 12);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(plane->GetOutputPort());
+  grid_ = vtkSmartPointer<vtkActor>::New();
+  grid_->SetMapper(mapper);
+  grid_->GetProperty()->SetRepresentationToWireframe();
+  grid_->GetProperty()->SetColor(0.62, 0.66, 0.72);
+  grid_->GetProperty()->SetLighting(false);
+  grid_->GetProperty()->SetOpacity(0.5);
+  grid_->PickableOff();
+  renderer_->AddActor(grid_);
+}
+
+void BodyViewport::setFloorGridVisible(bool visible) {
+  gridVisible_ = visible;
+  drawFloorGrid();
+  window_->Render();
+  update();
+}
+
+void BodyViewport::setColourMap(const std::vector<double>& values, double lo, double hi, const QString& caption) {
+  if (!surface_ || values.size() != static_cast<size_t>(surface_->GetNumberOfPoints())) {
+    mapper_->ScalarVisibilityOff();
+    window_->Render();
+    return;
+  }
+  auto scalars = vtkSmartPointer<vtkDoubleArray>::New();
+  scalars->SetName("map");
+  for (const double v : values) scalars->InsertNextValue(v);
+  surface_->GetPointData()->SetScalars(scalars);
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->SetHueRange(0.667, 0.0);  // blue to red
+  table->SetTableRange(lo, hi);
+  table->Build();
+  mapper_->SetLookupTable(table);
+  mapper_->SetScalarRange(lo, hi);
+  mapper_->ScalarVisibilityOn();
+  setToolTip(caption);
+  window_->Render();
+  update();
+}
+
+void BodyViewport::pickPoints(int count) {
+  pickCount_ = std::max(0, count);
+  picked_.clear();
+  if (pickCount_ > 0) setCursor(Qt::CrossCursor);
+  else unsetCursor();
+}
+
+void BodyViewport::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Escape && pickCount_ > 0) {
+    pickPoints(0);
+    event->accept();
+    return;
+  }
+  QVTKOpenGLNativeWidget::keyPressEvent(event);
 }
 
 void BodyViewport::setView(ViewPreset preset) {
@@ -249,7 +335,11 @@ void BodyViewport::setView(ViewPreset preset) {
 }
 
 void BodyViewport::fitAll() {
-  renderer_->ResetCamera();
+  // The body framed, not the floor's grid.
+  double bounds[6];
+  actor_->GetBounds(bounds);
+  if (bounds[0] <= bounds[1]) renderer_->ResetCamera(bounds);
+  else renderer_->ResetCamera();
   renderer_->ResetCameraClippingRange();
   window_->Render();
   update();

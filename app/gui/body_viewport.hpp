@@ -46,6 +46,16 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
   /// Draws a measurement's tape path on the body (a girth's convex envelope, a straight
   /// line), and the raw section beside it where there is one; empty paths: nothing drawn.
   void setMeasurementPath(const std::vector<Eigen::Vector3d>& tape, const std::vector<Eigen::Vector3d>& section = {});
+  /// Waits for `count` clicks on the body (the tape tool), then reports them in pointsPicked;
+  /// Escape or another call gives up. 0 stops waiting.
+  void pickPoints(int count);
+  [[nodiscard]] bool picking() const { return pickCount_ > 0; }
+  /// Colours the body by a value per vertex (a distance map: blue below `lo`, red above `hi`),
+  /// with a caption; empty values: the skin again.
+  void setColourMap(const std::vector<double>& values, double lo, double hi, const QString& caption);
+  /// The floor (Y = 0) as a grid of 100 mm squares.
+  void setFloorGridVisible(bool visible);
+  [[nodiscard]] bool floorGridVisible() const { return gridVisible_; }
   /// Looks at the body from a preset direction, framing all of it.
   void setView(ViewPreset preset);
   /// Frames the body without changing the direction.
@@ -58,14 +68,18 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
  signals:
   /// A landmark's marker was dragged over the body and let go at `position` (mm).
   void landmarkDragged(const QString& name, const Eigen::Vector3d& position);
+  /// The points the tape tool asked for were clicked on the body (mm).
+  void pointsPicked(const std::vector<Eigen::Vector3d>& points);
 
  protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
   void drawLandmarks();
+  void drawFloorGrid();
   [[nodiscard]] Eigen::Vector2d toDisplay(const Eigen::Vector3d& world);
   [[nodiscard]] std::optional<Eigen::Vector3d> surfacePointAt(const QPointF& widgetPosition);
 
@@ -80,6 +94,11 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
   std::vector<LandmarkMarker> markers_;
   std::optional<size_t> dragging_;  // the marker being dragged
   bool dragMoved_ = false;
+  int pickCount_ = 0;
+  std::vector<Eigen::Vector3d> picked_;
+  vtkSmartPointer<vtkActor> grid_;
+  bool gridVisible_ = true;
+  vtkSmartPointer<vtkPolyData> surface_;  // the body as shown, for a colour map
 };
 
 }  // namespace sartor::gui

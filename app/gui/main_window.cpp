@@ -112,6 +112,19 @@ void MainWindow::createMenus() {
   edit->addAction(tr("Re&compute"), this, &MainWindow::recomputeStale)->setShortcut(QKeySequence(QStringLiteral("F5")));
   edit->addAction(tr("&Delete"), this, &MainWindow::deleteSelected)->setShortcut(QKeySequence::Delete);
 
+  QMenu* customer = menuBar()->addMenu(tr("&Customer"));
+  customer->addAction(tr("&New Customer…"), this, &MainWindow::newCustomerDialog);
+  customer->addAction(tr("Record &Consent…"), this, &MainWindow::recordConsentDialog);
+  customer->addAction(tr("&Export Customer's Data…"), this, &MainWindow::exportCustomerDialog);
+  customer->addAction(tr("&Delete Customer and Their Data"), this, &MainWindow::deleteSelected);
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(tr("&Tape Between Two Points"), this, &MainWindow::tapeTwoPoints)->setShortcut(QKeySequence(QStringLiteral("T")));
+  tools->addAction(tr("Tape &Girth at a Point's Height"), this, &MainWindow::tapeGirth)->setShortcut(QKeySequence(QStringLiteral("G")));
+  tools->addSeparator();
+  tools->addAction(tr("&Distance to Another Body…"), this, &MainWindow::distanceDialog);
+  tools->addAction(tr("&Clear Colour Map"), this, [this] { viewport_->setColourMap({}, 0, 1, {}); });
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   struct Preset {
     const char* name;
@@ -128,6 +141,10 @@ void MainWindow::createMenus() {
   view->addSeparator();
   QAction* fit = view->addAction(tr("Fit &All"), this, [this] { viewport_->fitAll(); });
   fit->setShortcut(QKeySequence(QStringLiteral("F")));
+  view->addSeparator();
+  QAction* grid = view->addAction(tr("Floor &Grid"), this, [this](bool on) { viewport_->setFloorGridVisible(on); });
+  grid->setCheckable(true);
+  grid->setChecked(true);
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
 
@@ -155,6 +172,7 @@ bool MainWindow::openBody(const QString& path) {
 void MainWindow::showBody(const geom::TriangleMesh& body, const QString& title) {
   ++shownBodies_;
   shownBody_.clear();
+  shownMesh_ = std::make_shared<const geom::TriangleMesh>(body);
   viewport_->setBody(body);
   viewport_->setLandmarks({});
   bodyStatus_->setText(describe(body));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <QMainWindow>
 #include <QStringList>
 #include <memory>
@@ -85,6 +86,13 @@ class MainWindow : public QMainWindow {
   bool saveProjectAs(const QString& path);
   /// Shows the object (its body in the viewport, its measurements, its properties).
   void selectObject(const QString& id);
+  /// The tape tool (Tools ▸ Tape): two points clicked on the shown body give the straight and
+  /// the surface distance; one point, the girth round the body at its height. The result is
+  /// drawn and said in the status bar, and tapeMeasured tells it.
+  void tapeTwoPoints();
+  void tapeGirth();
+  /// Colours the shown body by each vertex's distance to another body of the project.
+  bool showDistanceTo(const QString& otherBody);
   /// The capture wizard (File ▸ Capture Customer): modal; the body it made is shown and the
   /// project saved when it finishes.
   void captureCustomer();
@@ -98,6 +106,8 @@ class MainWindow : public QMainWindow {
   void offerRecovery();
 
  signals:
+  /// The tape tool measured: its text as the status bar shows it.
+  void tapeMeasured(const QString& result);
   /// A background job (import, recompute) has ended: `ok` false when it failed or was cancelled.
   void jobFinished(bool ok);
   /// A fit has ended: `ok` false when it failed or was cancelled.
@@ -122,6 +132,13 @@ class MainWindow : public QMainWindow {
   bool saveAsDialog();
   void importDialog();
   void deleteSelected();
+  void newCustomerDialog();
+  void distanceDialog();
+  void tapePicked(const std::vector<Eigen::Vector3d>& points);
+  void recordConsentDialog();
+  void exportCustomerDialog();
+  /// The selected object's customer (itself, or the one it was derived from), or none.
+  [[nodiscard]] QString selectedCustomer() const;
   void overrideMeasurement(const QString& set, const QString& key, std::optional<double> valueMm);
   void exportMeasurementsDialog();
   QString lastFolder() const;
@@ -144,6 +161,7 @@ class MainWindow : public QMainWindow {
   QString shownBody_;  // the project body in the viewport
   QString bodyTitle_;  // what the viewport shows, for the title
   QString shownLandmarks_;  // the landmark set marked on it
+  std::shared_ptr<const sartor::geom::TriangleMesh> shownMesh_;  // what the viewport shows
   bool busy_ = false;  // a background job runs
   QMenu* recentMenu_ = nullptr;
   QLabel* bodyStatus_ = nullptr;

@@ -6,6 +6,8 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
@@ -20,12 +22,14 @@
 #include "project_document.hpp"
 #include "project_tree.hpp"
 #include "properties_panel.hpp"
+#include "sartor/core/customer_data.hpp"
 #include "sartor/core/derivation.hpp"
 #include "sartor/core/edits.hpp"
 #include "sartor/core/measurement_drawing.hpp"
 #include "sartor/core/project_file.hpp"
 #include "sartor/core/project_operations.hpp"
 #include "sartor/core/recompute.hpp"
+#include "sartor/core/tape.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
@@ -70,6 +74,7 @@ void MainWindow::createDocks() {
   connect(measurements_, &MeasurementsPanel::unitChanged, this, [this] { saveSettings(); });
   connect(measurements_, &MeasurementsPanel::exportRequested, this, &MainWindow::exportMeasurementsDialog);
   connect(measurements_, &MeasurementsPanel::measurementSelected, this, [this](const QString&, const QString& key) { drawMeasurement(key); });
+  connect(viewport_, &BodyViewport::pointsPicked, this, &MainWindow::tapePicked);
   connect(viewport_, &BodyViewport::landmarkDragged, this, [this](const QString& name, const Eigen::Vector3d& position) {
     if (shownLandmarks_.isEmpty()) return;
     try {
@@ -142,6 +147,81 @@ void MainWindow::selectObject(const QString& id) {
     for (const auto& [name, l] : results.landmarks->as<core::Landmarks>()->set.found) markers.push_back({name, l.position, l.confidence});
   }
   viewport_->setLandmarks(markers);
+}
+
+void MainWindow::tapeTwoPoints() {
+  if (!shownMesh_) return;
+  statusBar()->showMessage(tr("Tape: click two points on the body (Esc gives up)"));
+  viewport_->pickPoints(2);
+}
+
+void MainWindow::tapeGirth() {
+  if (!shownMesh_) return;
+  statusBar()->showMessage(tr("Tape: click a point on the body; the girth is taken round it at its height (Esc gives up)"));
+  viewport_->pickPoints(1);
+}
+
+void MainWindow::tapePicked(const std::vector<Eigen::Vector3d>& points) {
+  if (!shownMesh_ || points.empty()) return;
+  if (points.size() == 1) {
+    const auto g = core::girthAround(*shownMesh_, points[0]);
+    if (!g) {
+      statusBar()->showMessage(tr("No closed section round that point"), 5000);
+      emit tapeMeasured({});
+      return;
+    }
+    viewport_->setMeasurementPath(g->tape, g->section);
+    const QString text = tr("Girth at %1 mm: %2 mm by the tape (the raw section %3 mm)").arg(points[0].y(), 0, 'f', 0).arg(g->girthMm, 0, 'f', 1).arg(g->rawMm, 0, 'f', 1);
+    statusBar()->showMessage(text);
+    emit tapeMeasured(text);
+    return;
+  }
+  // The straight distance at once; the surface one (an exact geodesic) on a worker thread.
+  const Eigen::Vector3d a = points[0], b = points[1];
+  viewport_->setMeasurementPath({a, b});
+  const auto mesh = shownMesh_;
+  runInBackground<core::PointTape>(
+      this, tr("Measuring over the surface…"), [mesh, a, b](const geom::Progress&) { return core::tapeBetween(*mesh, a, b); },
+      [this, a, b](core::PointTape t) {
+        viewport_->setMeasurementPath(t.surface.points.size() >= 2 ? t.surface.points : std::vector<Eigen::Vector3d>{a, b});
+        const QString text = tr("Tape: %1 mm straight, %2 mm over the surface").arg(t.straightMm, 0, 'f', 1).arg(t.surface.length, 0, 'f', 1);
+        statusBar()->showMessage(text);
+        emit tapeMeasured(text);
+      },
+      [this, a, b](const QString& why) {
+        const QString text = tr("Tape: %1 mm straight (over the surface: %2)").arg((b - a).norm(), 0, 'f', 1).arg(why.isEmpty() ? tr("cancelled") : why);
+        statusBar()->showMessage(text);
+        emit tapeMeasured(text);
+      });
+}
+
+void MainWindow::distanceDialog() {
+  QStringList names;
+  QStringList ids;
+  for (const core::ProjectObject* b : document_->project().ofKind(core::ObjectKind::Body)) {
+    if (QString::fromStdString(b->id) == shownBody_) continue;
+    names << QString::fromStdString(b->name), ids << QString::fromStdString(b->id);
+  }
+  if (names.isEmpty()) {
+    statusBar()->showMessage(tr("The project has no other body to compare with"), 5000);
+    return;
+  }
+  bool ok = false;
+  const QString chosen = QInputDialog::getItem(this, tr("Distance to Another Body"), tr("Colour the shown body by its distance to:"), names, 0, false, &ok);
+  if (ok) showDistanceTo(ids[names.indexOf(chosen)]);
+}
+
+bool MainWindow::showDistanceTo(const QString& otherId) {
+  const core::ProjectObject* other = document_->project().find(otherId.toStdString());
+  if (!shownMesh_ || !other || !other->as<core::Body>() || !other->as<core::Body>()->mesh) return false;
+  const std::vector<double> d = core::distancesBetween(*shownMesh_, *other->as<core::Body>()->mesh);
+  double hi = 0.0;
+  for (const double x : d) hi = std::max(hi, x);
+  const double top = std::max(1.0, std::min(hi, 20.0));  // the scale: 0 to 20 mm at most
+  const QString caption = tr("Distance to %1: blue 0 mm, red %2 mm and more (largest %3 mm)").arg(QString::fromStdString(other->name)).arg(top, 0, 'f', 1).arg(hi, 0, 'f', 1);
+  viewport_->setColourMap(d, 0.0, top, caption);
+  statusBar()->showMessage(caption);
+  return true;
 }
 
 void MainWindow::captureCustomer() {
@@ -313,6 +393,56 @@ void MainWindow::deleteSelected() {
     }
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Cannot delete"), QString::fromStdString(e.what()));
+  }
+}
+
+QString MainWindow::selectedCustomer() const {
+  const core::ProjectObject* c = document_->project().customerOf(tree_->selectedId().toStdString());
+  return c ? QString::fromStdString(c->id) : QString();
+}
+
+void MainWindow::newCustomerDialog() {
+  bool ok = false;
+  const QString name = QInputDialog::getText(this, tr("New Customer"), tr("Name:"), QLineEdit::Normal, QString(), &ok).trimmed();
+  if (!ok || name.isEmpty()) return;
+  document_->push(core::addCustomer(document_->project(), name.toStdString()));
+  selectObject(QString::fromStdString(document_->project().objects().back().id));
+}
+
+void MainWindow::recordConsentDialog() {
+  const QString id = selectedCustomer();
+  if (id.isEmpty()) {
+    statusBar()->showMessage(tr("Select a customer (or something of theirs) first"), 5000);
+    return;
+  }
+  const core::ProjectObject& c = document_->project().at(id.toStdString());
+  bool ok = false;
+  const QString scope = QInputDialog::getText(this, tr("Consent of %1").arg(QString::fromStdString(c.name)),
+                                              tr("What the customer consents to, today (empty withdraws the consent):"), QLineEdit::Normal,
+                                              c.as<core::Customer>()->consent ? QString::fromStdString(c.as<core::Customer>()->consent->scope)
+                                                                              : tr("capture and keep body measurements"),
+                                              &ok)
+                            .trimmed();
+  if (!ok) return;
+  std::optional<core::Consent> consent;
+  if (!scope.isEmpty()) consent = core::Consent{core::nowIso8601().substr(0, 10), scope.toStdString()};
+  document_->push(core::setConsent(document_->project(), id.toStdString(), consent));
+}
+
+void MainWindow::exportCustomerDialog() {
+  const QString id = selectedCustomer();
+  if (id.isEmpty()) {
+    statusBar()->showMessage(tr("Select a customer (or something of theirs) first"), 5000);
+    return;
+  }
+  const QString parent = QFileDialog::getExistingDirectory(this, tr("Export the Customer's Data into"), lastFolder());
+  if (parent.isEmpty()) return;
+  const QString folder = parent + QStringLiteral("/") + QString::fromStdString(document_->project().at(id.toStdString()).name);
+  try {
+    const auto written = core::exportCustomerData(document_->project(), id.toStdString(), folder.toStdString());
+    statusBar()->showMessage(tr("Wrote %1 files into %2").arg(written.size()).arg(folder), 8000);
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Cannot export the customer's data"), QString::fromStdString(e.what()));
   }
 }
 

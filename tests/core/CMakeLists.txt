@@ -2,7 +2,8 @@ sartor_add_gtest(test_core unit
   test_demo.cpp
   test_document.cpp
   test_project_file.cpp
-  test_recovery.cpp)
+  test_recovery.cpp
+  test_tape.cpp)
 target_link_libraries(test_core PRIVATE sartor::core nlohmann_json::nlohmann_json)
 
 # The archive tests also write hostile archives with libzip directly.

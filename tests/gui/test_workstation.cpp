@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -239,6 +240,73 @@ class WorkstationTest : public QObject {
     QMouseEvent up(QEvent::MouseButtonRelease, QPointF(5, 5), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(viewport, &up);
     QCOMPARE(window.undoStack()->count(), commands);
+    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    window.close();
+  }
+
+  // The tape tool: two points clicked on the body give the straight and the surface distance;
+  // a point, the girth round the body at its height — the waist's at the waist's side point.
+  // Another body's distance colours the body.
+  void theTapeToolAndTheDistanceMap() {
+    MainWindow window;
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(importInto(window, body_));
+    QTest::qWait(200);
+    auto* viewport = window.viewport();
+    const sartor::core::Project& project = window.document()->project();
+    const auto& found = project.ofKind(sartor::core::ObjectKind::LandmarkSet).front()->as<sartor::core::Landmarks>()->set.found;
+    const auto& values = project.ofKind(sartor::core::ObjectKind::MeasurementSet).front()->as<sartor::core::Measurements>()->computed.values;
+    const auto click = [&](const QPointF& at) {
+      QMouseEvent press(QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &press);
+      QMouseEvent release(QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+      QApplication::sendEvent(viewport, &release);
+    };
+    QSignalSpy measured(&window, &MainWindow::tapeMeasured);
+    window.tapeTwoPoints();
+    QVERIFY(viewport->picking());
+    click(*viewport->screenPositionOf("bust_point_left"));
+    click(*viewport->screenPositionOf("bust_point_right"));
+    QVERIFY(measured.wait(60000));
+    const QString text = measured.front().front().toString();
+    const QRegularExpression numbers(QStringLiteral("([0-9.]+) mm straight, ([0-9.]+) mm over the surface"));
+    const auto match = numbers.match(text);
+    QVERIFY2(match.hasMatch(), qPrintable(text));
+    const double straight = match.captured(1).toDouble(), surface = match.captured(2).toDouble();
+    const double between = (found.at("bust_point_left").position - found.at("bust_point_right").position).norm();
+    qInfo("tape between the bust points: %.1f mm straight, %.1f mm over the surface (the landmarks %.1f mm apart)", straight, surface, between);
+    QVERIFY(std::abs(straight - between) < 10.0);  // clicked within a few pixels of the markers
+    QVERIFY(surface >= straight - 0.1);
+    measured.clear();
+    window.tapeGirth();
+    click(*viewport->screenPositionOf("waist_side_left"));
+    QVERIFY(!measured.isEmpty() || measured.wait(10000));
+    const auto girth = QRegularExpression(QStringLiteral("([0-9.]+) mm by the tape")).match(measured.front().front().toString());
+    QVERIFY2(girth.hasMatch(), qPrintable(measured.front().front().toString()));
+    qInfo("tape girth at the waist's side point: %.1f mm; the waist girth %.1f mm", girth.captured(1).toDouble(), values.at("waist_girth").valueMm);
+    QVERIFY(std::abs(girth.captured(1).toDouble() - values.at("waist_girth").valueMm) < 10.0);
+    QVERIFY(viewport->grabViewport().save(outputPath(QStringLiteral("workstation_tape_girth.png"))));
+
+    // A second scan 4 mm in front of the first: the map says 4 mm almost everywhere.
+    sartor::geom::TriangleMesh moved = *sartor::core::bodyOf(*project.ofKind(sartor::core::ObjectKind::Body).front()).mesh;
+    moved.vertices.col(2).array() += 4.0;
+    const QString second = dir_.filePath(QStringLiteral("second.ply"));
+    sartor::geom::writeMesh(second.toStdString(), moved);
+    QVERIFY(importInto(window, second));
+    window.selectObject(QString::fromStdString(project.ofKind(sartor::core::ObjectKind::Body).front()->id));
+    QVERIFY(window.showDistanceTo(QString::fromStdString(project.ofKind(sartor::core::ObjectKind::Body).back()->id)));
+    const QImage map = viewport->grabViewport();
+    QVERIFY(map.save(outputPath(QStringLiteral("workstation_distance_map.png"))));
+    int coloured = 0;
+    for (int y = 0; y < map.height(); ++y) {
+      for (int x = 0; x < map.width(); ++x) {
+        const QColor c = map.pixelColor(x, y);
+        if (c.saturation() > 120 && std::abs(c.red() - 222) > 30) ++coloured;  // the map's hues, not the skin
+      }
+    }
+    qInfo("distance map: %d coloured pixels", coloured);
+    QVERIFY(coloured > 5000);
     answerNextMessageBox(QMessageBox::Discard, nullptr);
     window.close();
   }

@@ -1,0 +1,80 @@
+// The tape tool against closed forms on a sphere: straight 2R·sin(θ/2), over the surface R·θ,
+// round it at height h 2π·√(R² − h²); and the distance between two scans.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sartor/core/tape.hpp"
+
+using namespace sartor;
+
+namespace {
+
+// A UV sphere of radius r (mm) about the origin: `rings` × `segments` quads split in two.
+geom::TriangleMesh sphere(double r, int rings, int segments) {
+  geom::TriangleMesh m;
+  std::vector<Eigen::Vector3d> v{{0, r, 0}};
+  for (int i = 1; i < rings; ++i) {
+    const double phi = std::numbers::pi * i / rings;
+    for (int j = 0; j < segments; ++j) {
+      const double theta = 2 * std::numbers::pi * j / segments;
+      v.emplace_back(r * std::sin(phi) * std::cos(theta), r * std::cos(phi), r * std::sin(phi) * std::sin(theta));
+    }
+  }
+  v.emplace_back(0, -r, 0);
+  const int last = static_cast<int>(v.size()) - 1;
+  std::vector<Eigen::Vector3i> f;
+  const auto at = [&](int ring, int j) { return 1 + (ring - 1) * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j) f.emplace_back(0, at(1, j + 1), at(1, j));
+  for (int i = 1; i + 1 < rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      f.emplace_back(at(i, j), at(i, j + 1), at(i + 1, j + 1));
+      f.emplace_back(at(i, j), at(i + 1, j + 1), at(i + 1, j));
+    }
+  }
+  for (int j = 0; j < segments; ++j) f.emplace_back(last, at(rings - 1, j), at(rings - 1, j + 1));
+  m.vertices.resize(static_cast<Eigen::Index>(v.size()), 3);
+  for (size_t i = 0; i < v.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+  m.faces.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (size_t i = 0; i < f.size(); ++i) m.faces.row(static_cast<Eigen::Index>(i)) = f[i].transpose();
+  return m;
+}
+
+TEST(Tape, BetweenTwoPointsOnASphereStraightAndOverTheSurface) {
+  constexpr double R = 150.0;
+  const geom::TriangleMesh ball = sphere(R, 90, 180);
+  const double theta = 1.2;  // rad between the points, on a meridian
+  const Eigen::Vector3d a(R * std::sin(0.3), R * std::cos(0.3), 0), b(R * std::sin(0.3 + theta), R * std::cos(0.3 + theta), 0);
+  const core::PointTape t = core::tapeBetween(ball, a, b);
+  const double straight = 2 * R * std::sin(theta / 2), surface = R * theta;
+  std::printf("sphere R %.0f mm, %.1f° apart: straight %.3f mm (truth %.3f), surface %.3f mm (truth %.3f, %+.2f %%)\n", R, theta * 180 / std::numbers::pi,
+              t.straightMm, straight, t.surface.length, surface, 100 * (t.surface.length - surface) / surface);
+  EXPECT_NEAR(t.straightMm, straight, 1e-9);
+  EXPECT_NEAR(t.surface.length, surface, 0.005 * surface);  // the facets' chords are shorter than the arc
+}
+
+TEST(Tape, RoundASphereAtAHeight) {
+  constexpr double R = 150.0, h = 60.0;
+  const geom::TriangleMesh ball = sphere(R, 90, 180);
+  const auto g = core::girthAround(ball, {0, h, R});
+  ASSERT_TRUE(g.has_value());
+  const double truth = 2 * std::numbers::pi * std::sqrt(R * R - h * h);
+  std::printf("round the sphere at %.0f mm: girth %.3f mm, raw %.3f mm (truth %.3f, %+.3f %%)\n", h, g->girthMm, g->rawMm, truth,
+              100 * (g->girthMm - truth) / truth);
+  EXPECT_NEAR(g->girthMm, truth, 0.002 * truth);
+  EXPECT_NEAR(g->rawMm, truth, 0.002 * truth);
+  EXPECT_FALSE(core::girthAround(ball, {0, R + 10, 0}).has_value());  // above it: no loop
+}
+
+TEST(Tape, DistanceBetweenTwoScansIsTheirGap) {
+  const geom::TriangleMesh inner = sphere(150.0, 40, 80), outer = sphere(153.0, 90, 180);
+  const std::vector<double> d = core::distancesBetween(inner, outer);
+  double lo = 1e9, hi = 0;
+  for (const double x : d) lo = std::min(lo, x), hi = std::max(hi, x);
+  std::printf("a 150 mm ball against a 153 mm one: %.3f to %.3f mm\n", lo, hi);
+  EXPECT_GT(lo, 2.9);
+  EXPECT_LT(hi, 3.01);
+}
+
+}  // namespace
