@@ -57,3 +57,8 @@ target_compile_definitions(bench_reconstruct PRIVATE
 
 sartor_add_benchmark(bench_project bench_project.cpp)
 target_link_libraries(bench_project PRIVATE sartor::core sartor::geom)
+
+if(SARTOR_BUILD_GUI)
+  sartor_add_benchmark(bench_first_render bench_first_render.cpp)
+  target_link_libraries(bench_first_render PRIVATE sartor_gui_lib)
+endif()
