@@ -297,6 +297,37 @@ void BodyViewport::setColourMap(const std::vector<double>& values, double lo, do
   update();
 }
 
+void BodyViewport::setSection(const std::vector<std::vector<Eigen::Vector3d>>& loops, const Eigen::Vector3d& at, const Eigen::Vector3d& normal) {
+  for (auto& actor : sectionActors_) renderer_->RemoveActor(actor);
+  sectionActors_.clear();
+  if (!loops.empty()) {
+    constexpr double kCut[3] = {0.95, 0.85, 0.10};
+    for (const auto& loop : loops) {
+      sectionActors_.push_back(polylineActor(loop, kCut, 3.0));
+      renderer_->AddActor(sectionActors_.back());
+    }
+    // The plane: a square 1.2 m wide about the point.
+    const Eigen::Vector3d n = normal.normalized();
+    const Eigen::Vector3d u = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ()).cross(n).normalized(), v = n.cross(u);
+    const Eigen::Vector3d o = at - 600.0 * (u + v), p1 = o + 1200.0 * u, p2 = o + 1200.0 * v;
+    auto plane = vtkSmartPointer<vtkPlaneSource>::New();
+    plane->SetOrigin(o.x(), o.y(), o.z());
+    plane->SetPoint1(p1.x(), p1.y(), p1.z());
+    plane->SetPoint2(p2.x(), p2.y(), p2.z());
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(plane->GetOutputPort());
+    auto square = vtkSmartPointer<vtkActor>::New();
+    square->SetMapper(mapper);
+    square->GetProperty()->SetColor(0.95, 0.85, 0.10);
+    square->GetProperty()->SetOpacity(0.18);
+    square->PickableOff();
+    sectionActors_.push_back(square);
+    renderer_->AddActor(square);
+  }
+  window_->Render();
+  update();
+}
+
 void BodyViewport::pickPoints(int count) {
   pickCount_ = std::max(0, count);
   picked_.clear();

@@ -46,6 +46,9 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
   /// Draws a measurement's tape path on the body (a girth's convex envelope, a straight
   /// line), and the raw section beside it where there is one; empty paths: nothing drawn.
   void setMeasurementPath(const std::vector<Eigen::Vector3d>& tape, const std::vector<Eigen::Vector3d>& section = {});
+  /// Draws section loops on the body (a section plane's cut), with the plane itself as a
+  /// translucent square at `planePoint` (normal `normal`); no loops: nothing drawn.
+  void setSection(const std::vector<std::vector<Eigen::Vector3d>>& loops, const Eigen::Vector3d& planePoint, const Eigen::Vector3d& normal);
   /// Waits for `count` clicks on the body (the tape tool), then reports them in pointsPicked;
   /// Escape or another call gives up. 0 stops waiting.
   void pickPoints(int count);
@@ -97,6 +100,7 @@ class BodyViewport : public QVTKOpenGLNativeWidget {
   int pickCount_ = 0;
   std::vector<Eigen::Vector3d> picked_;
   vtkSmartPointer<vtkActor> grid_;
+  std::vector<vtkSmartPointer<vtkActor>> sectionActors_;
   bool gridVisible_ = true;
   vtkSmartPointer<vtkPolyData> surface_;  // the body as shown, for a colour map
 };

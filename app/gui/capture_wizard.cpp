@@ -15,6 +15,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "background_job.hpp"
@@ -73,6 +74,9 @@ CaptureWizard::CaptureWizard(ProjectDocument& document, QWidget* parent) : QWiza
   setPage(kReconstruct, reconstructPage());
   setPage(kReview, reviewPage());
   setOption(QWizard::NoBackButtonOnLastPage);
+  previewTimer_ = new QTimer(this);
+  previewTimer_->setInterval(100);  // about 10 frames a second
+  connect(previewTimer_, &QTimer::timeout, this, &CaptureWizard::pollPreview);
   resize(760, 600);
 }
 
@@ -262,18 +266,43 @@ bool CaptureWizard::validateCurrentPage() {
 void CaptureWizard::initializePage(int id) {
   QWizard::initializePage(id);
   if (id == kPreview) refreshPreview();
+  else if (previewTimer_->isActive()) previewTimer_->stop(), stream_.reset();  // the camera free for the capture
   if (id == kReconstruct && body_.isEmpty() && !busy_) startReconstruction();
   if (id == kReview) showReview();
 }
 
+// The stream opened anew (the device or its options changed), then polled by the timer.
 void CaptureWizard::refreshPreview() {
+  stream_.reset();
   try {
-    const QImage image = depthImage(core::previewFrame(options()));
-    preview_->setPixmap(QPixmap::fromImage(image).scaled(preview_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+    stream_ = std::make_unique<core::PreviewStream>(options());
+    pollPreview();
+    previewTimer_->start();
   } catch (const std::exception& e) {
+    previewTimer_->stop();
     preview_->setText(tr("No depth: %1").arg(text(e.what())));
   }
 }
+
+void CaptureWizard::pollPreview() {
+  if (!stream_) return;
+  try {
+    if (const auto frame = stream_->next(30)) {
+      preview_->setPixmap(QPixmap::fromImage(depthImage(*frame)).scaled(preview_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
+    }
+  } catch (const std::exception& e) {
+    previewTimer_->stop();
+    stream_.reset();
+    preview_->setText(tr("The depth stopped: %1").arg(text(e.what())));
+  }
+}
+
+void CaptureWizard::cleanupPage(int id) {
+  if (id == kPreview) previewTimer_->stop(), stream_.reset();
+  QWizard::cleanupPage(id);
+}
+
+CaptureWizard::~CaptureWizard() = default;
 
 void CaptureWizard::startCapture() {
   if (busy_) return;

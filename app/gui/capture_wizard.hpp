@@ -13,6 +13,7 @@ class QLineEdit;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QTimer;
 
 namespace sartor::gui {
 
@@ -42,6 +43,8 @@ class CaptureWizard : public QWizard {
 
   bool validateCurrentPage() override;
   void initializePage(int id) override;
+  void cleanupPage(int id) override;
+  ~CaptureWizard() override;
 
  signals:
   /// A capture or reconstruction has ended (`ok` false when it failed or was cancelled).
@@ -57,6 +60,7 @@ class CaptureWizard : public QWizard {
   QWizardPage* reviewPage();
   core::CaptureOptions options() const;
   void refreshPreview();
+  void pollPreview();
   void startCapture();
   void startReconstruction();
   void showReview();
@@ -80,6 +84,8 @@ class CaptureWizard : public QWizard {
   QTableWidget* table_ = nullptr;
   QString customer_, capture_, body_;
   QString sessionFolder_;
+  std::unique_ptr<core::PreviewStream> stream_;  // the preview page's live depth
+  QTimer* previewTimer_ = nullptr;
 };
 
 /// A depth frame as a picture: near warm, far cool, no return black.

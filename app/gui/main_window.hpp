@@ -91,6 +91,8 @@ class MainWindow : public QMainWindow {
   /// drawn and said in the status bar, and tapeMeasured tells it.
   void tapeTwoPoints();
   void tapeGirth();
+  /// A section plane through the body at a clicked point's height: every loop drawn, with its length.
+  void sectionAtPoint();
   /// Colours the shown body by each vertex's distance to another body of the project.
   bool showDistanceTo(const QString& otherBody);
   /// The capture wizard (File ▸ Capture Customer): modal; the body it made is shown and the
@@ -162,6 +164,7 @@ class MainWindow : public QMainWindow {
   QString bodyTitle_;  // what the viewport shows, for the title
   QString shownLandmarks_;  // the landmark set marked on it
   std::shared_ptr<const sartor::geom::TriangleMesh> shownMesh_;  // what the viewport shows
+  bool pickingSection_ = false;  // the next picked point is a section plane's
   bool busy_ = false;  // a background job runs
   QMenu* recentMenu_ = nullptr;
   QLabel* bodyStatus_ = nullptr;

@@ -151,18 +151,38 @@ void MainWindow::selectObject(const QString& id) {
 
 void MainWindow::tapeTwoPoints() {
   if (!shownMesh_) return;
+  pickingSection_ = false;
   statusBar()->showMessage(tr("Tape: click two points on the body (Esc gives up)"));
   viewport_->pickPoints(2);
 }
 
 void MainWindow::tapeGirth() {
   if (!shownMesh_) return;
+  pickingSection_ = false;
   statusBar()->showMessage(tr("Tape: click a point on the body; the girth is taken round it at its height (Esc gives up)"));
+  viewport_->pickPoints(1);
+}
+
+void MainWindow::sectionAtPoint() {
+  if (!shownMesh_) return;
+  statusBar()->showMessage(tr("Section: click a point on the body; the horizontal plane through it cuts the body (Esc gives up)"));
+  pickingSection_ = true;
   viewport_->pickPoints(1);
 }
 
 void MainWindow::tapePicked(const std::vector<Eigen::Vector3d>& points) {
   if (!shownMesh_ || points.empty()) return;
+  if (pickingSection_ && points.size() == 1) {
+    pickingSection_ = false;
+    const core::SectionLoops s = core::sectionThrough(*shownMesh_, points[0]);
+    viewport_->setSection(s.loops, points[0], Eigen::Vector3d::UnitY());
+    QStringList lengths;
+    for (const double l : s.lengthsMm) lengths << QString::number(l, 'f', 1);
+    const QString text = tr("Section at %1 mm: %2 loops (%3 mm)").arg(points[0].y(), 0, 'f', 0).arg(s.loops.size()).arg(lengths.join(QStringLiteral(", ")));
+    statusBar()->showMessage(text);
+    emit tapeMeasured(text);
+    return;
+  }
   if (points.size() == 1) {
     const auto g = core::girthAround(*shownMesh_, points[0]);
     if (!g) {

@@ -67,6 +67,21 @@ TEST(Tape, RoundASphereAtAHeight) {
   EXPECT_FALSE(core::girthAround(ball, {0, R + 10, 0}).has_value());  // above it: no loop
 }
 
+TEST(Tape, ASectionPlaneCutsEveryLoop) {
+  // Two balls side by side: a plane through both centres cuts two great circles.
+  geom::TriangleMesh a = sphere(100.0, 60, 120), b = a;
+  b.vertices.col(0).array() += 300.0;
+  geom::TriangleMesh both = a;
+  both.vertices.conservativeResize(a.nVertices() + b.nVertices(), 3);
+  both.vertices.bottomRows(b.nVertices()) = b.vertices;
+  both.faces.conservativeResize(a.nFaces() + b.nFaces(), 3);
+  both.faces.bottomRows(b.nFaces()) = b.faces.array() + static_cast<int>(a.nVertices());
+  const core::SectionLoops s = core::sectionThrough(both, {0, 0, 0});
+  ASSERT_EQ(s.loops.size(), 2u);
+  for (const double l : s.lengthsMm) EXPECT_NEAR(l, 2 * std::numbers::pi * 100.0, 0.002 * 2 * std::numbers::pi * 100.0);
+  std::printf("two balls cut through their centres: loops of %.2f and %.2f mm (truth %.2f)\n", s.lengthsMm[0], s.lengthsMm[1], 2 * std::numbers::pi * 100.0);
+}
+
 TEST(Tape, DistanceBetweenTwoScansIsTheirGap) {
   const geom::TriangleMesh inner = sphere(150.0, 40, 80), outer = sphere(153.0, 90, 180);
   const std::vector<double> d = core::distancesBetween(inner, outer);

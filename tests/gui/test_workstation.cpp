@@ -287,6 +287,14 @@ class WorkstationTest : public QObject {
     qInfo("tape girth at the waist's side point: %.1f mm; the waist girth %.1f mm", girth.captured(1).toDouble(), values.at("waist_girth").valueMm);
     QVERIFY(std::abs(girth.captured(1).toDouble() - values.at("waist_girth").valueMm) < 10.0);
     QVERIFY(viewport->grabViewport().save(outputPath(QStringLiteral("workstation_tape_girth.png"))));
+    // A section plane at the knee's height cuts both legs (and the hands, where they hang that low).
+    measured.clear();
+    window.sectionAtPoint();
+    click(*viewport->screenPositionOf("knee_right"));
+    QVERIFY(!measured.isEmpty());
+    const auto loops = QRegularExpression(QStringLiteral("([0-9]+) loops")).match(measured.front().front().toString());
+    QVERIFY2(loops.hasMatch() && loops.captured(1).toInt() >= 2, qPrintable(measured.front().front().toString()));
+    QVERIFY(viewport->grabViewport().save(outputPath(QStringLiteral("workstation_section.png"))));
 
     // A second scan 4 mm in front of the first: the map says 4 mm almost everywhere.
     sartor::geom::TriangleMesh moved = *sartor::core::bodyOf(*project.ofKind(sartor::core::ObjectKind::Body).front()).mesh;

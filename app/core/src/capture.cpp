@@ -86,4 +86,26 @@ scan::DepthFrame previewFrame(const CaptureOptions& options) {
   throw InvalidInput(options.device + ": no depth frame came within 5 s");
 }
 
+struct PreviewStream::Device {
+  scan::OpenNISource source;
+  explicit Device(const std::string& uri) : source(uri) { source.start(); }
+};
+
+PreviewStream::PreviewStream(const CaptureOptions& options) {
+  if (options.device == kSyntheticTurntable) still_ = previewFrame(options);
+  else device_ = std::make_unique<Device>(options.device);
+}
+
+PreviewStream::~PreviewStream() = default;
+
+std::optional<scan::DepthFrame> PreviewStream::next(int timeoutMs) {
+  if (!device_) {
+    if (given_) return std::nullopt;
+    given_ = true;
+    return still_;
+  }
+  scan::FrameRead read = device_->source.readFrame(std::chrono::milliseconds(timeoutMs));
+  return read.hasFrame() ? std::move(read.frame) : std::nullopt;
+}
+
 }  // namespace sartor::core

@@ -34,6 +34,18 @@ std::optional<GirthTape> girthAround(const geom::TriangleMesh& body, const Eigen
   return t;
 }
 
+SectionLoops sectionThrough(const geom::TriangleMesh& body, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
+  SectionLoops out;
+  for (const geom::SectionContour& c : geom::sectionMesh(body, geom::Plane(point, normal)).contours) {
+    if (c.points.size() < 2) continue;
+    std::vector<Eigen::Vector3d> loop = c.points;
+    if (c.isLoop()) loop.push_back(loop.front());
+    out.loops.push_back(std::move(loop));
+    out.lengthsMm.push_back(geom::contourLength(c));
+  }
+  return out;
+}
+
 std::vector<double> distancesBetween(const geom::TriangleMesh& body, const geom::TriangleMesh& other) {
   return geom::distancesToSurface(body.vertices, other);
 }

@@ -47,4 +47,23 @@ scan::CaptureSession captureSession(const CaptureOptions& options, const std::fi
 /// view), for a live preview.
 [[nodiscard]] scan::DepthFrame previewFrame(const CaptureOptions& options);
 
+/// The device's depth as it streams, for a live preview: opened once, then the newest frame
+/// on each call (the synthetic turntable's still view). Throws sartor::scan::DeviceError for a
+/// device that cannot be opened.
+class PreviewStream {
+ public:
+  explicit PreviewStream(const CaptureOptions& options);
+  ~PreviewStream();
+  PreviewStream(const PreviewStream&) = delete;
+  PreviewStream& operator=(const PreviewStream&) = delete;
+  /// The next frame within `timeoutMs`, or none (no new frame yet).
+  [[nodiscard]] std::optional<scan::DepthFrame> next(int timeoutMs = 50);
+
+ private:
+  struct Device;
+  std::unique_ptr<Device> device_;   // a camera, or none for the synthetic turntable
+  std::optional<scan::DepthFrame> still_;  // the synthetic turntable's view, given once
+  bool given_ = false;
+};
+
 }  // namespace sartor::core

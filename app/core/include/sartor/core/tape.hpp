@@ -30,6 +30,15 @@ struct GirthTape {
 [[nodiscard]] std::optional<GirthTape> girthAround(const geom::TriangleMesh& body, const Eigen::Vector3d& point,
                                                    const Eigen::Vector3d& normal = Eigen::Vector3d::UnitY());
 
+/// A section plane through the body: every loop the plane through `point` cuts (horizontal
+/// by default), closed, with its raw length — what View ▸ Section draws.
+struct SectionLoops {
+  std::vector<std::vector<Eigen::Vector3d>> loops;
+  std::vector<double> lengthsMm;
+};
+[[nodiscard]] SectionLoops sectionThrough(const geom::TriangleMesh& body, const Eigen::Vector3d& point,
+                                          const Eigen::Vector3d& normal = Eigen::Vector3d::UnitY());
+
 /// Each vertex of `body`'s distance (mm) to the surface of `other` (a scan against the last
 /// one, a mannequin against the scan it was fitted to): for a colour map. O(#V log #F).
 [[nodiscard]] std::vector<double> distancesBetween(const geom::TriangleMesh& body, const geom::TriangleMesh& other);
