@@ -50,7 +50,8 @@ QImage depthImage(const scan::DepthFrame& frame) {
   for (const std::uint16_t v : d.data) {
     if (v) lo = std::min(lo, v), hi = std::max(hi, v);
   }
-  const double span = hi > lo ? hi - lo : 1.0;
+  // The 1.2 m nearest the camera in colour (the customer), what lies beyond (the room) at the far end.
+  const double span = std::clamp(static_cast<double>(hi) - lo, 1.0, 1200.0);
   for (int y = 0; y < d.height; ++y) {
     for (int x = 0; x < d.width; ++x) {
       const std::uint16_t v = d.at(x, y);
@@ -58,7 +59,7 @@ QImage depthImage(const scan::DepthFrame& frame) {
         image.setPixel(x, y, qRgb(0, 0, 0));
         continue;
       }
-      const double t = (v - lo) / span;  // 0 near, 1 far
+      const double t = std::min(1.0, (v - lo) / span);  // 0 near, 1 far
       image.setPixel(x, y, qRgb(static_cast<int>(255 * (1.0 - t)), static_cast<int>(80 + 100 * (1.0 - std::abs(2 * t - 1))), static_cast<int>(255 * t)));
     }
   }

@@ -76,7 +76,13 @@ void ProjectDocument::save() {
 
 void ProjectDocument::saveAs(const QString& path) {
   const core::SaveReport r = core::saveProject(project_, path.toStdString());
-  if (r.historyPurged) project_.purgeHistoryOnSave = false;
+  if (r.historyPurged) {
+    // Deleted data is in no copy either: every recovery copy of this file goes.
+    project_.purgeHistoryOnSave = false;
+    for (const core::RecoveryCopy& copy : recovery_.orphans()) {
+      if (copy.original == std::filesystem::absolute(path.toStdString())) core::RecoveryStore::discard(copy);
+    }
+  }
   file_ = QFileInfo(path).absoluteFilePath();
   undo_.setClean();
   recovery_.discardOwn();

@@ -63,8 +63,7 @@ TEST(Demo, WritesTheSampleBodyAndAReportThatAgree) {
     for (const auto& [key, m] : measured.values) EXPECT_NEAR(set.valueMm(key).value_or(-1.0), m.valueMm, 1e-6) << files[i] << " " << key;
   }
   const auto workflow = sartor::core::captureWorkflow(project, project.ofKind(ObjectKind::Customer).front()->id);
-  EXPECT_EQ(workflow.steps[1].state, sartor::core::StepState::NotStarted);  // the synthetic turntable's poses need no calibration
-  for (size_t s = 2; s < workflow.steps.size(); ++s) EXPECT_EQ(workflow.steps[s].state, sartor::core::StepState::Done) << workflow.steps[s].name;
+  for (size_t s = 0; s < workflow.steps.size(); ++s) EXPECT_EQ(workflow.steps[s].state, sartor::core::StepState::Done) << workflow.steps[s].name;
 }
 
 TEST(Demo, CancelStopsTheWork) {

@@ -124,12 +124,20 @@ TEST_F(ProjectFile, ASaveKilledAtAnyMomentLeavesTheFileLoadable) {
   }
   std::printf("save of %zu objects: %.0f ms; killed 12 times: %d times the previous version was there, %d times the new one\n",
               project_.objects().size(), saveMs, old, fresh);
-  // Temporary files of killed saves are left beside it, never in its place.
+  // Temporary files of killed saves are left beside it, never in its place; a later save
+  // removes those old enough not to be another program's save in progress.
+  int left = 0;
   for (const auto& e : fs::directory_iterator(folder_)) {
     if (e.path().filename().string().starts_with(".P.tmp")) {
-      EXPECT_NE(e.path(), file);
+      ++left;
+      fs::last_write_time(e.path(), fs::file_time_type::clock::now() - std::chrono::hours(1));
     }
   }
+  saveProject(project_, file);
+  int after = 0;
+  for (const auto& e : fs::directory_iterator(folder_)) after += e.path().filename().string().starts_with(".P.tmp");
+  std::printf("temporaries left by the killed saves: %d, after the next save: %d\n", left, after);
+  EXPECT_EQ(after, 0);
 }
 
 TEST_F(ProjectFile, AHostileArchiveIsRefusedWithAClearMessage) {

@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <QMessageBox>
 #include <QLabel>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QRegularExpression>
@@ -319,6 +320,40 @@ class WorkstationTest : public QObject {
     window.close();
   }
 
+  // A mesh dropped on the window is imported; a project dropped is opened.
+  void droppedFilesAreImportedOrOpened() {
+    MainWindow window;
+    window.show();
+    QMimeData mesh;
+    mesh.setUrls({QUrl::fromLocalFile(body_)});
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mesh, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&window, &enter);
+    QVERIFY(enter.isAccepted());
+    QSignalSpy done(&window, &MainWindow::jobFinished);
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mesh, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&window, &drop);
+    QVERIFY(done.wait(60000));
+    QCOMPARE(window.document()->project().objects().size(), size_t(3));
+    const QString file = dir_.filePath(QStringLiteral("dropped.sartor"));
+    QVERIFY(window.saveProjectAs(file));
+    MainWindow other;
+    other.show();
+    QMimeData project;
+    project.setUrls({QUrl::fromLocalFile(file)});
+    QDragEnterEvent enterProject(QPoint(10, 10), Qt::CopyAction, &project, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&other, &enterProject);  // a drop always comes after its enter
+    QDropEvent dropProject(QPointF(10, 10), Qt::CopyAction, &project, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&other, &dropProject);
+    QCOMPARE(other.document()->filePath(), QFileInfo(file).absoluteFilePath());
+    QCOMPARE(other.document()->project().objects().size(), size_t(3));
+    QMimeData text;
+    text.setUrls({QUrl::fromLocalFile(dir_.filePath(QStringLiteral("notes.txt")))});
+    QDragEnterEvent refuse(QPoint(10, 10), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    refuse.setAccepted(false);
+    QApplication::sendEvent(&other, &refuse);
+    QVERIFY(!refuse.isAccepted());
+  }
+
   void aSavedProjectReopensAsItWas() {
     const QString file = dir_.filePath(QStringLiteral("Ann.sartor"));
     std::map<QString, double> values;
@@ -419,7 +454,7 @@ class WorkstationTest : public QObject {
     QCOMPARE(p.ofKind(sartor::core::ObjectKind::Customer).size(), size_t(1));
     QCOMPARE(p.ofKind(sartor::core::ObjectKind::CaptureSession).front()->as<sartor::core::CaptureSession>()->frames, 24);
     const auto steps = sartor::core::captureWorkflow(p, p.ofKind(sartor::core::ObjectKind::Customer).front()->id).steps;
-    for (size_t i = 2; i < steps.size(); ++i) QVERIFY2(steps[i].state == sartor::core::StepState::Done, steps[i].name.c_str());
+    for (size_t i = 0; i < steps.size(); ++i) QVERIFY2(steps[i].state == sartor::core::StepState::Done, steps[i].name.c_str());
     reopened.measurementsPanel()->setUnit(DisplayUnit::Millimetre);
     shown = tableValues(*reopened.measurementsPanel());
     QProcess cli;

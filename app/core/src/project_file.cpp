@@ -3,6 +3,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <set>
 #include <system_error>
 
 #include "sartor/core/project_json.hpp"
@@ -45,6 +47,20 @@ bool keepBackup(const fs::path& file) {
   return true;
 }
 
+// Temporary files a killed save left beside the file (".P.tmp<n>.sartor"), once they are old
+// enough not to be another program's save in progress.
+void removeStaleTemporaries(const fs::path& file) {
+  std::error_code ec;
+  const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  const std::string prefix = "." + file.stem().string() + ".tmp";
+  const auto old = fs::file_time_type::clock::now() - std::chrono::minutes(10);
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    // Ours, and libzip's own beside it (".P.tmp<n>.sartor.<random>").
+    if (name.rfind(prefix, 0) == 0 && name.find(file.extension().string()) != std::string::npos && e.last_write_time(ec) < old) fs::remove(e.path(), ec);
+  }
+}
+
 }  // namespace
 
 fs::path backupPathOf(const fs::path& file) {
@@ -72,6 +88,7 @@ SaveReport saveProject(const Project& project, const fs::path& file, const geom:
     zip.close();
   });
   flushFolder(file);
+  removeStaleTemporaries(file);
   if (project.purgeHistoryOnSave) {
     std::error_code ec;
     report.historyPurged = true;

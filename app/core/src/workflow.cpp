@@ -55,7 +55,12 @@ Workflow captureWorkflow(const Project& project, const std::string& customerId) 
     }
   }
   if (!calibration && !project.ofKind(ObjectKind::Calibration).empty()) calibration = project.ofKind(ObjectKind::Calibration).back();
-  w.steps.push_back(stepOf("calibration", "Calibrate the camera", calibration, "no calibration in the project"));
+  WorkflowStep calibrate = stepOf("calibration", "Calibrate the camera", calibration, "no calibration in the project");
+  // The synthetic turntable's poses are exact: its capture needs no calibration.
+  if (!calibration && capture && capture->provenance.parameters.value("sensor_uri", "") == "synth://turntable") {
+    calibrate.state = StepState::Done, calibrate.detail = "the synthetic turntable's poses are exact";
+  }
+  w.steps.push_back(calibrate);
   w.steps.push_back(stepOf("capture", "Capture the customer", capture, "no capture of this customer"));
   const ProjectObject* body = capture ? project.newestDerivedFrom(ObjectKind::Body, capture->id) : nullptr;
   w.steps.push_back(stepOf("reconstruction", "Reconstruct the body", body, capture ? "the capture is not reconstructed" : "needs a capture"));
