@@ -35,6 +35,7 @@
 #include "sartor/core/derivation.hpp"
 #include "sartor/core/recovery.hpp"
 #include "sartor/core/workflow.hpp"
+#include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/geom/mesh_io.hpp"
 
@@ -420,7 +421,7 @@ class WorkstationTest : public QObject {
       wizard.next();
       QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kDevice));
       QVERIFY(!wizard.customerId().isEmpty());
-      wizard.setSyntheticTurntable(12, 2);
+      wizard.setSyntheticTurntable(24, 2);  // the default: at 12 views the gap between the thighs closes (crotch height 638 mm, the body 786)
       wizard.next();
       QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kPreview));
       const QLabel* preview = wizard.currentPage()->findChild<QLabel*>();
@@ -452,7 +453,7 @@ class WorkstationTest : public QObject {
     QVERIFY(reopened.openFile(file, false));
     const sartor::core::Project& p = reopened.document()->project();
     QCOMPARE(p.ofKind(sartor::core::ObjectKind::Customer).size(), size_t(1));
-    QCOMPARE(p.ofKind(sartor::core::ObjectKind::CaptureSession).front()->as<sartor::core::CaptureSession>()->frames, 24);
+    QCOMPARE(p.ofKind(sartor::core::ObjectKind::CaptureSession).front()->as<sartor::core::CaptureSession>()->frames, 48);
     const auto steps = sartor::core::captureWorkflow(p, p.ofKind(sartor::core::ObjectKind::Customer).front()->id).steps;
     for (size_t i = 0; i < steps.size(); ++i) QVERIFY2(steps[i].state == sartor::core::StepState::Done, steps[i].name.c_str());
     reopened.measurementsPanel()->setUnit(DisplayUnit::Millimetre);
@@ -469,6 +470,16 @@ class WorkstationTest : public QObject {
     }
     qInfo("the reconstruction's %d measurements in the reopened project: within %.3f mm of `measure` on its file", static_cast<int>(truth.size()), worst);
     QVERIFY(worst <= 0.05 + 1e-9);
+    // And the technician's result against the truth: the standard mannequin that stood on the
+    // synthetic turntable, measured by the same engine.
+    const auto truthBody = sartor::geom::measureBody(sartor::geom::buildMannequin(sartor::geom::defaultMannequin(sartor::geom::Sex::Female))).measurements;
+    for (const char* key : {"stature", "bust_girth", "waist_girth", "hip_girth", "crotch_height"}) {
+      const double error = shown.at(QString::fromLatin1(key)) - *truthBody.valueMm(key);
+      qInfo("%s: captured %.1f mm, the mannequin's %.1f mm (%+.1f)", key, shown.at(QString::fromLatin1(key)), *truthBody.valueMm(key), error);
+      // The crotch: the mannequin's thighs touch for 110 mm below it (their gap under 3 mm, under
+      // the fusion's 4 mm voxels), so the scan's legs part lower; reported, not asserted.
+      if (std::string_view(key) != "crotch_height") QVERIFY2(std::abs(error) < 4.0, key);
+    }
     QVERIFY(reopened.drawMeasurement(QStringLiteral("hip_girth")));
     QVERIFY(reopened.viewport()->grabViewport().save(outputPath(QStringLiteral("capture_reconstruction_hip_girth.png"))));
   }
