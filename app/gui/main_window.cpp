@@ -30,6 +30,7 @@
 #include "measurements_panel.hpp"
 #include "project_document.hpp"
 #include "sartor/geom/mesh_io.hpp"
+#include "sartor/geom/section.hpp"
 #include "sartor/core/measurement_request.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"

@@ -18,6 +18,7 @@ class QDragEnterEvent;
 class QDropEvent;
 
 namespace sartor::geom {
+class MeshSlicer;
 enum class Sex;
 struct MannequinFit;
 struct TriangleMesh;
@@ -165,6 +166,9 @@ class MainWindow : public QMainWindow {
   QString shownLandmarks_;  // the landmark set marked on it
   std::shared_ptr<const sartor::geom::TriangleMesh> shownMesh_;  // what the viewport shows
   bool pickingSection_ = false;  // the next picked point is a section plane's
+  // The shown project body's slicer, for landmark drags (built when it is first dragged on).
+  std::shared_ptr<const sartor::geom::TriangleMesh> slicedMesh_;
+  std::unique_ptr<sartor::geom::MeshSlicer> slicer_;
   bool busy_ = false;  // a background job runs
   QMenu* recentMenu_ = nullptr;
   QLabel* bodyStatus_ = nullptr;

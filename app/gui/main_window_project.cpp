@@ -32,6 +32,7 @@
 #include "sartor/core/tape.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_io.hpp"
+#include "sartor/geom/section.hpp"
 
 namespace sartor::gui {
 namespace {
@@ -78,7 +79,14 @@ void MainWindow::createDocks() {
   connect(viewport_, &BodyViewport::landmarkDragged, this, [this](const QString& name, const Eigen::Vector3d& position) {
     if (shownLandmarks_.isEmpty()) return;
     try {
-      document_->push(core::moveLandmark(document_->project(), shownLandmarks_.toStdString(), name.toStdString(), position));
+      // The shown body's slicer, kept for the next drags: each then cuts only the faces near its planes.
+      if (const core::ProjectObject* body = document_->project().find(shownBody_.toStdString()); body && body->as<core::Body>()) {
+        if (slicedMesh_ != body->as<core::Body>()->mesh) {
+          slicedMesh_ = body->as<core::Body>()->mesh;
+          slicer_ = std::make_unique<geom::MeshSlicer>(*slicedMesh_);
+        }
+      }
+      document_->push(core::moveLandmark(document_->project(), shownLandmarks_.toStdString(), name.toStdString(), position, slicer_.get()));
       statusBar()->showMessage(tr("Moved %1: the measurements taken from it follow").arg(name), 5000);
     } catch (const std::exception& e) {
       QMessageBox::warning(this, tr("Cannot move the landmark"), QString::fromStdString(e.what()));

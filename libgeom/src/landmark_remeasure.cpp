@@ -5,9 +5,14 @@
 
 #include "sartor/geom/section.hpp"
 #include "sartor/geom/straight_length.hpp"
+#include "sartor/geom/surface_curve_length.hpp"
 
 namespace sartor::geom {
 namespace {
+
+Section cut(const TriangleMesh& mesh, const Plane& plane, const MeshSlicer* slicer) {
+  return slicer ? slicer->section(plane) : sectionMesh(mesh, plane);
+}
 
 // The mean rise of the measurement's landmarks (those that did not move rise 0).
 double meanRise(const Measurement& m, const LandmarkSet& corrected, const std::map<std::string, Eigen::Vector3d>& previous) {
@@ -21,13 +26,13 @@ double meanRise(const Measurement& m, const LandmarkSet& corrected, const std::m
   return rise / static_cast<double>(m.landmarks.size());
 }
 
-std::optional<Measurement> girthAgain(const TriangleMesh& mesh, const Measurement& m, double rise, const GirthOptions& options) {
+std::optional<Measurement> girthAgain(const TriangleMesh& mesh, const Measurement& m, double rise, const GirthOptions& options, const MeshSlicer* slicer) {
   if (m.method != MeasurementMethod::Girth || m.path.size() < 4) return std::nullopt;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& p : m.path) centre += p;
   centre /= static_cast<double>(m.path.size());
   centre.y() += rise;
-  const Section section = sectionMesh(mesh, Plane::horizontal(centre.y()));
+  const Section section = cut(mesh, Plane::horizontal(centre.y()), slicer);
   std::optional<size_t> nearest;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < section.contours.size(); ++i) {
@@ -43,10 +48,42 @@ std::optional<Measurement> girthAgain(const TriangleMesh& mesh, const Measuremen
   return again;
 }
 
+// The tape over the surface between two points: the shorter arc of the section by the
+// vertical plane through both (as a shoulder length is taken), spanning concavities.
+std::optional<double> tapeOver(const TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const MeshSlicer* slicer) {
+  Eigen::Vector3d normal = (b - a).cross(Eigen::Vector3d::UnitY());
+  if (normal.norm() < 1e-6) normal = Eigen::Vector3d::UnitX();  // one above the other: the sagittal plane
+  const Plane plane(a, normal.normalized());
+  const Section section = cut(mesh, plane, slicer);
+  const auto loop = loopNear(section, a);
+  if (!loop || loopNear(section, b) != loop || !section.contours[*loop].isLoop()) return std::nullopt;
+  const SectionContour& c = section.contours[*loop];
+  return std::min(sectionArcLength(c, section.plane, a, b, true).length, sectionArcLength(c, section.plane, b, a, true).length);
+}
+
+// A surface curve between two landmarks: the engine's value changed by what the move changed
+// the tape over the surface between them (the engine's own tape rules stay its own).
+std::optional<Measurement> curveAgain(const TriangleMesh& mesh, const Measurement& m, const LandmarkSet& corrected,
+                                      const std::map<std::string, Eigen::Vector3d>& previous, const MeshSlicer* slicer) {
+  if (m.landmarks.size() != 2) return std::nullopt;
+  const Landmark* a = corrected.find(m.landmarks[0]);
+  const Landmark* b = corrected.find(m.landmarks[1]);
+  if (!a || !b) return std::nullopt;
+  const auto was = [&](const std::string& name, const Landmark* now) {
+    const auto it = previous.find(name);
+    return it != previous.end() ? it->second : now->position;
+  };
+  const auto before = tapeOver(mesh, was(m.landmarks[0], a), was(m.landmarks[1], b), slicer);
+  const auto after = tapeOver(mesh, a->position, b->position, slicer);
+  if (!before || !after) return std::nullopt;
+  return Measurement{m.valueMm + (*after - *before), m.method, m.landmarks, {}};
+}
+
 }  // namespace
 
 Remeasurement remeasureAfterMoves(const TriangleMesh& mesh, const MeasurementSet& measurements, const LandmarkSet& corrected,
-                                  const std::map<std::string, Eigen::Vector3d>& previous, const GirthOptions& options) {
+                                  const std::map<std::string, Eigen::Vector3d>& previous, const GirthOptions& options,
+                                  const MeshSlicer* slicer) {
   Remeasurement out;
   for (const auto& [key, m] : measurements.values) {
     const bool fromMoved = std::any_of(m.landmarks.begin(), m.landmarks.end(), [&](const std::string& l) { return previous.count(l) > 0; });
@@ -66,7 +103,10 @@ Remeasurement remeasureAfterMoves(const TriangleMesh& mesh, const MeasurementSet
         }
         break;
       case MeasurementMethod::Girth:
-        again = girthAgain(mesh, m, rise, options);
+        again = girthAgain(mesh, m, rise, options, slicer);
+        break;
+      case MeasurementMethod::SurfaceCurve:
+        again = curveAgain(mesh, m, corrected, previous, slicer);
         break;
       default:
         break;

@@ -16,6 +16,7 @@ sartor_add_gtest(test_geom unit
   test_mesh_union.cpp
   test_mesh_validation.cpp
   test_placeholder_body.cpp
+  test_landmark_remeasure.cpp
   test_ply_bytes.cpp
   test_point_set.cpp
   test_progress.cpp

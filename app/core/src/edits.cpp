@@ -76,7 +76,7 @@ std::unique_ptr<Command> overrideMeasurement(const Project& project, const std::
 }
 
 std::unique_ptr<Command> moveLandmark(const Project& project, const std::string& landmarks, const std::string& name,
-                                      const Eigen::Vector3d& position) {
+                                      const Eigen::Vector3d& position, const geom::MeshSlicer* slicer) {
   expect(project, landmarks, ObjectKind::LandmarkSet);
   if (!position.allFinite()) throw InvalidInput("landmark " + name + ": the position is not finite");
   return ObjectsEdit::make("Move landmark " + name, project, [&](Project& p) {
@@ -104,7 +104,9 @@ std::unique_ptr<Command> moveLandmark(const Project& project, const std::string&
         if (!d.stale) d.stale = true, p.replace(std::move(d));
         continue;
       }
-      for (auto& [key, value] : geom::remeasureAfterMoves(*body->as<Body>()->mesh, m->computed, corrected, previous).values) {
+      const geom::TriangleMesh& mesh = *body->as<Body>()->mesh;
+      const geom::MeshSlicer* own = slicer && &slicer->mesh() == &mesh ? slicer : nullptr;
+      for (auto& [key, value] : geom::remeasureAfterMoves(mesh, m->computed, corrected, previous, {}, own).values) {
         m->computed.values[key] = std::move(value);
       }
       p.replace(std::move(d));

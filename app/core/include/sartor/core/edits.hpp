@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sartor/core/command.hpp"
+#include "sartor/geom/section.hpp"
 
 namespace sartor::core {
 
@@ -30,10 +31,12 @@ namespace sartor::core {
 [[nodiscard]] std::unique_ptr<Command> overrideMeasurement(const Project& project, const std::string& measurements, const std::string& key,
                                                            std::optional<double> valueMm);
 
-/// Moves a landmark by hand (a correction): recompute keeps it where it was put, and the
-/// measurements derived from the set go stale.
+/// Moves a landmark by hand (a correction): the measurements taken from it are taken again at
+/// once (geom::remeasureAfterMoves), recompute keeps it where it was put, and what was derived
+/// from the measurements goes stale. `slicer`, where given, is the body's (a view keeps one
+/// while the body is shown, for drags).
 [[nodiscard]] std::unique_ptr<Command> moveLandmark(const Project& project, const std::string& landmarks, const std::string& name,
-                                                    const Eigen::Vector3d& position);
+                                                    const Eigen::Vector3d& position, const geom::MeshSlicer* slicer = nullptr);
 
 /// Removes objects and everything derived from them.
 [[nodiscard]] std::unique_ptr<Command> removeObjects(const Project& project, const std::vector<std::string>& ids);
