@@ -53,6 +53,11 @@ void addScanCloudCommand(CLI::App& scan, const Output& output, Action& action) {
         if (args->view >= 0) throw CLI::ValidationError("scan cloud", "--view is for a session folder; an .oni takes --frame");
         scan::OpenNISourceOptions o;
         scan::OpenNISource recording(args->input, o);
+        // A frame the recording does not have is refused before its streams start.
+        if (args->frame >= recording.nFrames()) {
+          throw scan::DeviceError(args->input + ": no frame " + std::to_string(args->frame) + " in the recording (it has frames 0 to " +
+                                  std::to_string(recording.nFrames() - 1) + ")");
+        }
         recording.start();
         if (args->frame > 0) recording.seek(args->frame);
         const scan::FrameRead read = recording.readFrame(std::chrono::milliseconds(5000));

@@ -54,7 +54,10 @@ void PropertiesPanel::showObject(const core::Project& project, const QString& id
   add(tr("State"), o->error ? tr("failed: %1").arg(text(*o->error)) : o->stale ? tr("stale") : tr("up to date"));
   if (!o->provenance.operation.empty()) {
     QStringList sources;
-    for (const auto& s : o->provenance.sources) sources << text(s);
+    for (const auto& s : o->provenance.sources) {
+      const core::ProjectObject* source = project.find(s);
+      sources << (source ? tr("%1 (%2)").arg(text(source->name), text(s)) : text(s));
+    }
     add(tr("Made by"), text(o->provenance.operation));
     add(tr("From"), sources.join(QStringLiteral(", ")));
     if (!o->provenance.parameters.empty()) add(tr("Parameters"), text(o->provenance.parameters.dump()));
