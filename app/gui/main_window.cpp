@@ -122,6 +122,7 @@ void MainWindow::createMenus() {
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(tr("&Tape Between Two Points"), this, &MainWindow::tapeTwoPoints)->setShortcut(QKeySequence(QStringLiteral("T")));
   tools->addAction(tr("Tape &Girth at a Point's Height"), this, &MainWindow::tapeGirth)->setShortcut(QKeySequence(QStringLiteral("G")));
+  tools->addAction(tr("Tape Girth Through &Two Points (Tilted)"), this, &MainWindow::tapeObliqueGirth)->setShortcut(QKeySequence(QStringLiteral("Shift+G")));
   tools->addAction(tr("&Section Plane at a Point's Height"), this, &MainWindow::sectionAtPoint)->setShortcut(QKeySequence(QStringLiteral("S")));
   tools->addAction(tr("Clear Se&ction"), this, [this] { viewport_->setSection({}, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY()); });
   tools->addSeparator();

@@ -92,6 +92,11 @@ class MainWindow : public QMainWindow {
   /// drawn and said in the status bar, and tapeMeasured tells it.
   void tapeTwoPoints();
   void tapeGirth();
+  /// The tape round the body in a tilted plane: through two clicked points, level across the
+  /// body (an oblique girth: the neck's base from the cervicale to the front neck point).
+  void tapeObliqueGirth();
+  /// The same through two given points (mm), as two clicks give them.
+  void tapeObliqueGirthThrough(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
   /// A section plane through the body at a clicked point's height: every loop drawn, with its length.
   void sectionAtPoint();
   /// Colours the shown body by each vertex's distance to another body of the project.
@@ -166,6 +171,7 @@ class MainWindow : public QMainWindow {
   QString shownLandmarks_;  // the landmark set marked on it
   std::shared_ptr<const sartor::geom::TriangleMesh> shownMesh_;  // what the viewport shows
   bool pickingSection_ = false;  // the next picked point is a section plane's
+  bool pickingOblique_ = false;  // the next two picked points are a tilted girth's
   // The shown project body's slicer, for landmark drags (built when it is first dragged on).
   std::shared_ptr<const sartor::geom::TriangleMesh> slicedMesh_;
   std::unique_ptr<sartor::geom::MeshSlicer> slicer_;

@@ -159,22 +159,48 @@ void MainWindow::selectObject(const QString& id) {
 
 void MainWindow::tapeTwoPoints() {
   if (!shownMesh_) return;
-  pickingSection_ = false;
+  pickingSection_ = pickingOblique_ = false;
   statusBar()->showMessage(tr("Tape: click two points on the body (Esc gives up)"));
   viewport_->pickPoints(2);
 }
 
 void MainWindow::tapeGirth() {
   if (!shownMesh_) return;
-  pickingSection_ = false;
+  pickingSection_ = pickingOblique_ = false;
   statusBar()->showMessage(tr("Tape: click a point on the body; the girth is taken round it at its height (Esc gives up)"));
   viewport_->pickPoints(1);
+}
+
+void MainWindow::tapeObliqueGirth() {
+  if (!shownMesh_) return;
+  pickingSection_ = false, pickingOblique_ = true;
+  statusBar()->showMessage(tr("Tilted girth: click two points on the body; the tape goes round it in the plane through both, level across the body (Esc gives up)"));
+  viewport_->pickPoints(2);
+}
+
+void MainWindow::tapeObliqueGirthThrough(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  if (!shownMesh_) return;
+  // The plane through both points and the horizontal across the line between them.
+  const Eigen::Vector3d along = b - a;
+  Eigen::Vector3d across = Eigen::Vector3d::UnitY().cross(along);
+  if (across.norm() < 1e-6) across = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d normal = along.cross(across.normalized());
+  const auto g = normal.norm() > 1e-9 ? core::girthAround(*shownMesh_, a, normal.normalized()) : std::nullopt;
+  if (!g) {
+    statusBar()->showMessage(tr("No closed section through those points"), 5000);
+    emit tapeMeasured({});
+    return;
+  }
+  viewport_->setMeasurementPath(g->tape, g->section);
+  const QString text = tr("Tilted girth: %1 mm by the tape (the raw section %2 mm)").arg(g->girthMm, 0, 'f', 1).arg(g->rawMm, 0, 'f', 1);
+  statusBar()->showMessage(text);
+  emit tapeMeasured(text);
 }
 
 void MainWindow::sectionAtPoint() {
   if (!shownMesh_) return;
   statusBar()->showMessage(tr("Section: click a point on the body; the horizontal plane through it cuts the body (Esc gives up)"));
-  pickingSection_ = true;
+  pickingSection_ = true, pickingOblique_ = false;
   viewport_->pickPoints(1);
 }
 
@@ -189,6 +215,11 @@ void MainWindow::tapePicked(const std::vector<Eigen::Vector3d>& points) {
     const QString text = tr("Section at %1 mm: %2 loops (%3 mm)").arg(points[0].y(), 0, 'f', 0).arg(s.loops.size()).arg(lengths.join(QStringLiteral(", ")));
     statusBar()->showMessage(text);
     emit tapeMeasured(text);
+    return;
+  }
+  if (pickingOblique_ && points.size() == 2) {
+    pickingOblique_ = false;
+    tapeObliqueGirthThrough(points[0], points[1]);
     return;
   }
   if (points.size() == 1) {

@@ -289,6 +289,18 @@ class WorkstationTest : public QObject {
     qInfo("tape girth at the waist's side point: %.1f mm; the waist girth %.1f mm", girth.captured(1).toDouble(), values.at("waist_girth").valueMm);
     QVERIFY(std::abs(girth.captured(1).toDouble() - values.at("waist_girth").valueMm) < 10.0);
     QVERIFY(viewport->grabViewport().save(outputPath(QStringLiteral("workstation_tape_girth.png"))));
+    // A tilted girth through the cervicale and the front neck point: the engine's neck base
+    // girth (taken in that plane, level across the body).
+    // (Through the landmarks themselves: from any one side a shoulder hides one of them.)
+    measured.clear();
+    window.tapeObliqueGirthThrough(found.at("front_neck_point").position, found.at("cervicale").position);
+    QVERIFY(!measured.isEmpty());
+    const auto oblique = QRegularExpression(QStringLiteral("([0-9.]+) mm by the tape")).match(measured.front().front().toString());
+    QVERIFY2(oblique.hasMatch(), qPrintable(measured.front().front().toString()));
+    qInfo("tilted tape girth through the front neck point and the cervicale: %.1f mm; the neck base girth %.1f mm", oblique.captured(1).toDouble(),
+          values.at("neck_base_girth").valueMm);
+    QVERIFY(std::abs(oblique.captured(1).toDouble() - values.at("neck_base_girth").valueMm) < 3.0);
+    QVERIFY(viewport->grabViewport().save(outputPath(QStringLiteral("workstation_tilted_girth.png"))));
     // A section plane at the knee's height cuts both legs (and the hands, where they hang that low).
     measured.clear();
     window.sectionAtPoint();
