@@ -1,7 +1,6 @@
 // sartor-cli project: build and inspect a project file headless — new, add (a scan, a
 // mannequin, a calibration, a capture), info, export (a body's measurements), recompute,
 // and a customer's data (export, delete).
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -16,9 +15,7 @@
 #include "sartor/core/project_operations.hpp"
 #include "sartor/core/recompute.hpp"
 #include "sartor/core/workflow.hpp"
-#include "sartor/geom/atomic_file.hpp"
 #include "sartor/geom/error.hpp"
-#include "sartor/geom/seamly_measurements.hpp"
 
 namespace sartor::cli {
 namespace {
@@ -110,14 +107,6 @@ std::string infoText(const core::Project& p, const fs::path& file) {
     text << '\n';
   }
   return text.str();
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  geom::writeFileAtomically(path, [&](const fs::path& temporary) {
-    std::ofstream out(temporary);
-    out << text;
-    if (!out.flush()) throw FileError(path.string() + ": writing failed");
-  });
 }
 
 void addNew(CLI::App& project, Action& action) {
@@ -257,20 +246,10 @@ void addExport(CLI::App& project, Action& action) {
     action = [args, ext] {
       const core::Project p = core::loadProject(args->file);
       const core::ProjectObject& body = bodyNamed(p, args->body);
-      const auto [landmarks, set] = core::resultsOf(p, body.id);
+      const core::ProjectObject* set = core::resultsOf(p, body.id).measurements;
       if (!set) throw InvalidInput("the body '" + body.name + "' has no measurements");
       if (set->stale) Output::warning(set->name + " is stale: a source changed since it was measured (project recompute)");
-      const core::Measurements& m = *set->as<core::Measurements>();
-      if (ext == ".vit") {
-        geom::MeasurementSet values = m.computed;
-        for (const auto& [key, v] : m.overrides) values.values[key].valueMm = v, values.notMeasured.erase(key);
-        geom::VitWriteOptions vit;
-        vit.notes = body.name + ", from the Sartor project " + fs::path(args->file).filename().string();
-        geom::writeVit(args->output, values, vit);
-      } else {
-        writeText(args->output, ext == ".json" ? core::measurementReportJson(landmarks->as<core::Landmarks>()->set, m).dump(2) + "\n"
-                                               : core::measurementReportCsv(m, true));
-      }
+      core::writeMeasurementReport(p, set->id, args->output, body.name + ", from the Sartor project " + fs::path(args->file).filename().string());
       std::cerr << "wrote " << args->output << " (" << body.name << ")\n";
       return 0;
     };

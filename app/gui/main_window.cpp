@@ -160,8 +160,8 @@ void MainWindow::createMenus() {
 
 bool MainWindow::openBody(const QString& path) {
   try {
-    const geom::MeshFile read = geom::readMesh(path.toStdString());
-    showBody(read.mesh, tr("%1 — Sartor").arg(QFileInfo(path).fileName()));
+    geom::MeshFile read = geom::readMesh(path.toStdString());
+    showBody(std::make_shared<const geom::TriangleMesh>(std::move(read.mesh)), tr("%1 — Sartor").arg(QFileInfo(path).fileName()));
     rememberRecent(QFileInfo(path).absoluteFilePath());
     QString message = tr("Opened %1").arg(path);
     if (!read.warnings.empty()) message += tr(" (%1)").arg(QString::fromStdString(read.warnings.front()));
@@ -173,10 +173,12 @@ bool MainWindow::openBody(const QString& path) {
   }
 }
 
-void MainWindow::showBody(const geom::TriangleMesh& body, const QString& title) {
+void MainWindow::showBody(std::shared_ptr<const geom::TriangleMesh> mesh, const QString& title) {
+  const geom::TriangleMesh& body = *mesh;
   ++shownBodies_;
   shownBody_.clear();
-  shownMesh_ = std::make_shared<const geom::TriangleMesh>(body);
+  shownMesh_ = std::move(mesh);
+  slicer_.reset();  // a slicer is of the mesh it was built on
   viewport_->setBody(body);
   viewport_->setLandmarks({});
   bodyStatus_->setText(describe(body));
@@ -187,7 +189,7 @@ void MainWindow::showBody(const geom::TriangleMesh& body, const QString& title) 
 
 void MainWindow::showSampleBody() {
   if (standardMannequin_) {
-    showBody(*standardMannequin_, tr("Standard mannequin — Sartor"));
+    showBody(standardMannequin_, tr("Standard mannequin — Sartor"));
     return;
   }
   const int shownBefore = shownBodies_;
@@ -215,12 +217,12 @@ void MainWindow::showSampleBody() {
           if (body) {
             w.standardMannequin_ = body;
             if (replace) {
-              w.showBody(*body, tr("Standard mannequin — Sartor"));
+              w.showBody(body, tr("Standard mannequin — Sartor"));
               w.statusBar()->clearMessage();
             }
           } else if (replace) {
             // Without its proportion tables the mannequin cannot be built: the figure made by code.
-            w.showBody(geom::makePlaceholderBody(), tr("Sample body — Sartor"));
+            w.showBody(std::make_shared<const geom::TriangleMesh>(geom::makePlaceholderBody()), tr("Sample body — Sartor"));
             w.statusBar()->showMessage(tr("The standard mannequin is unavailable (%1); showing a placeholder figure").arg(why));
           }
           emit w.sampleBodyReady();
@@ -304,7 +306,7 @@ void MainWindow::fitMannequinTo(const QString& path, geom::Sex sex) {
 }
 
 void MainWindow::showFit(const geom::MannequinFit& fit, const QString& path) {
-  showBody(fit.mesh, tr("Mannequin for %1 — Sartor").arg(QFileInfo(path).fileName()));
+  showBody(std::make_shared<const geom::TriangleMesh>(fit.mesh), tr("Mannequin for %1 — Sartor").arg(QFileInfo(path).fileName()));
   if (!measurementDock_) {
     measurementDock_ = new QDockWidget(tr("Measurements"), this);
     measurementDock_->setObjectName(QStringLiteral("measurements"));

@@ -154,7 +154,8 @@ class MainWindow : public QMainWindow {
   void openBodyDialog();
   void fitMannequinDialog();
   void showFit(const sartor::geom::MannequinFit& fit, const QString& path);
-  void showBody(const sartor::geom::TriangleMesh& body, const QString& title);
+  /// Shows `body` (shared, not copied: a project's body is shown as the project holds it).
+  void showBody(std::shared_ptr<const sartor::geom::TriangleMesh> body, const QString& title);
   void exportViewportImage();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
@@ -172,8 +173,8 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const sartor::geom::TriangleMesh> shownMesh_;  // what the viewport shows
   bool pickingSection_ = false;  // the next picked point is a section plane's
   bool pickingOblique_ = false;  // the next two picked points are a tilted girth's
-  // The shown project body's slicer, for landmark drags (built when it is first dragged on).
-  std::shared_ptr<const sartor::geom::TriangleMesh> slicedMesh_;
+  // The shown body's slicer, for landmark drags: built at the first drag, dropped when another
+  // body is shown (it refers to shownMesh_).
   std::unique_ptr<sartor::geom::MeshSlicer> slicer_;
   bool busy_ = false;  // a background job runs
   QMenu* recentMenu_ = nullptr;

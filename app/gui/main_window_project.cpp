@@ -80,12 +80,7 @@ void MainWindow::createDocks() {
     if (shownLandmarks_.isEmpty()) return;
     try {
       // The shown body's slicer, kept for the next drags: each then cuts only the faces near its planes.
-      if (const core::ProjectObject* body = document_->project().find(shownBody_.toStdString()); body && body->as<core::Body>()) {
-        if (slicedMesh_ != body->as<core::Body>()->mesh) {
-          slicedMesh_ = body->as<core::Body>()->mesh;
-          slicer_ = std::make_unique<geom::MeshSlicer>(*slicedMesh_);
-        }
-      }
+      if (!slicer_ && shownMesh_) slicer_ = std::make_unique<geom::MeshSlicer>(*shownMesh_);
       document_->push(core::moveLandmark(document_->project(), shownLandmarks_.toStdString(), name.toStdString(), position, slicer_.get()));
       statusBar()->showMessage(tr("Moved %1: the measurements taken from it follow").arg(name), 5000);
     } catch (const std::exception& e) {
@@ -145,7 +140,7 @@ void MainWindow::selectObject(const QString& id) {
   if (!body || !body->as<core::Body>() || !body->as<core::Body>()->mesh) return;
   const QString bodyId = QString::fromStdString(body->id);
   if (shownBody_ != bodyId) {
-    showBody(*body->as<core::Body>()->mesh, QString::fromStdString(body->name));
+    showBody(body->as<core::Body>()->mesh, QString::fromStdString(body->name));
     viewport_->setMeasurementPath({});
     shownBody_ = bodyId;
   }

@@ -1,19 +1,15 @@
 #include "measurements_panel.hpp"
 
 #include <QComboBox>
-#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
 #include <QPushButton>
 #include <QVBoxLayout>
-#include <fstream>
 
 #include "sartor/core/measurement_report.hpp"
-#include "sartor/geom/atomic_file.hpp"
 #include "sartor/geom/error.hpp"
-#include "sartor/geom/seamly_measurements.hpp"
 
 namespace sartor::gui {
 namespace {
@@ -158,30 +154,8 @@ void MeasurementsPanel::cellEdited(int row, int column) {
 }
 
 void MeasurementsPanel::exportTo(const QString& path) const {
-  const core::Measurements* m = setOf(project_, set_);
-  if (!m) throw InvalidInput("no measurements are shown to export");
-  const std::string file = path.toStdString();
-  const QString ext = QFileInfo(path).suffix().toLower();
-  if (ext == QLatin1String("vit")) {
-    geom::MeasurementSet values = m->computed;
-    for (const auto& [key, v] : m->overrides) values.values[key].valueMm = v, values.notMeasured.erase(key);
-    geom::VitWriteOptions vit;
-    vit.notes = project_->at(set_.toStdString()).name;
-    geom::writeVit(file, values, vit);
-    return;
-  }
-  if (ext != QLatin1String("csv") && ext != QLatin1String("json")) throw InvalidInput(file + ": export writes .csv, .json or .vit");
-  const auto& sources = project_->at(set_.toStdString()).provenance.sources;
-  const core::ProjectObject* landmarks = sources.size() > 1 ? project_->find(sources[1]) : nullptr;
-  const geom::LandmarkSet none;
-  const std::string text = ext == QLatin1String("csv")
-                               ? core::measurementReportCsv(*m, true)
-                               : core::measurementReportJson(landmarks && landmarks->as<core::Landmarks>() ? landmarks->as<core::Landmarks>()->set : none, *m).dump(2) + "\n";
-  geom::writeFileAtomically(file, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary);
-    out << text;
-    if (!out.flush()) throw FileError(file + ": writing failed");
-  });
+  if (!setOf(project_, set_)) throw InvalidInput("no measurements are shown to export");
+  core::writeMeasurementReport(*project_, set_.toStdString(), path.toStdString(), project_->at(set_.toStdString()).name);
 }
 
 }  // namespace sartor::gui

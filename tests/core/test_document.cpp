@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "../geom/analytic_shapes.hpp"
 #include "sample_project.hpp"
 #include "sartor/core/customer_data.hpp"
 #include "sartor/core/derivation.hpp"
@@ -273,11 +274,7 @@ TEST_F(Document, DeletingACustomerRemovesAllOfTheirsFromTheProjectAndItsBackup) 
 }
 
 TEST_F(Document, ImportRefusesWhatIsNotABodyAndChangesNothing) {
-  geom::TriangleMesh cube;
-  cube.vertices.resize(8, 3);
-  for (int i = 0; i < 8; ++i) cube.vertices.row(i) << 400.0 * (i & 1), 400.0 * ((i >> 1) & 1), 400.0 * ((i >> 2) & 1);
-  cube.faces.resize(12, 3);
-  cube.faces << 0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5;
+  const geom::TriangleMesh cube = sartor::testing::box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(400.0));
   geom::writeMesh(folder_ / "cube.ply", cube);
   const Project before = project_;
   try {

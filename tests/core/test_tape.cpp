@@ -5,45 +5,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "../geom/analytic_shapes.hpp"
+
 #include "sartor/core/tape.hpp"
 
 using namespace sartor;
 
 namespace {
 
-// A UV sphere of radius r (mm) about the origin: `rings` × `segments` quads split in two.
-geom::TriangleMesh sphere(double r, int rings, int segments) {
-  geom::TriangleMesh m;
-  std::vector<Eigen::Vector3d> v{{0, r, 0}};
-  for (int i = 1; i < rings; ++i) {
-    const double phi = std::numbers::pi * i / rings;
-    for (int j = 0; j < segments; ++j) {
-      const double theta = 2 * std::numbers::pi * j / segments;
-      v.emplace_back(r * std::sin(phi) * std::cos(theta), r * std::cos(phi), r * std::sin(phi) * std::sin(theta));
-    }
-  }
-  v.emplace_back(0, -r, 0);
-  const int last = static_cast<int>(v.size()) - 1;
-  std::vector<Eigen::Vector3i> f;
-  const auto at = [&](int ring, int j) { return 1 + (ring - 1) * segments + (j % segments); };
-  for (int j = 0; j < segments; ++j) f.emplace_back(0, at(1, j + 1), at(1, j));
-  for (int i = 1; i + 1 < rings; ++i) {
-    for (int j = 0; j < segments; ++j) {
-      f.emplace_back(at(i, j), at(i, j + 1), at(i + 1, j + 1));
-      f.emplace_back(at(i, j), at(i + 1, j + 1), at(i + 1, j));
-    }
-  }
-  for (int j = 0; j < segments; ++j) f.emplace_back(last, at(rings - 1, j), at(rings - 1, j + 1));
-  m.vertices.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (size_t i = 0; i < v.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
-  m.faces.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (size_t i = 0; i < f.size(); ++i) m.faces.row(static_cast<Eigen::Index>(i)) = f[i].transpose();
-  return m;
-}
-
 TEST(Tape, BetweenTwoPointsOnASphereStraightAndOverTheSurface) {
   constexpr double R = 150.0;
-  const geom::TriangleMesh ball = sphere(R, 90, 180);
+  const geom::TriangleMesh ball = sartor::testing::uvSphere(R, 90, 180);
   const double theta = 1.2;  // rad between the points, on a meridian
   const Eigen::Vector3d a(R * std::sin(0.3), R * std::cos(0.3), 0), b(R * std::sin(0.3 + theta), R * std::cos(0.3 + theta), 0);
   const core::PointTape t = core::tapeBetween(ball, a, b);
@@ -56,7 +28,7 @@ TEST(Tape, BetweenTwoPointsOnASphereStraightAndOverTheSurface) {
 
 TEST(Tape, RoundASphereAtAHeight) {
   constexpr double R = 150.0, h = 60.0;
-  const geom::TriangleMesh ball = sphere(R, 90, 180);
+  const geom::TriangleMesh ball = sartor::testing::uvSphere(R, 90, 180);
   const auto g = core::girthAround(ball, {0, h, R});
   ASSERT_TRUE(g.has_value());
   const double truth = 2 * std::numbers::pi * std::sqrt(R * R - h * h);
@@ -69,7 +41,7 @@ TEST(Tape, RoundASphereAtAHeight) {
 
 TEST(Tape, ASectionPlaneCutsEveryLoop) {
   // Two balls side by side: a plane through both centres cuts two great circles.
-  geom::TriangleMesh a = sphere(100.0, 60, 120), b = a;
+  geom::TriangleMesh a = sartor::testing::uvSphere(100.0, 60, 120), b = a;
   b.vertices.col(0).array() += 300.0;
   geom::TriangleMesh both = a;
   both.vertices.conservativeResize(a.nVertices() + b.nVertices(), 3);
@@ -83,7 +55,7 @@ TEST(Tape, ASectionPlaneCutsEveryLoop) {
 }
 
 TEST(Tape, DistanceBetweenTwoScansIsTheirGap) {
-  const geom::TriangleMesh inner = sphere(150.0, 40, 80), outer = sphere(153.0, 90, 180);
+  const geom::TriangleMesh inner = sartor::testing::uvSphere(150.0, 40, 80), outer = sartor::testing::uvSphere(153.0, 90, 180);
   const std::vector<double> d = core::distancesBetween(inner, outer);
   double lo = 1e9, hi = 0;
   for (const double x : d) lo = std::min(lo, x), hi = std::max(hi, x);

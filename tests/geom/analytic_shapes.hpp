@@ -35,6 +35,35 @@ inline geom::TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& 
   return box;
 }
 
+/// A UV sphere of radius r about the origin: poles on ±Y, `rings` bands of latitude and
+/// `segments` of longitude (quads split in two), so that the meridians and parallels through
+/// its vertices are exact section points (unlike an icosphere's).
+inline geom::TriangleMesh uvSphere(double r, int rings, int segments) {
+  std::vector<Eigen::Vector3d> v{{0, r, 0}};
+  for (int i = 1; i < rings; ++i) {
+    const double phi = std::numbers::pi * i / rings;
+    for (int j = 0; j < segments; ++j) {
+      const double theta = 2 * std::numbers::pi * j / segments;
+      v.emplace_back(r * std::sin(phi) * std::cos(theta), r * std::cos(phi), r * std::sin(phi) * std::sin(theta));
+    }
+  }
+  v.emplace_back(0, -r, 0);
+  const int last = static_cast<int>(v.size()) - 1;
+  const auto at = [&](int ring, int j) { return 1 + (ring - 1) * segments + (j % segments); };
+  std::vector<Eigen::Vector3i> f;
+  for (int j = 0; j < segments; ++j) f.emplace_back(0, at(1, j + 1), at(1, j));
+  for (int i = 1; i + 1 < rings; ++i) {
+    for (int j = 0; j < segments; ++j) f.emplace_back(at(i, j), at(i, j + 1), at(i + 1, j + 1)), f.emplace_back(at(i, j), at(i + 1, j + 1), at(i + 1, j));
+  }
+  for (int j = 0; j < segments; ++j) f.emplace_back(last, at(rings - 1, j), at(rings - 1, j + 1));
+  geom::TriangleMesh m;
+  m.vertices.resize(static_cast<Eigen::Index>(v.size()), 3);
+  for (size_t i = 0; i < v.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+  m.faces.resize(static_cast<Eigen::Index>(f.size()), 3);
+  for (size_t i = 0; i < f.size(); ++i) m.faces.row(static_cast<Eigen::Index>(i)) = f[i].transpose();
+  return m;
+}
+
 /// An icosphere: the icosahedron subdivided `levels` times, vertices on the sphere, outward.
 inline geom::TriangleMesh icosphere(const Eigen::Vector3d& centre, double radius, int levels) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;

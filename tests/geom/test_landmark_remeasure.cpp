@@ -7,43 +7,19 @@
 #include <cmath>
 #include <numbers>
 
+#include "analytic_shapes.hpp"
+
 #include "sartor/geom/landmark_remeasure.hpp"
 
 using namespace sartor::geom;
 
 namespace {
 
-TriangleMesh sphere(double r, int rings, int segments) {
-  std::vector<Eigen::Vector3d> v{{0, r, 0}};
-  for (int i = 1; i < rings; ++i) {
-    const double phi = std::numbers::pi * i / rings;
-    for (int j = 0; j < segments; ++j) {
-      const double theta = 2 * std::numbers::pi * j / segments;
-      v.emplace_back(r * std::sin(phi) * std::cos(theta), r * std::cos(phi), r * std::sin(phi) * std::sin(theta));
-    }
-  }
-  v.emplace_back(0, -r, 0);
-  const int last = static_cast<int>(v.size()) - 1;
-  const auto at = [&](int ring, int j) { return 1 + (ring - 1) * segments + (j % segments); };
-  std::vector<Eigen::Vector3i> f;
-  for (int j = 0; j < segments; ++j) f.emplace_back(0, at(1, j + 1), at(1, j));
-  for (int i = 1; i + 1 < rings; ++i) {
-    for (int j = 0; j < segments; ++j) f.emplace_back(at(i, j), at(i, j + 1), at(i + 1, j + 1)), f.emplace_back(at(i, j), at(i + 1, j + 1), at(i + 1, j));
-  }
-  for (int j = 0; j < segments; ++j) f.emplace_back(last, at(rings - 1, j), at(rings - 1, j + 1));
-  TriangleMesh m;
-  m.vertices.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (size_t i = 0; i < v.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
-  m.faces.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (size_t i = 0; i < f.size(); ++i) m.faces.row(static_cast<Eigen::Index>(i)) = f[i].transpose();
-  return m;
-}
-
 Eigen::Vector3d onMeridian(double r, double polar) { return {r * std::sin(polar), r * std::cos(polar), 0.0}; }
 
 TEST(LandmarkRemeasure, EachMethodAgainstTheSpheresClosedForms) {
   constexpr double R = 150.0;
-  const TriangleMesh ball = sphere(R, 120, 240);
+  const TriangleMesh ball = sartor::testing::uvSphere(R, 120, 240);
   // The points on rings of the sphere's vertices: the engine's tape runs between section
   // points (3.9 mm apart here), so points between them would be off by up to half of that.
   const double ring = std::numbers::pi / 120;

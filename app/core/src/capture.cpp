@@ -37,7 +37,7 @@ scan::CaptureSession synthetic(const CaptureOptions& o, const fs::path& folder, 
   const scan::FramedTurntable framed = scan::framedTurntable(geom::boundingBox(*subject), sensor.intrinsics, o.turntableSteps, o.distanceMm, o.sensors);
   progress.report(0.05, "rendering the turntable's views");
   const auto views = scan::captureTurntable(sensor, scan::prepareForRendering(scan::standingOnFloor(*subject)), framed);
-  scan::SessionWriter writer(folder, {"synth://turntable", "synthetic turntable, " + std::to_string(o.sensors) + " sensors", sensor.intrinsics});
+  scan::SessionWriter writer(folder, {kSyntheticTurntableUri, "synthetic turntable, " + std::to_string(o.sensors) + " sensors", sensor.intrinsics});
   for (size_t i = 0; i < views.size(); ++i) {
     const scan::TurntableView& v = views[i];
     progress.report(0.5 + 0.5 * static_cast<double>(i) / static_cast<double>(views.size()), "writing the frames");

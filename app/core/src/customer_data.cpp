@@ -1,6 +1,7 @@
 #include "sartor/core/customer_data.hpp"
 
-#include <fstream>
+#include "file_bytes.hpp"
+
 
 #include "sartor/core/edits.hpp"
 #include "sartor/core/measurement_report.hpp"
@@ -13,11 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 void writeFile(const fs::path& file, const std::string& bytes, std::vector<fs::path>& written) {
-  std::error_code ec;
-  fs::create_directories(file.parent_path(), ec);
-  std::ofstream out(file, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out.flush()) throw FileError(file.string() + ": cannot be written");
+  writeFileBytes(file, bytes);
   written.push_back(file);
 }
 

@@ -1,8 +1,8 @@
 #include "sartor/core/derivation.hpp"
 
-#include <fstream>
 #include <random>
 
+#include "file_bytes.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/landmark_remeasure.hpp"
 #include "sartor/geom/mannequin_fit.hpp"
@@ -32,11 +32,7 @@ class SessionFolder {
     std::random_device random;
     folder_ = fs::temp_directory_path() / ("sartor-session-" + std::to_string(random()));
     for (const auto& [path, bytes] : capture.files) {
-      const fs::path file = folder_ / path;
-      fs::create_directories(file.parent_path());
-      std::ofstream out(file, std::ios::binary);
-      out.write(bytes->data(), static_cast<std::streamsize>(bytes->size()));
-      if (!out.flush()) throw FileError(file.string() + ": cannot write the capture's frame for reconstruction");
+      writeFileBytes(folder_ / path, *bytes);
     }
   }
   ~SessionFolder() {
@@ -63,7 +59,7 @@ Body reconstructed(const Project& project, const ProjectObject& object, const ge
   return Body{BodyKind::Reconstruction, std::make_shared<const geom::TriangleMesh>(std::move(r.mesh))};
 }
 
-Body mannequin(const Project& project, const ProjectObject& object, const geom::Progress& progress) {
+Body mannequin(const Project& project, const ProjectObject& object, DerivationCache& cache, const geom::Progress& progress) {
   const nlohmann::json& p = object.provenance.parameters;
   const geom::Sex sex = p.value("sex", "female") == "male" ? geom::Sex::Male : geom::Sex::Female;
   std::map<std::string, double> request;
@@ -76,7 +72,9 @@ Body mannequin(const Project& project, const ProjectObject& object, const geom::
   geom::MannequinFitOptions options;
   options.maxEdgeLength = p.value("edge_mm", 0.0);
   geom::MannequinFit fit = geom::fitMannequin(sex, request, options, progress);
-  return Body{BodyKind::Mannequin, std::make_shared<const geom::TriangleMesh>(std::move(fit.mesh))};
+  auto mesh = std::make_shared<const geom::TriangleMesh>(std::move(fit.mesh));
+  cache.put(mesh, std::move(fit.measurement));  // the fit measured the body it built: its landmarks and measurements need no second run
+  return Body{BodyKind::Mannequin, std::move(mesh)};
 }
 
 }  // namespace
@@ -103,15 +101,14 @@ const Body& bodyOf(const ProjectObject& object) {
 
 const geom::BodyMeasurement& DerivationCache::measurementOf(const ProjectObject& body, const geom::Progress& progress) {
   const Body& b = bodyOf(body);
-  if (const auto it = measured_.find(b.mesh.get()); it != measured_.end()) return *it->second;
-  put(body, geom::measureBody(*b.mesh, {}, progress));
-  return *measured_.at(b.mesh.get());
+  if (const auto it = measured_.find(b.mesh.get()); it != measured_.end()) return it->second.measurement;
+  put(b.mesh, geom::measureBody(*b.mesh, {}, progress));
+  return measured_.at(b.mesh.get()).measurement;
 }
 
-void DerivationCache::put(const ProjectObject& body, geom::BodyMeasurement measurement) {
-  const Body& b = bodyOf(body);
-  keep_[b.mesh.get()] = b.mesh;
-  measured_[b.mesh.get()] = std::make_shared<const geom::BodyMeasurement>(std::move(measurement));
+void DerivationCache::put(std::shared_ptr<const geom::TriangleMesh> mesh, geom::BodyMeasurement measurement) {
+  const geom::TriangleMesh* key = mesh.get();
+  measured_[key] = Measured{std::move(mesh), std::move(measurement)};
 }
 
 ObjectData derive(const Project& project, const ProjectObject& object, DerivationCache& cache, const geom::Progress& progress) {
@@ -143,7 +140,7 @@ ObjectData derive(const Project& project, const ProjectObject& object, Derivatio
     return now;
   }
   if (op == operation::kReconstruct) return reconstructed(project, object, progress);
-  if (op == operation::kMannequin) return mannequin(project, object, progress);
+  if (op == operation::kMannequin) return mannequin(project, object, cache, progress);
   throw InvalidInput(object.id + ": '" + (op.empty() ? std::string("made by hand") : op) + "' is not an operation that can be run again");
 }
 

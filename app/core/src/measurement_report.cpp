@@ -1,5 +1,10 @@
 #include "sartor/core/measurement_report.hpp"
 
+#include "sartor/geom/atomic_file.hpp"
+#include "sartor/geom/error.hpp"
+#include "sartor/geom/seamly_measurements.hpp"
+
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -48,6 +53,36 @@ std::string measurementReportCsv(const Measurements& m, bool withSource) {
     csv << '\n';
   }
   return csv.str();
+}
+
+void writeMeasurementReport(const Project& project, const std::string& id, const std::filesystem::path& path, const std::string& notes) {
+  const ProjectObject& set = project.at(id);
+  const Measurements* m = set.as<Measurements>();
+  if (!m) throw InvalidInput("'" + id + "' is not a measurement set");
+  const std::string ext = path.extension().string();
+  if (ext == ".vit") {
+    geom::MeasurementSet values = m->computed;
+    for (const auto& [key, v] : m->overrides) values.values[key].valueMm = v, values.notMeasured.erase(key);
+    geom::VitWriteOptions vit;
+    vit.notes = notes;
+    geom::writeVit(path, values, vit);
+    return;
+  }
+  if (ext != ".json" && ext != ".csv") throw InvalidInput(path.string() + ": measurements are written as .json, .csv or .vit");
+  std::string text;
+  if (ext == ".csv") {
+    text = measurementReportCsv(*m, true);
+  } else {
+    const auto& sources = set.provenance.sources;
+    const ProjectObject* landmarks = sources.size() > 1 ? project.find(sources[1]) : nullptr;
+    const geom::LandmarkSet none;
+    text = measurementReportJson(landmarks && landmarks->as<Landmarks>() ? landmarks->as<Landmarks>()->set : none, *m).dump(2) + "\n";
+  }
+  geom::writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary);
+    out << text;
+    if (!out.flush()) throw FileError(path.string() + ": writing failed");
+  });
 }
 
 }  // namespace sartor::core

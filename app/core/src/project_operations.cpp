@@ -78,8 +78,8 @@ std::unique_ptr<Command> addMannequin(const Project& project, const MannequinOpt
   }
   body.name = options.name.empty() ? "Mannequin" + of : options.name;
   DerivationCache cache;
-  body.data = derive(project, body, cache, progress.subRange(0.0, 0.8));
-  const geom::BodyMeasurement measured = geom::measureBody(*bodyOf(body).mesh, {}, progress.subRange(0.8, 1.0));
+  body.data = derive(project, body, cache, progress);
+  const geom::BodyMeasurement& measured = cache.measurementOf(body, {});  // the fit's own
   return ObjectsEdit::make("Add " + body.name, project, [&](Project& p) { addMeasuredBody(p, body, measured); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "sartor/core/capture.hpp"
 #include "sartor/geom/error.hpp"
 
 namespace sartor::core {
@@ -57,7 +58,7 @@ Workflow captureWorkflow(const Project& project, const std::string& customerId) 
   if (!calibration && !project.ofKind(ObjectKind::Calibration).empty()) calibration = project.ofKind(ObjectKind::Calibration).back();
   WorkflowStep calibrate = stepOf("calibration", "Calibrate the camera", calibration, "no calibration in the project");
   // The synthetic turntable's poses are exact: its capture needs no calibration.
-  if (!calibration && capture && capture->provenance.parameters.value("sensor_uri", "") == "synth://turntable") {
+  if (!calibration && capture && capture->provenance.parameters.value("sensor_uri", "") == kSyntheticTurntableUri) {
     calibrate.state = StepState::Done, calibrate.detail = "the synthetic turntable's poses are exact";
   }
   w.steps.push_back(calibrate);

@@ -15,6 +15,8 @@ namespace sartor::core {
 
 /// The device a capture uses: the built-in synthetic turntable, or a depth camera.
 inline constexpr const char* kSyntheticTurntable = "synthetic";
+/// The sensor URI its sessions record (what tells a capture needs no calibration).
+inline constexpr const char* kSyntheticTurntableUri = "synth://turntable";
 
 /// How the technician captures a customer.
 struct CaptureOptions {

@@ -20,15 +20,20 @@ inline constexpr const char* kMannequin = "mannequin";           ///< [measureme
 }  // namespace operation
 
 /// What a recompute run has measured already: a body's landmarks and measurements come from
-/// one run of the measurement engine.
+/// one run of the measurement engine, and a mannequin's fit measured its body already.
 class DerivationCache {
  public:
+  /// The engine's landmarks and measurements of the body `body`, measured once.
   const geom::BodyMeasurement& measurementOf(const ProjectObject& body, const geom::Progress& progress);
-  void put(const ProjectObject& body, geom::BodyMeasurement measurement);
+  /// What the engine gave for `mesh` elsewhere (a fit measures the body it built).
+  void put(std::shared_ptr<const geom::TriangleMesh> mesh, geom::BodyMeasurement measurement);
 
  private:
-  std::map<const geom::TriangleMesh*, std::shared_ptr<const geom::BodyMeasurement>> measured_;
-  std::map<const geom::TriangleMesh*, std::shared_ptr<const geom::TriangleMesh>> keep_;  // the keys stay valid
+  struct Measured {
+    std::shared_ptr<const geom::TriangleMesh> mesh;  // keeps the key valid
+    geom::BodyMeasurement measurement;
+  };
+  std::map<const geom::TriangleMesh*, Measured> measured_;
 };
 
 /// The data of `object` derived again from its sources in `project` by its provenance's

@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sartor/core/project_object.hpp"
+#include <filesystem>
+
+#include "sartor/core/project.hpp"
 
 namespace sartor::core {
 
@@ -17,5 +19,13 @@ namespace sartor::core {
 /// The measurements as CSV, in the order of bodyMeasurementKeys(): the columns
 /// key,value_mm,method,landmarks, and with `withSource` a fifth, source (computed or manual).
 [[nodiscard]] std::string measurementReportCsv(const Measurements& measurements, bool withSource);
+
+/// Writes the measurement set `measurements` of `project` (overrides included) to `path`,
+/// by its extension: .json (as measureReportJson, with the set's landmarks), .csv (with the
+/// source column) or .vit (a Seamly2D individual measurements file; `notes` in it). Written
+/// atomically. Throws sartor::InvalidInput for another extension or an id that is not a
+/// measurement set, sartor::FileError when the file cannot be written.
+void writeMeasurementReport(const Project& project, const std::string& measurements, const std::filesystem::path& path,
+                            const std::string& notes = {});
 
 }  // namespace sartor::core
