@@ -13,7 +13,6 @@ add_library(sartor_geom
   src/convex_hull_2d.cpp
   src/flat_least.cpp
   src/girth.cpp
-  src/landmark_remeasure.cpp
   src/geodesic.cpp
   src/gltf_io.cpp
   src/input_frame.cpp

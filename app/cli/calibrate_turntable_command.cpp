@@ -8,6 +8,7 @@
 #include "calibration_board_option.hpp"
 #include "calibration_images.hpp"
 #include "commands.hpp"
+#include "sartor/core/turntable_calibration.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/scan/calibration_file.hpp"
 #include "sartor/scan/calibration_turntable.hpp"
@@ -29,22 +30,9 @@ std::string vector3(const Eigen::Vector3d& v, int digits) {
 }
 
 int calibrateTurntable(const Output& output, const TurntableArgs& args, const scan::CalibrationBoard& board) {
-  const scan::CameraCalibration camera = scan::loadCalibration(args.camera);
-  std::vector<scan::RejectedImage> unreadable;
-  const std::vector<scan::BoardImage> images = readBoardImages(args.images, unreadable);
-  scan::TurntableCalibration c = scan::calibrateTurntable(board, images, camera.intrinsics);
-  c.rejected.insert(c.rejected.begin(), unreadable.begin(), unreadable.end());
-  if (!args.depthToColour.empty()) {
-    // The images are the colour camera's: the axis is written in the depth camera's frame,
-    // where scan record's frames are, with the depth camera's intrinsics.
-    const scan::StereoCalibration stereo = scan::loadStereoCalibration(args.depthToColour);
-    c.axis = scan::transformedAxis(c.axis, stereo.firstToSecond.inverse(Eigen::Isometry));
-    c.camera = stereo.first;
-  }
-  // The axis is in this camera's frame: by default the sensor is the camera file's.
-  c.sensorUri = args.sensorUri.empty() ? camera.sensorUri : args.sensorUri;
-  c.sensorName = args.sensorName.empty() ? camera.sensorName : args.sensorName;
-  c.calibrationTime = scan::calibrationTimeNow();
+  core::TurntableCalibrationInput input{{args.images.begin(), args.images.end()}, args.camera, board, std::nullopt, args.sensorUri, args.sensorName};
+  if (!args.depthToColour.empty()) input.depthToColour = args.depthToColour;
+  const scan::TurntableCalibration c = core::calibrateTurntable(input);
   scan::saveTurntableCalibration(args.output, c);
   std::cerr << "wrote " << args.output << '\n';
 

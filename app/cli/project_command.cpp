@@ -14,6 +14,7 @@
 #include "sartor/core/project_file.hpp"
 #include "sartor/core/project_operations.hpp"
 #include "sartor/core/recompute.hpp"
+#include "sartor/core/turntable_calibration.hpp"
 #include "sartor/core/workflow.hpp"
 #include "sartor/geom/error.hpp"
 
@@ -138,7 +139,7 @@ void addAdd(CLI::App& project, Action& action) {
   auto* scan = command->add_option("--scan", args->scan, "A body mesh to import; its landmarks are found and it is measured");
   auto* mannequin = command->add_option("--mannequin", args->mannequin, "The standard mannequin of this sex (female, male)")
                         ->check(CLI::IsMember({"female", "male"}));
-  auto* calibration = command->add_option("--calibration", args->calibration, "A camera calibration file (as `calibrate` writes it)");
+  auto* calibration = command->add_option("--calibration", args->calibration, "A camera's calibration file (as `calibrate` writes it) or a turntable's (`calibrate turntable`)");
   auto* capture = command->add_option("--capture", args->capture, "A capture session folder (as `scan record` writes it); needs --customer");
   scan->excludes(mannequin, calibration, capture);
   mannequin->excludes(calibration, capture);
@@ -189,7 +190,8 @@ void addAdd(CLI::App& project, Action& action) {
         }
         open.apply(core::addMannequin(p, options, Output::progress()));
       } else if (!args->calibration.empty()) {
-        open.apply(core::addCalibration(p, args->calibration, args->name));
+        open.apply(core::isTurntableCalibrationFile(args->calibration) ? core::addTurntableCalibration(p, args->calibration, args->name)
+                                                                        : core::addCalibration(p, args->calibration, args->name));
       } else {
         const auto calibrations = p.ofKind(core::ObjectKind::Calibration);
         const std::optional<std::string> calibration = calibrations.empty() ? std::nullopt : std::optional(calibrations.back()->id);

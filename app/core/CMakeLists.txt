@@ -21,6 +21,7 @@ add_library(sartor_core
   src/recovery.cpp
   src/schema_migration.cpp
   src/tape.cpp
+  src/turntable_calibration.cpp
   src/section_measurement.cpp
   src/workflow.cpp
   src/zip_archive.cpp)

@@ -1,6 +1,10 @@
 #include "capture_wizard.hpp"
 
 #include <QCheckBox>
+#include <QFileInfo>
+#include <QListWidget>
+#include <QDialogButtonBox>
+#include <QDialog>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDir>
@@ -23,6 +27,9 @@
 #include "sartor/core/derivation.hpp"
 #include "sartor/core/edits.hpp"
 #include "sartor/core/project_operations.hpp"
+#include "sartor/geom/error.hpp"
+#include "sartor/scan/board.hpp"
+#include "sartor/scan/calibration_file.hpp"
 #include "sartor/scan/openni_runtime.hpp"
 
 namespace sartor::gui {
@@ -119,35 +126,191 @@ QWizardPage* CaptureWizard::devicePage() {
   sensors_ = new QSpinBox(page);
   sensors_->setRange(1, 4);
   sensors_->setValue(2);
-  calibration_ = new QLineEdit(page);
-  calibration_->setPlaceholderText(tr("turntable.yml (sartor-cli calibrate turntable)"));
-  auto* browse = new QPushButton(tr("Choose…"), page);
-  connect(browse, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Turntable Calibration"), QString(), tr("Calibrations (*.yml *.yaml *.json)"));
-    if (!f.isEmpty()) calibration_->setText(f);
-  });
+  calibration_ = new QComboBox(page);
+  calibration_->setToolTip(tr("The turntable's axis in the camera's frame, which puts the views together"));
+  auto* fromFile = new QPushButton(tr("From File…"), page);
+  fromFile->setToolTip(tr("Keep a turntable calibration file (sartor-cli calibrate turntable's) in the project"));
+  connect(fromFile, &QPushButton::clicked, this, &CaptureWizard::addCalibrationFile);
+  auto* calibrate = new QPushButton(tr("Calibrate…"), page);
+  calibrate->setToolTip(tr("Calibrate the turntable now from images of a board fixed on it"));
+  connect(calibrate, &QPushButton::clicked, this, &CaptureWizard::calibrateDialog);
   calibrationNote_ = new QLabel(page);
   calibrationNote_->setWordWrap(true);
   auto* row = new QHBoxLayout;
-  row->addWidget(calibration_);
-  row->addWidget(browse);
+  row->addWidget(calibration_, 1);
+  row->addWidget(fromFile);
+  row->addWidget(calibrate);
   auto* form = new QFormLayout(page);
   form->addRow(tr("Device:"), device_);
   form->addRow(tr("Turntable views:"), steps_);
   form->addRow(tr("Sensors in the column:"), sensors_);
   form->addRow(tr("Turntable calibration:"), row);
   form->addRow(calibrationNote_);
-  const auto update = [this] {
-    const bool synthetic = device_->currentData().toString() == QLatin1String(core::kSyntheticTurntable);
-    sensors_->setEnabled(synthetic);
-    calibration_->setEnabled(!synthetic);
-    calibrationNote_->setText(synthetic ? tr("The synthetic turntable's poses are exact: it needs no calibration.")
-                                        : tr("Without the turntable's calibration the views cannot be put together: calibrate it first "
-                                             "(sartor-cli calibrate turntable) or choose its file."));
-  };
-  connect(device_, qOverload<int>(&QComboBox::currentIndexChanged), this, update);
-  update();
+  connect(device_, qOverload<int>(&QComboBox::currentIndexChanged), this, &CaptureWizard::checkCalibration);
+  connect(calibration_, qOverload<int>(&QComboBox::currentIndexChanged), this, &CaptureWizard::checkCalibration);
+  listCalibrations();
   return page;
+}
+
+// The project's turntable calibrations, newest first, and none; `choose` selected.
+void CaptureWizard::listCalibrations(const QString& choose) {
+  const QSignalBlocker block(calibration_);
+  calibration_->clear();
+  const auto calibrations = document_.project().ofKind(core::ObjectKind::Calibration);
+  for (auto it = calibrations.rbegin(); it != calibrations.rend(); ++it) {
+    if ((*it)->provenance.operation == core::kCalibrateTurntable) calibration_->addItem(text((*it)->name + " (" + (*it)->id + ")"), text((*it)->id));
+  }
+  calibration_->addItem(tr("None"), QString());
+  const int chosen = choose.isEmpty() ? 0 : calibration_->findData(choose);
+  calibration_->setCurrentIndex(std::max(0, chosen));
+  checkCalibration();
+}
+
+QString CaptureWizard::calibrationId() const {
+  const bool synthetic = device_->currentData().toString() == QLatin1String(core::kSyntheticTurntable);
+  return synthetic ? QString() : calibration_->currentData().toString();
+}
+
+QString CaptureWizard::calibrationCheck() const { return calibrationNote_->text(); }
+
+// What the chosen calibration is, and whether it is of the chosen device.
+void CaptureWizard::checkCalibration() {
+  const bool synthetic = device_->currentData().toString() == QLatin1String(core::kSyntheticTurntable);
+  sensors_->setEnabled(synthetic);
+  calibration_->setEnabled(!synthetic);
+  if (synthetic) {
+    calibrationNote_->setText(tr("The synthetic turntable's poses are exact: it needs no calibration."));
+    return;
+  }
+  const QString id = calibration_->currentData().toString();
+  const core::ProjectObject* o = id.isEmpty() ? nullptr : document_.project().find(id.toStdString());
+  std::optional<scan::TurntableCalibration> c;
+  QString why;
+  try {
+    if (o) c = core::turntableCalibrationOf(*o);
+  } catch (const std::exception& e) {
+    why = text(e.what());
+  }
+  if (!c) {
+    calibrationNote_->setText(why.isEmpty() ? tr("Without the turntable's calibration the views cannot be put together: calibrate it (Calibrate…) "
+                                                 "or keep its file in the project (From File…).")
+                                            : tr("The calibration cannot be read: %1").arg(why));
+    return;
+  }
+  QString note = tr("Axis from %1 views of the board, %2 mm RMS from a pure turn; made %3 for %4.")
+                     .arg(c->viewNames.size())
+                     .arg(c->axis.rmsMm, 0, 'f', 2)
+                     .arg(text(c->calibrationTime), text(c->sensorName.empty() ? c->sensorUri : c->sensorName));
+  const QString device = device_->currentData().toString();
+  if (!c->sensorUri.empty() && c->sensorUri != device.toStdString()) {
+    note += QLatin1Char(' ') + tr("It was made with another sensor (%1): calibrate this one, or its views will not fit together.").arg(text(c->sensorUri));
+  }
+  if (c->axis.rmsMm > 2.0) note += QLatin1Char(' ') + tr("Its RMS is high: was the board fixed while the turntable turned?");
+  calibrationNote_->setText(note);
+}
+
+void CaptureWizard::addCalibrationFile() {
+  const QString f = QFileDialog::getOpenFileName(this, tr("Turntable Calibration"), QString(), tr("Turntable calibrations (*.yml *.yaml *.json)"));
+  if (f.isEmpty()) return;
+  try {
+    document_.push(core::addTurntableCalibration(document_.project(), f.toStdString()));
+    listCalibrations(text(document_.project().objects().back().id));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Not a turntable calibration"), text(e.what()));
+  }
+}
+
+void CaptureWizard::calibrateTurntable(const core::TurntableCalibrationInput& input) {
+  if (busy_) return;
+  busy_ = true;
+  // Kept with the application's data, then in the project.
+  const QString file = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/calibrations/turntable-") +
+                       QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-hhmmss-zzz")) + QStringLiteral(".yml");
+  QDir().mkpath(QFileInfo(file).absolutePath());
+  runInBackground<scan::TurntableCalibration>(
+      this, tr("Calibrating the turntable from %1 images…").arg(input.images.size()),
+      [input, path = file.toStdString()](const geom::Progress& progress) {
+        scan::TurntableCalibration c = core::calibrateTurntable(input, progress);
+        scan::saveTurntableCalibration(path, c);
+        return c;
+      },
+      [this, file](scan::TurntableCalibration c) {
+        busy_ = false;
+        try {
+          document_.push(core::addTurntableCalibration(document_.project(), file.toStdString(), "Turntable " + c.calibrationTime));
+          listCalibrations(text(document_.project().objects().back().id));
+        } catch (const std::exception& e) {
+          QMessageBox::critical(this, tr("Turntable calibration"), text(e.what()));
+          emit calibrationFinished(false);
+          return;
+        }
+        if (!c.rejected.empty()) {
+          QStringList names;
+          for (const scan::RejectedImage& r : c.rejected) names << text(r.imageName + ": " + r.reason);
+          calibrationNote_->setText(calibrationNote_->text() + QLatin1Char(' ') + tr("%1 images were left out (%2).").arg(c.rejected.size()).arg(names.join(QStringLiteral("; "))));
+        }
+        emit calibrationFinished(true);
+      },
+      [this](const QString& why) {
+        busy_ = false;
+        if (!why.isEmpty()) QMessageBox::warning(this, tr("Turntable calibration"), why);
+        emit calibrationFinished(false);
+      });
+}
+
+// The images of the board on the turntable, the camera's intrinsics and the board.
+void CaptureWizard::calibrateDialog() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Calibrate the Turntable"));
+  auto* info = new QLabel(tr("Fix a calibration board upright on the turntable, facing the camera, and take an image of it at each of several "
+                             "angles as the turntable turns one way (the board whole in every image)."),
+                          &dialog);
+  info->setWordWrap(true);
+  auto* images = new QListWidget(&dialog);
+  auto* addImages = new QPushButton(tr("Add Images…"), &dialog);
+  connect(addImages, &QPushButton::clicked, &dialog, [&] {
+    for (const QString& f : QFileDialog::getOpenFileNames(&dialog, tr("Images of the Board"), QString(), tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff)"))) {
+      images->addItem(f);
+    }
+  });
+  auto* camera = new QLineEdit(&dialog);
+  camera->setPlaceholderText(tr("camera.yml (sartor-cli calibrate)"));
+  auto* chooseCamera = new QPushButton(tr("Choose…"), &dialog);
+  connect(chooseCamera, &QPushButton::clicked, &dialog, [&] {
+    const QString f = QFileDialog::getOpenFileName(&dialog, tr("Camera Calibration"), QString(), tr("Calibrations (*.yml *.yaml *.json)"));
+    if (!f.isEmpty()) camera->setText(f);
+  });
+  auto* board = new QLineEdit(QStringLiteral("chessboard:9x6"), &dialog);
+  board->setToolTip(tr("chessboard:COLSxROWS (inner corners) or charuco:COLSxROWS (squares)"));
+  auto* square = new QLineEdit(QStringLiteral("25mm"), &dialog);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Calibrate"));
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  auto* cameraRow = new QHBoxLayout;
+  cameraRow->addWidget(camera, 1);
+  cameraRow->addWidget(chooseCamera);
+  auto* form = new QFormLayout(&dialog);
+  form->addRow(info);
+  form->addRow(tr("Images, in the order it turned:"), images);
+  form->addRow(QString(), addImages);
+  form->addRow(tr("Camera:"), cameraRow);
+  form->addRow(tr("Board:"), board);
+  form->addRow(tr("Square:"), square);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  try {
+    core::TurntableCalibrationInput input;
+    for (int i = 0; i < images->count(); ++i) input.images.emplace_back(images->item(i)->text().toStdString());
+    input.camera = camera->text().toStdString();
+    input.board = scan::parseBoard(board->text().toStdString(), scan::parseLengthMm(square->text().toStdString()));
+    input.sensorUri = device_->currentData().toString().toStdString();
+    if (input.images.size() < 2) throw InvalidInput("give at least two images of the board, taken at different angles");
+    if (input.camera.empty()) throw InvalidInput("give the camera's calibration (its intrinsics)");
+    calibrateTurntable(input);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Turntable calibration"), text(e.what()));
+  }
 }
 
 QWizardPage* CaptureWizard::previewPage() {
@@ -226,12 +389,23 @@ void CaptureWizard::setSyntheticTurntable(int steps, int sensors) {
   sensors_->setValue(sensors);
 }
 
+void CaptureWizard::setDevice(const QString& uri, const QString& name) {
+  int i = device_->findData(uri);
+  if (i < 0) device_->addItem(tr("%1 (%2)").arg(name, uri), uri), i = device_->count() - 1;
+  device_->setCurrentIndex(i);
+}
+
 core::CaptureOptions CaptureWizard::options() const {
   core::CaptureOptions o;
   o.device = device_->currentData().toString().toStdString();
   o.turntableSteps = steps_->value();
   o.sensors = sensors_->value();
-  if (!calibration_->text().isEmpty()) o.turntableCalibration = calibration_->text().toStdString();
+  // The chosen calibration written out for the capture to read.
+  if (const QString id = calibrationId(); !id.isEmpty()) {
+    const QString file = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/calibrations/") + id + QStringLiteral(".yml");
+    core::writeTurntableCalibration(document_.project().at(id.toStdString()), file.toStdString());
+    o.turntableCalibration = file.toStdString();
+  }
   return o;
 }
 
@@ -307,13 +481,19 @@ CaptureWizard::~CaptureWizard() = default;
 
 void CaptureWizard::startCapture() {
   if (busy_) return;
+  core::CaptureOptions o;
+  try {
+    o = options();
+  } catch (const std::exception& e) {
+    QMessageBox::critical(this, tr("Capture"), text(e.what()));
+    return;
+  }
   busy_ = true;
   captureButton_->setEnabled(false);
   // The frames are kept on disk as captured (the application's data folder), then in the project.
   sessionFolder_ = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/captures/") +
                    QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-hhmmss-zzz"));
   QDir().mkpath(QFileInfo(sessionFolder_).absolutePath());
-  const core::CaptureOptions o = options();
   auto* page = static_cast<StepPage*>(this->page(kCapture));
   runInBackground<bool>(
       this, tr("Capturing %1 views…").arg(o.turntableSteps),
@@ -325,7 +505,9 @@ void CaptureWizard::startCapture() {
         busy_ = false;
         captureButton_->setEnabled(true);
         try {
-          document_.push(core::addCapture(document_.project(), sessionFolder_.toStdString(), customer_.toStdString()));
+          const QString calibration = calibrationId();
+          document_.push(core::addCapture(document_.project(), sessionFolder_.toStdString(), customer_.toStdString(),
+                                          calibration.isEmpty() ? std::nullopt : std::optional(calibration.toStdString())));
           capture_ = text(document_.project().objects().back().id);
           body_.clear();
           const auto* c = document_.project().at(capture_.toStdString()).as<core::CaptureSession>();

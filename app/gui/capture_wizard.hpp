@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "sartor/core/capture.hpp"
+#include "sartor/core/turntable_calibration.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -35,6 +36,16 @@ class CaptureWizard : public QWizard {
   // For scripted use and tests: what the pages' fields hold.
   void setCustomer(const QString& name, const QString& consentScope);
   void setSyntheticTurntable(int steps, int sensors);
+  /// A depth camera (an OpenNI2 URI, or an .oni recording's path), listed if it was not.
+  void setDevice(const QString& uri, const QString& name);
+  /// Calibrates the turntable from images of a board fixed on it (in the background, with
+  /// progress and Cancel), keeps the calibration in the project and chooses it for the
+  /// capture; calibrationFinished tells how it ended. What the Calibrate… dialog runs.
+  void calibrateTurntable(const core::TurntableCalibrationInput& input);
+  /// The project's calibration chosen for the capture (its id), or none.
+  [[nodiscard]] QString calibrationId() const;
+  /// What the device page says of the chosen calibration (its check).
+  [[nodiscard]] QString calibrationCheck() const;
   /// The ids the wizard made: the customer, the capture, the body.
   [[nodiscard]] const QString& customerId() const { return customer_; }
   [[nodiscard]] const QString& captureId() const { return capture_; }
@@ -49,6 +60,7 @@ class CaptureWizard : public QWizard {
  signals:
   /// A capture or reconstruction has ended (`ok` false when it failed or was cancelled).
   void captureFinished(bool ok);
+  void calibrationFinished(bool ok);
   void reconstructionFinished(bool ok);
 
  private:
@@ -64,6 +76,10 @@ class CaptureWizard : public QWizard {
   void startCapture();
   void startReconstruction();
   void showReview();
+  void listCalibrations(const QString& choose = {});
+  void checkCalibration();
+  void calibrateDialog();
+  void addCalibrationFile();
 
   ProjectDocument& document_;
   QComboBox* customers_ = nullptr;
@@ -73,7 +89,7 @@ class CaptureWizard : public QWizard {
   QComboBox* device_ = nullptr;
   QSpinBox* steps_ = nullptr;
   QSpinBox* sensors_ = nullptr;
-  QLineEdit* calibration_ = nullptr;
+  QComboBox* calibration_ = nullptr;  // the project's turntable calibrations
   QLabel* preview_ = nullptr;
   QLabel* calibrationNote_ = nullptr;
   QLabel* captureStatus_ = nullptr;

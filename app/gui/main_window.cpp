@@ -178,7 +178,7 @@ void MainWindow::showBody(std::shared_ptr<const geom::TriangleMesh> mesh, const 
   ++shownBodies_;
   shownBody_.clear();
   shownMesh_ = std::move(mesh);
-  slicer_.reset();  // a slicer is of the mesh it was built on
+  measured_ = {};  // of the body shown before
   viewport_->setBody(body);
   viewport_->setLandmarks({});
   bodyStatus_->setText(describe(body));

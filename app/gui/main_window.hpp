@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <vector>
+#include <future>
 #include <thread>
 
 class QAction;
@@ -18,7 +19,7 @@ class QDragEnterEvent;
 class QDropEvent;
 
 namespace sartor::geom {
-class MeshSlicer;
+class MeasuredBody;
 enum class Sex;
 struct MannequinFit;
 struct TriangleMesh;
@@ -173,9 +174,15 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const sartor::geom::TriangleMesh> shownMesh_;  // what the viewport shows
   bool pickingSection_ = false;  // the next picked point is a section plane's
   bool pickingOblique_ = false;  // the next two picked points are a tilted girth's
-  // The shown body's slicer, for landmark drags: built at the first drag, dropped when another
-  // body is shown (it refers to shownMesh_).
-  std::unique_ptr<sartor::geom::MeshSlicer> slicer_;
+  // The shown project body kept measured, for landmark drags (each then takes the
+  // measurements again on its kept sections): made in the background once the body is shown
+  // with its landmarks, dropped when another body is shown.
+  struct KeptMeasurement {
+    std::shared_ptr<const sartor::geom::TriangleMesh> mesh;  // the one it is of
+    std::shared_ptr<const sartor::geom::MeasuredBody> measured;
+  };
+  std::shared_future<KeptMeasurement> measured_;
+  void keepShownBodyMeasured();
   bool busy_ = false;  // a background job runs
   QMenu* recentMenu_ = nullptr;
   QLabel* bodyStatus_ = nullptr;

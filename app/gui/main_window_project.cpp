@@ -1,5 +1,6 @@
 // The main window's project: the document's file (new, open, save, recovery), the docks that
 // show it, and the commands the user gives through them.
+#include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -30,6 +31,7 @@
 #include "sartor/core/project_operations.hpp"
 #include "sartor/core/recompute.hpp"
 #include "sartor/core/tape.hpp"
+#include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_io.hpp"
 #include "sartor/geom/section.hpp"
@@ -79,9 +81,19 @@ void MainWindow::createDocks() {
   connect(viewport_, &BodyViewport::landmarkDragged, this, [this](const QString& name, const Eigen::Vector3d& position) {
     if (shownLandmarks_.isEmpty()) return;
     try {
-      // The shown body's slicer, kept for the next drags: each then cuts only the faces near its planes.
-      if (!slicer_ && shownMesh_) slicer_ = std::make_unique<geom::MeshSlicer>(*shownMesh_);
-      document_->push(core::moveLandmark(document_->project(), shownLandmarks_.toStdString(), name.toStdString(), position, slicer_.get()));
+      // The shown body kept measured (made in the background when it was shown; waited for here
+      // if it is not done yet).
+      std::shared_ptr<const geom::MeasuredBody> kept;
+      if (measured_.valid()) {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        try {
+          kept = measured_.get().measured;
+        } catch (const std::exception&) {
+          // measured again by the move itself, which says what is wrong
+        }
+        QApplication::restoreOverrideCursor();
+      }
+      document_->push(core::moveLandmark(document_->project(), shownLandmarks_.toStdString(), name.toStdString(), position, kept.get()));
       statusBar()->showMessage(tr("Moved %1: the measurements taken from it follow").arg(name), 5000);
     } catch (const std::exception& e) {
       QMessageBox::warning(this, tr("Cannot move the landmark"), QString::fromStdString(e.what()));
@@ -148,8 +160,22 @@ void MainWindow::selectObject(const QString& id) {
   shownLandmarks_ = results.landmarks ? QString::fromStdString(results.landmarks->id) : QString();
   if (results.landmarks) {
     for (const auto& [name, l] : results.landmarks->as<core::Landmarks>()->set.found) markers.push_back({name, l.position, l.confidence});
+    if (!measured_.valid()) keepShownBodyMeasured();
   }
   viewport_->setLandmarks(markers);
+}
+
+void MainWindow::keepShownBodyMeasured() {
+  std::promise<KeptMeasurement> promise;
+  measured_ = promise.get_future().share();
+  // (A thread of its own, not waited for: a body shown after it makes it moot.)
+  std::thread([mesh = shownMesh_, promise = std::move(promise)]() mutable {
+    try {
+      promise.set_value({mesh, std::make_shared<const geom::MeasuredBody>(*mesh)});
+    } catch (...) {
+      promise.set_exception(std::current_exception());
+    }
+  }).detach();
 }
 
 void MainWindow::tapeTwoPoints() {

@@ -14,8 +14,6 @@
 namespace sartor::gui {
 namespace {
 
-enum Column { kKey, kValue, kMethod, kSource, kColumns };
-
 const core::Measurements* setOf(const core::Project* p, const QString& id) {
   const core::ProjectObject* o = p ? p->find(id.toStdString()) : nullptr;
   return o ? o->as<core::Measurements>() : nullptr;
@@ -31,7 +29,7 @@ MeasurementsPanel::MeasurementsPanel(QWidget* parent) : QWidget(parent) {
   title_->setWordWrap(true);
   layout->addWidget(title_);
   table_ = new QTableWidget(0, kColumns, this);
-  table_->setHorizontalHeaderLabels({tr("Measurement"), tr("Value"), tr("Method"), tr("Source")});
+  table_->setHorizontalHeaderLabels({tr("Measurement"), tr("ISO 8559-1"), tr("Value"), tr("Method"), tr("Source")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->verticalHeader()->hide();
   table_->setContextMenuPolicy(Qt::CustomContextMenu);
@@ -114,6 +112,10 @@ void MeasurementsPanel::fill() {
     name->setData(Qt::UserRole, QString::fromStdString(key));
     name->setToolTip(QString::fromUtf8(d.definition.data(), static_cast<int>(d.definition.size())));
     name->setFlags(name->flags() & ~Qt::ItemIsEditable);
+    const auto view = [](std::string_view v) { return QString::fromUtf8(v.data(), static_cast<int>(v.size())); };
+    auto* iso = new QTableWidgetItem(d.clause.empty() ? view(d.name) : tr("%1 (%2)").arg(view(d.name), view(d.clause)));
+    iso->setToolTip(d.clause.empty() ? tr("ISO 8559-1 defines it in words; its clause is not given here") : tr("ISO 8559-1, clause %1").arg(view(d.clause)));
+    iso->setFlags(iso->flags() & ~Qt::ItemIsEditable);
     auto* cell = new QTableWidgetItem(value ? QString::number(*value / per, 'f', decimals) : QString());
     const auto why = m->computed.notMeasured.find(key);
     if (!value && why != m->computed.notMeasured.end()) cell->setToolTip(tr("not measured: %1").arg(QString::fromStdString(why->second)));
@@ -130,6 +132,7 @@ void MeasurementsPanel::fill() {
     auto* sourceItem = new QTableWidgetItem(source);
     sourceItem->setFlags(sourceItem->flags() & ~Qt::ItemIsEditable);
     table_->setItem(r, kKey, name);
+    table_->setItem(r, kName, iso);
     table_->setItem(r, kValue, cell);
     table_->setItem(r, kMethod, method);
     table_->setItem(r, kSource, sourceItem);

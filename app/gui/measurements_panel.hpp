@@ -24,6 +24,9 @@ class MeasurementsPanel : public QWidget {
   Q_OBJECT
 
  public:
+  /// The table's columns.
+  enum Column { kKey, kName, kValue, kMethod, kSource, kColumns };
+
   explicit MeasurementsPanel(QWidget* parent = nullptr);
 
   /// Shows the measurement set `measurements` of `project` (with its landmark set), or nothing.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <string>
 
@@ -136,6 +137,15 @@ class BodyMeasurer {
       : options_(options), progress_(progress), mesh_(floored(mesh)), sweep_(mesh_, stature_, options.sectionSpacing) {}
 
   BodyMeasurement run() {
+    find();
+    progress_.report(0.7, "measurements");
+    measure();
+    progress_.report(1.0, "done");
+    return record_.result;
+  }
+
+  /// The record as the landmark finders left it (before any measurement).
+  void find() {
     findVertex();
     progress_.report(0.3, "landmarks");
     findCrotch();
@@ -150,20 +160,45 @@ class BodyMeasurer {
     findUpperBodyLandmarks(inputs, record_);
     findShoulderAndNeckLandmarks(inputs, record_);
     findLowerBodyLandmarks(inputs, record_);
-    progress_.report(0.7, "measurements");
+  }
+
+  [[nodiscard]] const BodyRecord& record() const { return record_; }
+  /// No more progress reports (the caller's callback may be gone).
+  void quiet() { progress_ = {}; }
+
+  /// Every measurement taken again from `start` (the record as find() left it), with each
+  /// landmark of `placed` that is not where `found` has it (nor in it) put where it is and
+  /// pinned there: the sweep is the one already cut.
+  BodyMeasurement measuredWith(const BodyRecord& start, const LandmarkSet& placed, const LandmarkSet& found) {
+    record_ = start;
+    for (const auto& [name, l] : placed.found) {
+      const Landmark* was = found.find(name);
+      if (was && (was->position - l.position).norm() < 1e-6) continue;
+      record_.result.landmarks.found[name] = l;
+      record_.result.landmarks.missing.erase(name);
+      record_.pinned.insert(name);
+    }
+    measure();
+    BodyMeasurement out = std::move(record_.result);
+    record_ = start;
+    return out;
+  }
+
+  // The measurements, from the landmarks the record holds (those found, or placed by hand).
+  void measure() {
     measureHeights();
+    measureBackNeckToWaist();
     measureTrunkGirths();
     measureLegGirths();
     measureBreadths();
+    const BodyInputs inputs{mesh_, sweep_, stature_, options_.girth};
     measureUpperBody(inputs, record_);
     measureShoulderAndNeck(inputs, record_);
     measureLowerBody(inputs, record_);
     listTheRest();
-    progress_.report(1.0, "done");
-    return std::move(record_.result);
   }
 
- private:
+  private:
   // The mesh moved so that its soles are at y = 0; the stature is its height.
   TriangleMesh floored(const TriangleMesh& mesh) {
     if (mesh.nFaces() == 0) throw InvalidInput("body measurement: the mesh is empty");
@@ -583,20 +618,9 @@ class BodyMeasurer {
 
   // Cervicale: on the back midline, the sharpest bend between the neck and the back.
   void findCervicale() {
-    // The sagittal section (x = 0) and its back, the most rearward crossing at y.
-    const Section sagittal = sweep_.slicer().section(Plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()));
-    const auto backAt = [&](double y) {
-      double back = 1e300;
-      for (const SectionContour& c : sagittal.contours) {
-        for (size_t i = 0; i < c.points.size(); ++i) {
-          const Eigen::Vector3d& a = c.points[i];
-          const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
-          if ((a.y() - y) * (b.y() - y) > 0.0 || a.y() == b.y()) continue;
-          back = std::min(back, a.z() + (y - a.y()) / (b.y() - a.y()) * (b.z() - a.z()));
-        }
-      }
-      return back;
-    };
+    // The sagittal section (x = 0), kept for the back's tape down from cervicale.
+    sagittal_ = sweep_.slicer().section(Plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()));
+    const Section& sagittal = sagittal_;
     // The profile fitted to the vertices round the midline (backMidline): read off the cut
     // alone, 1 mm of vertex noise moved cervicale by up to 9 mm.
     constexpr double kWindow = 20.0;  // mm either side: the slope over a vertebra or two
@@ -630,16 +654,35 @@ class BodyMeasurer {
     }
     const double best = sumY / sumW;
     found("cervicale", {0.0, best, profileAt(best)}, 0.6);
-    // Down the spine to the waist: the hull of the back midline profile (the cut's most
-    // rearward crossing every 2 mm), bridging the hollow of the lower back as a tape does.
-    // (Read off the crossings rather than one loop of the section: a hole at the crown or the
-    // crotch opens the loop.)
-    const auto waist = at("waist_side_left");
+  }
+
+  // The back midline's most rearward crossing of the sagittal section at y (1e300 where the
+  // section does not reach y).
+  double backOnMidline(double y) const {
+    double back = 1e300;
+    for (const SectionContour& c : sagittal_.contours) {
+      for (size_t i = 0; i < c.points.size(); ++i) {
+        const Eigen::Vector3d& a = c.points[i];
+        const Eigen::Vector3d& b = c.points[(i + 1) % c.points.size()];
+        if ((a.y() - y) * (b.y() - y) > 0.0 || a.y() == b.y()) continue;
+        back = std::min(back, a.z() + (y - a.y()) / (b.y() - a.y()) * (b.z() - a.z()));
+      }
+    }
+    return back;
+  }
+
+  // Down the spine from cervicale to the waist: the hull of the back midline profile (the
+  // cut's most rearward crossing every 2 mm), bridging the hollow of the lower back as a tape
+  // does. (Read off the crossings rather than one loop of the section: a hole at the crown or
+  // the crotch opens the loop.)
+  void measureBackNeckToWaist() {
+    const auto cervicale = at("cervicale"), waist = at("waist_side_left");
+    if (!cervicale) return cannot("back_neck_to_waist", record_.whyMissing("cervicale"));
     if (!waist) return cannot("back_neck_to_waist", "no waist level");
-    const Eigen::Vector2d from(best, profileAt(best)), to(waist->y(), backAt(waist->y()));  // (y, z)
+    const Eigen::Vector2d from(cervicale->y(), cervicale->z()), to(waist->y(), backOnMidline(waist->y()));  // (y, z)
     std::vector<Eigen::Vector2d> profile{to};
-    for (double y = waist->y() + 2.0; y < best; y += 2.0) {
-      const double z = backAt(y);
+    for (double y = waist->y() + 2.0; y < from.x(); y += 2.0) {
+      const double z = backOnMidline(y);
       if (z > 1e299) return cannot("back_neck_to_waist", "the back midline has a gap between the waist and cervicale");
       profile.emplace_back(y, z);
     }
@@ -662,7 +705,9 @@ class BodyMeasurer {
   void measureHeights() {
     // From the smoothed floor (floorLift_ above the lowest vertex).
     const double lift = floorLift_;
-    put("stature", top_ - lift, {"vertex"});
+    // (From the vertex where it was placed by hand.)
+    const auto vertex = record_.pinnedAt("vertex");
+    put("stature", (vertex ? vertex->y() : top_) - lift, {"vertex"});
     if (const auto c = at("crotch")) {
       put("crotch_height", c->y() - lift, {"crotch"});
       put("inside_leg_length", c->y() - lift, {"crotch"});
@@ -751,7 +796,8 @@ class BodyMeasurer {
     const auto bl = at("bust_point_left"), br = at("bust_point_right");
     if (bl && br) {
       girthAt("bust_girth", 0.5 * (bl->y() + br->y()), {"bust_point_left", "bust_point_right"});
-      if (const auto under = underbustLevel()) {
+      const auto placed = record_.pinnedAt("underbust_front");  // its level, where placed by hand
+      if (const auto under = placed ? std::optional(placed->y()) : underbustLevel()) {
         markUnderbust(*under);
         girthAt("underbust_girth", *under, {"underbust_front"});
       } else {
@@ -887,7 +933,16 @@ class BodyMeasurer {
   bool flatChest_ = false;  ///< the bust points are the pectoral peaks
   TriangleMesh mesh_;
   BodySweep sweep_;
+  Section sagittal_{Plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), {}};  ///< the cut by the midline plane x = 0
 };
+
+void requireAStandingBody(const BodyMeasurement& result) {
+  if (result.landmarks.missing.count("crotch") && result.landmarks.missing.count("armpit_left") &&
+      result.landmarks.missing.count("armpit_right")) {
+    throw InvalidInput("body measurement: neither the crotch nor the armpits were found: the mesh is not a standing body in A-pose (" +
+                       result.landmarks.missing.at("crotch") + ")");
+  }
+}
 
 }  // namespace
 
@@ -895,12 +950,45 @@ BodyMeasurement measureBody(const TriangleMesh& mesh, const BodyMeasurementOptio
   progress.report(0.0, "sections");
   BodyMeasurer measurer(mesh, options, progress);
   BodyMeasurement result = measurer.run();
-  if (result.landmarks.missing.count("crotch") && result.landmarks.missing.count("armpit_left") &&
-      result.landmarks.missing.count("armpit_right")) {
-    throw InvalidInput("body measurement: neither the crotch nor the armpits were found: the mesh is not a standing body in A-pose (" +
-                       result.landmarks.missing.at("crotch") + ")");
-  }
+  requireAStandingBody(result);
   return result;
+}
+
+struct MeasuredBody::Impl {
+  Impl(const TriangleMesh& mesh, const BodyMeasurementOptions& options, const Progress& progress)
+      : measurer(mesh, options, progress), source(&mesh) {}
+
+  BodyMeasurer measurer;
+  BodyRecord afterFinding;
+  BodyMeasurement found;
+  const TriangleMesh* source;
+  std::mutex mutex;  // the measurer's record is its working state
+};
+
+MeasuredBody::MeasuredBody(const TriangleMesh& mesh, const BodyMeasurementOptions& options, const Progress& progress) {
+  progress.report(0.0, "sections");
+  impl_ = std::make_unique<Impl>(mesh, options, progress);
+  impl_->measurer.find();
+  impl_->afterFinding = impl_->measurer.record();
+  progress.report(0.7, "measurements");
+  impl_->measurer.measure();
+  impl_->found = impl_->measurer.record().result;
+  impl_->measurer.quiet();
+  progress.report(1.0, "done");
+  requireAStandingBody(impl_->found);
+}
+
+MeasuredBody::~MeasuredBody() = default;
+MeasuredBody::MeasuredBody(MeasuredBody&&) noexcept = default;
+MeasuredBody& MeasuredBody::operator=(MeasuredBody&&) noexcept = default;
+
+const BodyMeasurement& MeasuredBody::found() const { return impl_->found; }
+
+bool MeasuredBody::isOf(const TriangleMesh& mesh) const { return impl_->source == &mesh; }
+
+BodyMeasurement MeasuredBody::remeasured(const LandmarkSet& landmarks) const {
+  const std::lock_guard lock(impl_->mutex);
+  return impl_->measurer.measuredWith(impl_->afterFinding, landmarks, impl_->found.landmarks);
 }
 
 }  // namespace sartor::geom

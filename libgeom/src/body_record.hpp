@@ -3,6 +3,7 @@
 // frame (soles at y = 0) that they work in, kept in the project frame for the result.
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -17,11 +18,21 @@ struct BodyRecord {
   double floorLift = 0.0;
   bool noisy = false;  ///< the soles' vertices are noisy (a scan's)
   BodyMeasurement result;
+  /// Landmarks placed by hand (MeasuredBody::remeasured): a finder leaves them where they are,
+  /// and a measurement taken where a finder would place one is taken where it was put.
+  std::set<std::string> pinned;
 
   void found(const std::string& name, const Eigen::Vector3d& floored, double confidence, std::string note = {}) {
+    if (pinned.count(name)) return;
     result.landmarks.found[name] = Landmark{floored + Eigen::Vector3d(0, floor, 0), confidence, std::move(note)};
   }
-  void missing(const std::string& name, const std::string& why) { result.landmarks.missing[name] = why; }
+  void missing(const std::string& name, const std::string& why) {
+    if (!pinned.count(name)) result.landmarks.missing[name] = why;
+  }
+  /// A landmark placed by hand, in the floored frame.
+  [[nodiscard]] std::optional<Eigen::Vector3d> pinnedAt(const std::string& name) const {
+    return pinned.count(name) ? at(name) : std::nullopt;
+  }
   /// A landmark in the floored frame.
   [[nodiscard]] std::optional<Eigen::Vector3d> at(const std::string& name) const {
     const Landmark* l = result.landmarks.find(name);

@@ -307,6 +307,16 @@ void measureThighGirth(const BodyInputs& body, BodyRecord& record) {
     backs.emplace_back(ownCentre.value_or(centre.x()), back.y());
     apart.push_back(leg.has_value());
   }
+  if (const auto fold = record.pinnedAt("gluteal_fold_right")) {
+    // Placed by hand: the girth at its level, between the levels round it.
+    for (size_t i = 0; i + 1 < ys.size(); ++i) {
+      if (ys[i] <= fold->y() && fold->y() <= ys[i + 1]) {
+        const double t = ys[i + 1] > ys[i] ? (fold->y() - ys[i]) / (ys[i + 1] - ys[i]) : 0.0;
+        return record.put("thigh_girth", gs[i] + t * (gs[i + 1] - gs[i]), {"crotch", "gluteal_fold_right"});
+      }
+    }
+    return record.cannot("thigh_girth", "the gluteal fold placed by hand is outside the thigh's levels (0.08 of the height below the crotch to 0.02 above)");
+  }
   const double spacing = body.sweep.levels().size() > 1 ? body.sweep.levels()[1].y - body.sweep.levels()[0].y : 5.0;
   // The growth over two level spacings (noise in one level's girth moves it little). Going
   // down from above the crotch it falls from the crotch's to a thigh's taper; the fold is

@@ -166,8 +166,9 @@ std::vector<Entry> entriesToWrite(const MeasurementSet& set, const VitWriteOptio
       entries.push_back({std::string(*name), value, {}, {}});
     } else {
       const MeasurementDefinition* d = findMeasurement(key);
-      entries.push_back({std::string(kSeamlyCustomPrefix) + key, value, key,
-                         d ? std::string(d->definition) : std::string()});
+      std::string description = d ? std::string(d->definition) : std::string();
+      if (d && !d->clause.empty()) description += " (ISO 8559-1, " + std::string(d->clause) + ")";
+      entries.push_back({std::string(kSeamlyCustomPrefix) + key, value, d ? std::string(d->name) : key, description});
     }
   }
   for (const SeamlyMeasurement& m : options.extra) {

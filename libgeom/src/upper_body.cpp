@@ -181,7 +181,9 @@ void measureUpperBody(const BodyInputs& body, BodyRecord& record) {
     if (l.girth < narrowest) narrowest = l.girth, y0 = l.y;
   }
   if (narrowest < 1e299) {
-    const double y = leastOfParabola(lengths, y0, 15.0);
+    // (Where the front of the neck was placed by hand, at its level.)
+    const auto placed = record.pinnedAt("neck_front");
+    const double y = placed ? placed->y() : leastOfParabola(lengths, y0, 15.0);
     // The centre and front between the two levels either side of y.
     size_t k = 0;
     while (k + 2 < levels.size() && levels[k + 1].y < y) ++k;

@@ -75,13 +75,14 @@ void BM_LandmarkDragOnAMillionTriangleBody(benchmark::State& state) {
   core::Project p = project();
   const std::string landmarks = p.ofKind(core::ObjectKind::LandmarkSet).front()->id;
   const Eigen::Vector3d start = p.at(landmarks).as<core::Landmarks>()->set.found.at("waist_side_left").position;
-  // The view keeps the shown body's slicer (built when it is shown, timed apart below).
-  const geom::MeshSlicer slicer(*core::bodyOf(*p.ofKind(core::ObjectKind::Body).front()).mesh);
+  // The view keeps the shown body measured (made in the background when it is shown, timed
+  // apart below).
+  const geom::MeasuredBody measured(*core::bodyOf(*p.ofKind(core::ObjectKind::Body).front()).mesh);
   int step = 0;
   size_t retaken = 0;
   for (auto _ : state) {
     const Eigen::Vector3d to = start + Eigen::Vector3d(0, (step++ % 2 ? 5.0 : -5.0), 0);
-    auto command = core::moveLandmark(p, landmarks, "waist_side_left", to, &slicer);
+    auto command = core::moveLandmark(p, landmarks, "waist_side_left", to, &measured);
     command->redo(p);
     benchmark::DoNotOptimize(p);
     retaken = 0;
@@ -93,12 +94,12 @@ void BM_LandmarkDragOnAMillionTriangleBody(benchmark::State& state) {
 }
 BENCHMARK(BM_LandmarkDragOnAMillionTriangleBody)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// What showing the body adds for drags: its slicer.
-void BM_SlicerOfAMillionTriangleBody(benchmark::State& state) {
+// What showing the body adds for drags, in the background: the body kept measured.
+void BM_KeepAMillionTriangleBodyMeasured(benchmark::State& state) {
   const geom::TriangleMesh& mesh = *core::bodyOf(*project().ofKind(core::ObjectKind::Body).front()).mesh;
-  for (auto _ : state) benchmark::DoNotOptimize(geom::MeshSlicer(mesh).mesh().nFaces());
+  for (auto _ : state) benchmark::DoNotOptimize(geom::MeasuredBody(mesh).found().measurements.values.size());
 }
-BENCHMARK(BM_SlicerOfAMillionTriangleBody)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KeepAMillionTriangleBodyMeasured)->Unit(benchmark::kMillisecond);
 
 // Inside the load: the body's binary PLY decoded from memory.
 void BM_DecodeAMillionTrianglePly(benchmark::State& state) {

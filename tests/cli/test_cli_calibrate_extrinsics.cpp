@@ -96,6 +96,17 @@ TEST(CliCalibrateTurntable, RecoversTheAxisAndASessionRecordedWithItMergesOntoTh
   EXPECT_TRUE(saved.axis.direction.isApprox(direction, 1e-9));
   EXPECT_EQ(saved.sensorUri, "synth://0");
   EXPECT_EQ(saved.viewNames.size(), 9u);
+  // Kept in a project as a turntable's calibration (a camera's file stays a camera's).
+  const fs::path project = folder / "T.sartor";
+  fs::remove(project), fs::remove(project.string() + ".bak");
+  ASSERT_EQ(cli("project new " + project.string()).exitCode, 0);
+  const CliRun kept = cli("project add " + project.string() + " --calibration " + turntable.string());
+  ASSERT_EQ(kept.exitCode, 0) << kept.err;
+  ASSERT_EQ(cli("project add " + project.string() + " --calibration " + camera.string()).exitCode, 0);
+  const auto info = nlohmann::json::parse(cli("project info " + project.string() + " --json").out);
+  ASSERT_EQ(info["objects"].size(), 2u);
+  EXPECT_EQ(info["objects"][0]["operation"], "calibrate_turntable") << info.dump();
+  EXPECT_EQ(info["objects"][1]["operation"], "calibrate") << info.dump();
   const CliRun text = cli("calibrate turntable" + images + " --camera " + camera.string() + " --board chessboard:9x6 --square 60mm -o " +
                           (folder / "again.yml").string());
   ASSERT_EQ(text.exitCode, 0) << text.err;

@@ -9,6 +9,7 @@ sartor_add_gtest(test_geom unit
   test_mannequin.cpp
   test_mannequin_fit.cpp
   test_mannequin_scan_defects.cpp
+  test_measured_body.cpp
   test_mesh_formats.cpp
   test_mesh_components.cpp
   test_mesh_repair.cpp
@@ -16,7 +17,6 @@ sartor_add_gtest(test_geom unit
   test_mesh_union.cpp
   test_mesh_validation.cpp
   test_placeholder_body.cpp
-  test_landmark_remeasure.cpp
   test_ply_bytes.cpp
   test_point_set.cpp
   test_progress.cpp

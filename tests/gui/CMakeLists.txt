@@ -10,6 +10,8 @@ add_executable(test_workstation test_workstation.cpp)
 set_target_properties(test_workstation PROPERTIES AUTOMOC ON)
 add_dependencies(test_workstation sartor_cli)
 target_link_libraries(test_workstation PRIVATE sartor::warnings sartor_gui_lib Qt5::Test)
+# The turntable's calibration renders its board with the scan tests' helpers.
+target_include_directories(test_workstation PRIVATE ${PROJECT_SOURCE_DIR}/tests/scan)
 target_compile_definitions(test_workstation PRIVATE
   SARTOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
   SARTOR_CLI="$<TARGET_FILE:sartor_cli>")

@@ -34,13 +34,18 @@
 #include "properties_panel.hpp"
 #include "sartor/core/derivation.hpp"
 #include "sartor/core/recovery.hpp"
+#include "sartor/core/turntable_calibration.hpp"
 #include "sartor/core/workflow.hpp"
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/geom/mesh_io.hpp"
+#include "sartor/scan/board_image.hpp"
+#include "sartor/scan/calibration_file.hpp"
+#include "turntable_board_views.hpp"
 
 using sartor::gui::DisplayUnit;
 using sartor::gui::MainWindow;
+using sartor::gui::MeasurementsPanel;
 
 namespace {
 
@@ -69,8 +74,8 @@ std::map<QString, double> tableValues(const sartor::gui::MeasurementsPanel& pane
   const double per = sartor::gui::millimetresPer(panel.unit());
   for (int r = 0; r < panel.table()->rowCount(); ++r) {
     bool ok = false;
-    const double v = panel.table()->item(r, 1)->text().toDouble(&ok);
-    if (ok) values[panel.table()->item(r, 0)->data(Qt::UserRole).toString()] = v * per;
+    const double v = panel.table()->item(r, MeasurementsPanel::kValue)->text().toDouble(&ok);
+    if (ok) values[panel.table()->item(r, MeasurementsPanel::kKey)->data(Qt::UserRole).toString()] = v * per;
   }
   return values;
 }
@@ -142,20 +147,24 @@ class WorkstationTest : public QObject {
     panel->setUnit(DisplayUnit::Centimetre);
     const int row = panel->rowOf(QStringLiteral("waist_girth"));
     QVERIFY(row >= 0);
-    const QString computed = panel->table()->item(row, 1)->text();
-    panel->table()->item(row, 1)->setText(QStringLiteral("75.5"));  // as typed, in cm
-    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 1)->text(), QStringLiteral("75.50"));
-    QVERIFY(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 3)->text().startsWith(QStringLiteral("manual")));
+    // Each measurement by its ISO 8559-1 name and clause beside the key.
+    QCOMPARE(panel->table()->horizontalHeaderItem(MeasurementsPanel::kName)->text(), QStringLiteral("ISO 8559-1"));
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("bust_girth")), MeasurementsPanel::kName)->text(), QStringLiteral("Bust girth (5.3.4)"));
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("knee_height")), MeasurementsPanel::kName)->text(), QStringLiteral("Knee height"));
+    const QString computed = panel->table()->item(row, MeasurementsPanel::kValue)->text();
+    panel->table()->item(row, MeasurementsPanel::kValue)->setText(QStringLiteral("75.5"));  // as typed, in cm
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), MeasurementsPanel::kValue)->text(), QStringLiteral("75.50"));
+    QVERIFY(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), MeasurementsPanel::kSource)->text().startsWith(QStringLiteral("manual")));
     const auto* set = window.document()->project().ofKind(sartor::core::ObjectKind::MeasurementSet).front()->as<sartor::core::Measurements>();
     QCOMPARE(set->overrides.at("waist_girth"), 755.0);
     window.undoStack()->undo();
-    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 1)->text(), computed);
-    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 3)->text(), QStringLiteral("computed"));
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), MeasurementsPanel::kValue)->text(), computed);
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), MeasurementsPanel::kSource)->text(), QStringLiteral("computed"));
     window.undoStack()->redo();
-    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), 1)->text(), QStringLiteral("75.50"));
+    QCOMPARE(panel->table()->item(panel->rowOf(QStringLiteral("waist_girth")), MeasurementsPanel::kValue)->text(), QStringLiteral("75.50"));
     // Not a number: nothing changes.
     const int commands = window.undoStack()->count();
-    panel->table()->item(panel->rowOf(QStringLiteral("hip_girth")), 1)->setText(QStringLiteral("wide"));
+    panel->table()->item(panel->rowOf(QStringLiteral("hip_girth")), MeasurementsPanel::kValue)->setText(QStringLiteral("wide"));
     QCOMPARE(window.undoStack()->count(), commands);
   }
 
@@ -229,8 +238,9 @@ class WorkstationTest : public QObject {
     qInfo("waist_side_left dragged from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f); waist height %.2f -> %.2f mm", before.x(), before.y(), before.z(),
           after.x(), after.y(), after.z(), heightBefore, height());
     QVERIFY(after.y() < before.y() - 10.0);  // down the body
-    // The waist height follows the mean of its two landmarks' fall (the right one stayed).
-    QVERIFY(std::abs((height() - heightBefore) - 0.5 * (after.y() - before.y())) < 1e-9);
+    // The waist height follows the left side waist point's fall (it is taken at that point's
+    // level, the right one at the same level on a body standing straight).
+    QVERIFY(std::abs((height() - heightBefore) - (after.y() - before.y())) < 1e-9);
     QVERIFY(viewport->grabViewport().save(outputPath(QStringLiteral("workstation_landmark_dragged.png"))));
     window.undoStack()->undo();
     QCOMPARE(landmark(), before);
@@ -414,6 +424,61 @@ class WorkstationTest : public QObject {
   // The technician's flow end to end on the synthetic sensor: customer and consent, device,
   // live depth, capture, reconstruction, review; saved, reopened, and measured as
   // `sartor-cli measure` measures the reconstructed body's file.
+  // The turntable calibrated in the wizard from images of a board fixed on it (rendered at
+  // known angles about a known axis), kept in the project and checked against the device.
+  void theCaptureWizardCalibratesTheTurntable() {
+    const sartor::testing::TurntableBoardViews views = sartor::testing::renderTurntableBoard({-40.0, -20.0, 0.0, 20.0, 40.0});
+    sartor::core::TurntableCalibrationInput input;
+    for (const sartor::scan::BoardImage& image : views.images) {
+      input.images.emplace_back(dir_.filePath(QString::fromStdString(image.name)).toStdString());
+      sartor::scan::writeBoardImage(input.images.back(), image);
+    }
+    sartor::scan::CameraCalibration camera;
+    camera.intrinsics = views.camera, camera.board = views.board;
+    input.camera = dir_.filePath(QStringLiteral("camera.yml")).toStdString();
+    sartor::scan::saveCalibration(input.camera, camera);
+    input.board = views.board;
+    input.sensorUri = "synthetic://turntable";
+
+    MainWindow window;
+    window.show();
+    sartor::gui::CaptureWizard wizard(*window.document(), &window);
+    wizard.show();
+    wizard.setCustomer(QStringLiteral("Bea Example"), QStringLiteral("capture"));
+    wizard.next();
+    QCOMPARE(wizard.currentId(), int(sartor::gui::CaptureWizard::kDevice));
+    wizard.setDevice(QStringLiteral("synthetic://turntable"), QStringLiteral("Test camera"));
+    QVERIFY(wizard.calibrationId().isEmpty());
+    QVERIFY2(wizard.calibrationCheck().contains(QStringLiteral("cannot be put together")), qPrintable(wizard.calibrationCheck()));
+    QSignalSpy calibrated(&wizard, &sartor::gui::CaptureWizard::calibrationFinished);
+    wizard.calibrateTurntable(input);
+    QVERIFY(calibrated.wait(60000));
+    QVERIFY(calibrated.front().front().toBool());
+    // Kept in the project, chosen for the capture, its axis the turntable's.
+    const sartor::core::Project& p = window.document()->project();
+    QVERIFY(!wizard.calibrationId().isEmpty());
+    const auto c = sartor::core::turntableCalibrationOf(p.at(wizard.calibrationId().toStdString()));
+    QVERIFY(c.has_value());
+    const double angle = sartor::testing::angleBetweenDeg(c->axis.direction, views.direction);
+    const double off = sartor::testing::distanceFromLine(c->axis.point, views.point, views.direction);
+    qInfo("turntable calibrated in the wizard from %zu views: axis %.4f° and %.3f mm from the truth; %s", c->viewNames.size(), angle, off,
+          qPrintable(wizard.calibrationCheck()));
+    QVERIFY(angle < 0.1 && off < 2.0);
+    QVERIFY(wizard.calibrationCheck().startsWith(QStringLiteral("Axis from 5 views")));
+    QVERIFY(!wizard.calibrationCheck().contains(QStringLiteral("another sensor")));
+    QVERIFY(wizard.grab().save(outputPath(QStringLiteral("capture_wizard_calibrated.png"))));
+    // Another camera: the calibration is said not to be its.
+    wizard.setDevice(QStringLiteral("other://camera"), QStringLiteral("Another camera"));
+    QVERIFY2(wizard.calibrationCheck().contains(QStringLiteral("another sensor")), qPrintable(wizard.calibrationCheck()));
+    // Undo takes it back out of the project.
+    const size_t calibrations = p.ofKind(sartor::core::ObjectKind::Calibration).size();
+    window.undoStack()->undo();
+    QCOMPARE(p.ofKind(sartor::core::ObjectKind::Calibration).size(), calibrations - 1);
+    wizard.reject();
+    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    window.close();
+  }
+
   void theCaptureWizardRunsEndToEndOnTheSyntheticSensor() {
     const QString file = dir_.filePath(QStringLiteral("captured.sartor"));
     std::map<QString, double> shown;

@@ -1,10 +1,8 @@
 #include "sartor/core/derivation.hpp"
 
-#include <random>
 
 #include "file_bytes.hpp"
 #include "sartor/geom/error.hpp"
-#include "sartor/geom/landmark_remeasure.hpp"
 #include "sartor/geom/mannequin_fit.hpp"
 #include "sartor/scan/reconstruction.hpp"
 
@@ -28,23 +26,13 @@ const ProjectObject& source(const Project& project, const ProjectObject& object,
 // A capture's files written out as the session folder reconstruction reads, removed after.
 class SessionFolder {
  public:
-  explicit SessionFolder(const CaptureSession& capture) {
-    std::random_device random;
-    folder_ = fs::temp_directory_path() / ("sartor-session-" + std::to_string(random()));
-    for (const auto& [path, bytes] : capture.files) {
-      writeFileBytes(folder_ / path, *bytes);
-    }
+  explicit SessionFolder(const CaptureSession& capture) : folder_("session") {
+    for (const auto& [path, bytes] : capture.files) writeFileBytes(folder_.path() / path, *bytes);
   }
-  ~SessionFolder() {
-    std::error_code ec;
-    fs::remove_all(folder_, ec);
-  }
-  SessionFolder(const SessionFolder&) = delete;
-  SessionFolder& operator=(const SessionFolder&) = delete;
-  [[nodiscard]] const fs::path& folder() const { return folder_; }
+  [[nodiscard]] const fs::path& folder() const { return folder_.path(); }
 
  private:
-  fs::path folder_;
+  TemporaryPath folder_;
 };
 
 Body reconstructed(const Project& project, const ProjectObject& object, const geom::Progress& progress) {
@@ -106,6 +94,17 @@ const geom::BodyMeasurement& DerivationCache::measurementOf(const ProjectObject&
   return measured_.at(b.mesh.get()).measurement;
 }
 
+const geom::MeasuredBody& DerivationCache::measuredBodyOf(const ProjectObject& body, const geom::Progress& progress) {
+  const Body& b = bodyOf(body);
+  Kept& k = kept_[b.mesh.get()];
+  if (!k.body) {
+    k.body = std::make_unique<geom::MeasuredBody>(*b.mesh, geom::BodyMeasurementOptions{}, progress);
+    k.mesh = b.mesh;
+    if (!measured_.count(b.mesh.get())) put(b.mesh, k.body->found());
+  }
+  return *k.body;
+}
+
 void DerivationCache::put(std::shared_ptr<const geom::TriangleMesh> mesh, geom::BodyMeasurement measurement) {
   const geom::TriangleMesh* key = mesh.get();
   measured_[key] = Measured{std::move(mesh), std::move(measurement)};
@@ -114,28 +113,25 @@ void DerivationCache::put(std::shared_ptr<const geom::TriangleMesh> mesh, geom::
 ObjectData derive(const Project& project, const ProjectObject& object, DerivationCache& cache, const geom::Progress& progress) {
   const std::string& op = object.provenance.operation;
   if (op == operation::kFindLandmarks) {
-    const geom::BodyMeasurement& m = cache.measurementOf(source(project, object, 0, ObjectKind::Body), progress);
+    const ProjectObject& body = source(project, object, 0, ObjectKind::Body);
+    const geom::BodyMeasurement& m = cache.measurementOf(body, progress);
     Landmarks now{m.landmarks, {}};
-    if (const Landmarks* was = object.as<Landmarks>()) {
+    if (const Landmarks* was = object.as<Landmarks>(); was && !was->moved.empty()) {
       for (const std::string& name : was->moved) {
         if (const geom::Landmark* l = was->set.find(name)) now.set.found[name] = *l, now.set.missing.erase(name), now.moved.insert(name);
       }
+      // Those that measuring places (the underbust level below the bust points) follow the moved ones.
+      now.set = cache.measuredBodyOf(body, progress).remeasured(now.set).landmarks;
     }
     return now;
   }
   if (op == operation::kMeasure) {
     const Landmarks& landmarks = *source(project, object, 1, ObjectKind::LandmarkSet).as<Landmarks>();
     const ProjectObject& body = source(project, object, 0, ObjectKind::Body);
-    const geom::BodyMeasurement& m = cache.measurementOf(body, progress);
-    Measurements now{m.measurements, {}};
-    // Landmarks moved by hand: what was taken from them, taken again where they were put.
-    std::map<std::string, Eigen::Vector3d> found;
-    for (const std::string& name : landmarks.moved) {
-      if (const geom::Landmark* l = m.landmarks.find(name)) found[name] = l->position;
-    }
-    if (!found.empty()) {
-      for (auto& [key, value] : geom::remeasureAfterMoves(*bodyOf(body).mesh, now.computed, landmarks.set, found).values) now.computed.values[key] = std::move(value);
-    }
+    // Landmarks moved by hand: every measurement taken again with them where they were put.
+    Measurements now{landmarks.moved.empty() ? cache.measurementOf(body, progress).measurements
+                                             : cache.measuredBodyOf(body, progress).remeasured(landmarks.set).measurements,
+                     {}};
     if (const Measurements* was = object.as<Measurements>()) now.overrides = was->overrides;
     return now;
   }

@@ -1,7 +1,7 @@
 #include "sartor/core/edits.hpp"
 
 #include "sartor/geom/error.hpp"
-#include "sartor/geom/landmark_remeasure.hpp"
+#include "sartor/geom/body_measurement.hpp"
 
 namespace sartor::core {
 namespace {
@@ -76,40 +76,48 @@ std::unique_ptr<Command> overrideMeasurement(const Project& project, const std::
 }
 
 std::unique_ptr<Command> moveLandmark(const Project& project, const std::string& landmarks, const std::string& name,
-                                      const Eigen::Vector3d& position, const geom::MeshSlicer* slicer) {
+                                      const Eigen::Vector3d& position, const geom::MeasuredBody* measured) {
   expect(project, landmarks, ObjectKind::LandmarkSet);
   if (!position.allFinite()) throw InvalidInput("landmark " + name + ": the position is not finite");
   return ObjectsEdit::make("Move landmark " + name, project, [&](Project& p) {
     ProjectObject o = p.at(landmarks);
     Landmarks& l = *o.as<Landmarks>();
-    const geom::Landmark* was = l.set.find(name);
-    std::map<std::string, Eigen::Vector3d> previous;
-    if (was) previous[name] = was->position;
     geom::Landmark& moved = l.set.found[name];
     moved.position = position;
     moved.confidence = 1.0;  // placed by a person
     moved.note = "moved by hand";
     l.set.missing.erase(name);
     l.moved.insert(name);
-    const geom::LandmarkSet corrected = l.set;
+    // Every measurement of the body taken again with the landmarks where they now are (what a
+    // drag shows), by the engine's own rules on the body's kept sections.
+    const std::string bodyId = o.provenance.sources.empty() ? std::string() : o.provenance.sources[0];
+    const ProjectObject* body = p.find(bodyId);
+    const Body* b = body ? body->as<Body>() : nullptr;
+    std::optional<geom::BodyMeasurement> again;
+    if (b && b->mesh) {
+      std::optional<geom::MeasuredBody> own;
+      const geom::MeasuredBody& kept = measured && measured->isOf(*b->mesh) ? *measured : own.emplace(*b->mesh);
+      again = kept.remeasured(l.set);
+      // Those that measuring places (the underbust level below the bust points) follow.
+      for (const auto& [n, placed] : again->landmarks.found) {
+        if (!l.moved.count(n)) l.set.found[n] = placed, l.set.missing.erase(n);
+      }
+    }
     p.replace(std::move(o));
-    // The measurements taken from this set: those of the landmark taken again at once (what a
-    // drag shows); what was derived from them goes stale.
+    // The measurement sets taken from this body and these landmarks have the new values; any
+    // other goes stale, as does what was derived from them.
     for (const std::string& id : p.dependentsOf(landmarks)) {
       ProjectObject d = p.at(id);
       Measurements* m = d.as<Measurements>();
       const auto& s = d.provenance.sources;
-      const ProjectObject* body = s.size() > 1 && s[1] == landmarks ? p.find(s[0]) : nullptr;
-      if (!m || !body || !body->as<Body>() || !body->as<Body>()->mesh) {
-        if (!d.stale) d.stale = true, p.replace(std::move(d));
-        continue;
+      const bool ofThem = m && again && s.size() > 1 && s[0] == bodyId && s[1] == landmarks;
+      if (ofThem) {
+        m->computed = again->measurements;
+        p.replace(std::move(d));
+      } else if (!d.stale) {
+        d.stale = true;
+        p.replace(std::move(d));
       }
-      const geom::TriangleMesh& mesh = *body->as<Body>()->mesh;
-      const geom::MeshSlicer* own = slicer && &slicer->mesh() == &mesh ? slicer : nullptr;
-      for (auto& [key, value] : geom::remeasureAfterMoves(mesh, m->computed, corrected, previous, {}, own).values) {
-        m->computed.values[key] = std::move(value);
-      }
-      p.replace(std::move(d));
     }
   });
 }

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_bytes.hpp"
 #include "sartor/core/derivation.hpp"
 #include "sartor/geom/body_measurement.hpp"
 #include "sartor/geom/error.hpp"
@@ -14,20 +15,6 @@ namespace sartor::core {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A folder's files (a capture's session.json and frames) are at most this large each.
-constexpr std::uintmax_t kLargestFile = 1ull << 30;
-
-std::shared_ptr<const std::string> fileBytes(const fs::path& file) {
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(file, ec);
-  if (ec) throw FileError(file.string() + ": cannot be read: " + ec.message());
-  if (size > kLargestFile) throw FileError(file.string() + ": " + std::to_string(size) + " bytes, larger than a capture's file can be");
-  std::ifstream in(file, std::ios::binary);
-  std::string bytes(size, '\0');
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) throw FileError(file.string() + ": cannot be read");
-  return std::make_shared<const std::string>(std::move(bytes));
-}
 
 const ProjectObject& expect(const Project& project, const std::string& id, ObjectKind kind) {
   const ProjectObject& o = project.at(id);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <memory>
+
 #include "sartor/geom/girth.hpp"
 #include "sartor/geom/landmarks.hpp"
 #include "sartor/geom/measurement_set.hpp"
@@ -26,5 +28,37 @@ struct BodyMeasurement {
 /// body lying down).
 [[nodiscard]] BodyMeasurement measureBody(const TriangleMesh& mesh, const BodyMeasurementOptions& options = {},
                                           const Progress& progress = {});
+
+/// A body measured and kept so, to take its measurements again from landmarks corrected by
+/// hand: the sweep of sections and what the landmark finders found are kept, so that each
+/// time only the measurements are taken again, each by the same rule as measureBody's, from
+/// the landmarks where they were put (a girth at its landmark's level, a tape over the surface
+/// from where it starts to where it ends, an oblique girth in the plane through its
+/// landmarks). A landmark that measureBody places while measuring (the front of the neck at its
+/// narrowest level, the gluteal fold, the underbust level) is re-placed unless it was moved
+/// too; one that was moved stays where it was put and its measurement is taken there.
+/// Thread-safe: remeasured() may be called from any thread.
+class MeasuredBody {
+ public:
+  /// Measures `mesh` as measureBody does, which it must outlive while remeasured() is used
+  /// (the sweep is of a copy; isOf() compares the address).
+  explicit MeasuredBody(const TriangleMesh& mesh, const BodyMeasurementOptions& options = {}, const Progress& progress = {});
+  ~MeasuredBody();
+  MeasuredBody(MeasuredBody&&) noexcept;
+  MeasuredBody& operator=(MeasuredBody&&) noexcept;
+
+  /// What measureBody gives for the mesh.
+  [[nodiscard]] const BodyMeasurement& found() const;
+  /// Whether this is the measurement of that very mesh object.
+  [[nodiscard]] bool isOf(const TriangleMesh& mesh) const;
+  /// Every measurement taken again with each landmark of `landmarks` that is not where found()
+  /// has it put where it is (those `landmarks` lacks stay as found): the landmarks used and
+  /// the measurements. Unmoved, it is found(). O(the measurements' sections), not the sweep.
+  [[nodiscard]] BodyMeasurement remeasured(const LandmarkSet& landmarks) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace sartor::geom

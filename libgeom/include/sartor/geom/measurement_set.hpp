@@ -49,7 +49,9 @@ struct MeasurementSet {
 struct MeasurementDefinition {
   std::string_view key;
   MeasurementMethod method;
-  std::string_view definition;
+  std::string_view name;        ///< its name in ISO 8559-1's words, e.g. "Bust girth"
+  std::string_view clause;      ///< the clause of ISO 8559-1 that defines it, where known (e.g. "5.3.4")
+  std::string_view definition;  ///< how it is taken, in words
 };
 
 /// Every body measurement key, in the order reports list them.

@@ -27,6 +27,9 @@ class DerivationCache {
   const geom::BodyMeasurement& measurementOf(const ProjectObject& body, const geom::Progress& progress);
   /// What the engine gave for `mesh` elsewhere (a fit measures the body it built).
   void put(std::shared_ptr<const geom::TriangleMesh> mesh, geom::BodyMeasurement measurement);
+  /// The body measured and kept so, to take its measurements again from landmarks moved by
+  /// hand (made once, when first needed).
+  const geom::MeasuredBody& measuredBodyOf(const ProjectObject& body, const geom::Progress& progress);
 
  private:
   struct Measured {
@@ -34,6 +37,11 @@ class DerivationCache {
     geom::BodyMeasurement measurement;
   };
   std::map<const geom::TriangleMesh*, Measured> measured_;
+  struct Kept {
+    std::shared_ptr<const geom::TriangleMesh> mesh;  // outlives the measured body made of it
+    std::unique_ptr<geom::MeasuredBody> body;
+  };
+  std::map<const geom::TriangleMesh*, Kept> kept_;
 };
 
 /// The data of `object` derived again from its sources in `project` by its provenance's

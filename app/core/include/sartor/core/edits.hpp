@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sartor/core/command.hpp"
-#include "sartor/geom/section.hpp"
+#include "sartor/geom/body_measurement.hpp"
 
 namespace sartor::core {
 
@@ -31,12 +31,14 @@ namespace sartor::core {
 [[nodiscard]] std::unique_ptr<Command> overrideMeasurement(const Project& project, const std::string& measurements, const std::string& key,
                                                            std::optional<double> valueMm);
 
-/// Moves a landmark by hand (a correction): the measurements taken from it are taken again at
-/// once (geom::remeasureAfterMoves), recompute keeps it where it was put, and what was derived
-/// from the measurements goes stale. `slicer`, where given, is the body's (a view keeps one
-/// while the body is shown, for drags).
+/// Moves a landmark by hand (a correction): every measurement of the body is taken again at
+/// once with the landmarks where they now are (geom::MeasuredBody::remeasured: the engine's
+/// own rules), those that measuring places follow, recompute keeps the moved one where it
+/// was put, and what was derived from the measurements goes stale. `measured`, where given,
+/// is the body's kept measurement (a view keeps one while the body is shown, for drags);
+/// without it the body is measured again first.
 [[nodiscard]] std::unique_ptr<Command> moveLandmark(const Project& project, const std::string& landmarks, const std::string& name,
-                                                    const Eigen::Vector3d& position, const geom::MeshSlicer* slicer = nullptr);
+                                                    const Eigen::Vector3d& position, const geom::MeasuredBody* measured = nullptr);
 
 /// Removes objects and everything derived from them.
 [[nodiscard]] std::unique_ptr<Command> removeObjects(const Project& project, const std::vector<std::string>& ids);
