@@ -91,3 +91,4 @@ target_link_libraries(sartor_geom
 # default (defaultResourcesDir()); callers that install elsewhere pass their own directory.
 target_link_libraries(sartor_geom PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(sartor_geom PRIVATE SARTOR_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+include(pattern.cmake)

@@ -31,3 +31,4 @@ target_link_libraries(test_geom PRIVATE sartor::geom)
 # The upper-body tests check libgeom's private tape and oblique-girth helpers on closed forms.
 target_include_directories(test_geom PRIVATE ${PROJECT_SOURCE_DIR}/libgeom/src)
 add_subdirectory(nurbs)
+add_subdirectory(pattern)
