@@ -13,6 +13,7 @@ add_executable(sartor_cli
   measure_command.cpp
   mesh_command.cpp
   output.cpp
+  pattern_command.cpp
   project_command.cpp
   scan_cloud_command.cpp
   scan_reconstruct_command.cpp

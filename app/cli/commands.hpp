@@ -20,6 +20,8 @@ void addMannequinCommand(CLI::App& app, const Output& output, Action& action);
 void addCalibrateCommand(CLI::App& app, const Output& output, Action& action);
 /// `project` and its subcommands: new, add, info, export, recompute, customer-data, delete-customer.
 void addProjectCommand(CLI::App& app, const Output& output, Action& action);
+/// `pattern` and its subcommands: draft, export, grade.
+void addPatternCommand(CLI::App& app, const Output& output, Action& action);
 /// `calibrate turntable` and `calibrate stereo` under the `calibrate` subcommand.
 void addCalibrateTurntableCommand(CLI::App& calibrate, const Output& output, Action& action);
 void addCalibrateStereoCommand(CLI::App& calibrate, const Output& output, Action& action);

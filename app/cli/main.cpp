@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   addScanCommand(app, output, action);
   addCalibrateCommand(app, output, action);
   addProjectCommand(app, output, action);
+  addPatternCommand(app, output, action);
 
   try {
     app.parse(argc, argv);

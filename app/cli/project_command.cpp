@@ -12,6 +12,7 @@
 #include "sartor/core/edits.hpp"
 #include "sartor/core/measurement_report.hpp"
 #include "sartor/core/project_file.hpp"
+#include "sartor/core/pattern_operations.hpp"
 #include "sartor/core/project_operations.hpp"
 #include "sartor/core/recompute.hpp"
 #include "sartor/core/turntable_calibration.hpp"
@@ -127,9 +128,9 @@ void addNew(CLI::App& project, Action& action) {
 }
 
 void addAdd(CLI::App& project, Action& action) {
-  auto* command = project.add_subcommand("add", "Add a body (a scan or the mannequin), a calibration or a capture to a project");
+  auto* command = project.add_subcommand("add", "Add a body (a scan or the mannequin), a calibration, a capture or a pattern to a project");
   struct Args {
-    std::string file, scan, mannequin, calibration, capture, customer, consent, name, fromMeasurements, method = "tsdf";
+    std::string file, scan, mannequin, calibration, capture, pattern, customer, consent, name, fromMeasurements, method = "tsdf";
     std::vector<std::string> groups;
     bool reconstruct = false;
     double edge = 0.0;
@@ -141,21 +142,26 @@ void addAdd(CLI::App& project, Action& action) {
                         ->check(CLI::IsMember({"female", "male"}));
   auto* calibration = command->add_option("--calibration", args->calibration, "A camera's calibration file (as `calibrate` writes it) or a turntable's (`calibrate turntable`)");
   auto* capture = command->add_option("--capture", args->capture, "A capture session folder (as `scan record` writes it); needs --customer");
-  scan->excludes(mannequin, calibration, capture);
-  mannequin->excludes(calibration, capture);
-  calibration->excludes(capture);
+  auto* pattern = command->add_option("--pattern", args->pattern,
+                                      "A block drafted from a body's measurements (bodice, sleeve, skirt, trousers; with --from-measurements), "
+                                      "or a pattern file (.json, .dxf)");
+  scan->excludes(mannequin, calibration, capture, pattern);
+  mannequin->excludes(calibration, capture, pattern);
+  calibration->excludes(capture, pattern);
+  capture->excludes(pattern);
   command->add_option("--customer", args->customer, "The customer the body or capture is of (made when new)");
   command->add_option("--consent", args->consent, "Record the customer's consent, with its scope (dated today)");
   command->add_option("--name", args->name, "The new object's name");
-  command->add_option("--from-measurements", args->fromMeasurements, "--mannequin: fit it to this body's measurements (a body's name or id)");
+  command->add_option("--from-measurements", args->fromMeasurements,
+                      "--mannequin: fit it to this body's measurements; --pattern: draft the block from them (a body's name or id)");
   command->add_option("--edge", args->edge, "--mannequin: longest edge of its mesh (mm)")->check(CLI::NonNegativeNumber);
   command->add_flag("--reconstruct", args->reconstruct, "--capture: reconstruct it too (body, landmarks, measurements)");
   command->add_option("--method", args->method, "--reconstruct: tsdf or poisson")->check(CLI::IsMember({"tsdf", "poisson"}));
   command->add_option("--group", args->groups, "--scan: OBJ group to read (repeat for several)");
   auto frame = addInputFrameOptions(*command);
   command->callback([&action, args, frame] {
-    if (args->scan.empty() && args->mannequin.empty() && args->calibration.empty() && args->capture.empty()) {
-      throw CLI::ValidationError("project add", "give what to add: --scan, --mannequin, --calibration or --capture");
+    if (args->scan.empty() && args->mannequin.empty() && args->calibration.empty() && args->capture.empty() && args->pattern.empty()) {
+      throw CLI::ValidationError("project add", "give what to add: --scan, --mannequin, --calibration, --capture or --pattern");
     }
     if (!args->capture.empty() && args->customer.empty()) throw CLI::ValidationError("--capture", "a capture is a customer's: give --customer");
     geom::MeshReadOptions read;
@@ -189,6 +195,17 @@ void addAdd(CLI::App& project, Action& action) {
           options.measurements = set->id;
         }
         open.apply(core::addMannequin(p, options, Output::progress()));
+      } else if (!args->pattern.empty()) {
+        if (const auto block = geom::pattern::parseBlock(args->pattern)) {
+          // A block drafted from a body's measurements, linked to them.
+          if (args->fromMeasurements.empty()) throw InvalidInput("--pattern " + args->pattern + ": give the body to draft it from (--from-measurements)");
+          const core::ProjectObject& body = bodyNamed(p, args->fromMeasurements);
+          const core::ProjectObject* set = core::resultsOf(p, body.id).measurements;
+          if (!set) throw InvalidInput("the body '" + body.name + "' has no measurements");
+          open.apply(core::draftPattern(p, set->id, *block, {}, args->name));
+        } else {
+          open.apply(core::importPattern(p, args->pattern, args->name));
+        }
       } else if (!args->calibration.empty()) {
         open.apply(core::isTurntableCalibrationFile(args->calibration) ? core::addTurntableCalibration(p, args->calibration, args->name)
                                                                         : core::addCalibration(p, args->calibration, args->name));

@@ -12,6 +12,8 @@ add_library(sartor_core
   src/measurement_drawing.cpp
   src/measurement_report.cpp
   src/measurement_request.cpp
+  src/pattern_export.cpp
+  src/pattern_operations.cpp
   src/project.cpp
   src/project_file.cpp
   src/project_json.cpp

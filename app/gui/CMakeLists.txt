@@ -5,8 +5,10 @@ add_library(sartor_gui_lib STATIC
   body_viewport.cpp
   capture_wizard.cpp
   main_window.cpp
+  main_window_pattern.cpp
   main_window_project.cpp
   measurements_panel.cpp
+  pattern_view.cpp
   mesh_to_vtk.cpp
   project_document.cpp
   project_tree.cpp

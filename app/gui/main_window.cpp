@@ -20,6 +20,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QUndoStack>
 
@@ -27,6 +28,7 @@
 
 #include "about_dialog.hpp"
 #include "body_viewport.hpp"
+#include "pattern_view.hpp"
 #include "measurements_panel.hpp"
 #include "project_document.hpp"
 #include "sartor/geom/mesh_io.hpp"
@@ -61,7 +63,12 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       document_(new ProjectDocument(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery"), this)) {
   viewport_ = new BodyViewport(this);
-  setCentralWidget(viewport_);
+  patternView_ = new PatternView(this);
+  patternView_->hide();  // until a pattern is shown
+  auto* views = new QSplitter(Qt::Horizontal, this);
+  views->addWidget(viewport_);
+  views->addWidget(patternView_);
+  setCentralWidget(views);
   bodyStatus_ = new QLabel(this);
   statusBar()->addPermanentWidget(bodyStatus_);
   setAcceptDrops(true);
@@ -128,6 +135,8 @@ void MainWindow::createMenus() {
   tools->addSeparator();
   tools->addAction(tr("&Distance to Another Body…"), this, &MainWindow::distanceDialog);
   tools->addAction(tr("&Clear Colour Map"), this, [this] { viewport_->setColourMap({}, 0, 1, {}); });
+
+  createPatternMenu();
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   struct Preset {

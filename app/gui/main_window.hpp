@@ -33,11 +33,13 @@ namespace sartor::gui {
 
 class BodyViewport;
 class MeasurementsPanel;
+class PatternView;
 class ProjectDocument;
 class ProjectTree;
 class PropertiesPanel;
 
-/// The workstation's main window: the 3D viewport in the centre; docks for the project tree,
+/// The workstation's main window: the 3D viewport in the centre, the 2D pattern view beside it
+/// when a pattern is shown; docks for the project tree,
 /// the selected object's properties and its body's measurements; menus, status bar. The
 /// document is a project (ProjectDocument): New/Open/Save/Save As, undo and redo of every
 /// change, autosave and recovery after a crash, a question before unsaved work is closed.
@@ -50,6 +52,7 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   [[nodiscard]] BodyViewport* viewport() const { return viewport_; }
+  [[nodiscard]] PatternView* patternView() const { return patternView_; }
   [[nodiscard]] QUndoStack* undoStack() const;
   [[nodiscard]] ProjectDocument* document() const { return document_; }
   [[nodiscard]] ProjectTree* projectTree() const { return tree_; }
@@ -86,8 +89,17 @@ class MainWindow : public QMainWindow {
   /// Saves to the project's file, or asks for one; false when not saved.
   bool saveProject();
   bool saveProjectAs(const QString& path);
-  /// Shows the object (its body in the viewport, its measurements, its properties).
+  /// Shows the object (its body in the viewport, its measurements, its properties; a
+  /// pattern in the pattern view).
   void selectObject(const QString& id);
+  /// Drafts a block (bodice, sleeve, skirt, trousers) from a measurement set of the project
+  /// (Pattern ▸ Draft): the pattern is added, linked to the set, and shown.
+  bool draftPattern(const QString& measurements, const QString& block);
+  /// Writes the shown pattern to `path` in the format of Pattern ▸ Export's filter number
+  /// `choice` (0 DXF-AAMA, 1 DXF-ASTM, 2 PDF A4, 3 PDF Letter, 4 PDF roll, 5 SVG, 6 HP-GL).
+  bool exportPatternTo(const QString& path, int choice);
+  /// Adds a pattern file (.json or .dxf) to the project and shows it.
+  bool importPattern(const QString& path);
   /// The tape tool (Tools ▸ Tape): two points clicked on the shown body give the straight and
   /// the surface distance; one point, the girth round the body at its height. The result is
   /// drawn and said in the status bar, and tapeMeasured tells it.
@@ -131,7 +143,13 @@ class MainWindow : public QMainWindow {
 
  private:
   void createMenus();
+  void createPatternMenu();
   void createDocks();
+  void draftPatternDialog();
+  void exportPatternDialog();
+  void importPatternDialog();
+  void connectPatternView();
+  void showPatternObject(const QString& id, bool keepView);
   void documentChanged();
   void updateTitle();
   /// Asks whether to save unsaved work: false when the user cancels.
@@ -171,6 +189,8 @@ class MainWindow : public QMainWindow {
   QString shownBody_;  // the project body in the viewport
   QString bodyTitle_;  // what the viewport shows, for the title
   QString shownLandmarks_;  // the landmark set marked on it
+  PatternView* patternView_ = nullptr;
+  QString shownPattern_;  // the project pattern in the pattern view
   std::shared_ptr<const sartor::geom::TriangleMesh> shownMesh_;  // what the viewport shows
   bool pickingSection_ = false;  // the next picked point is a section plane's
   bool pickingOblique_ = false;  // the next two picked points are a tilted girth's

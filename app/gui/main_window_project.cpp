@@ -129,6 +129,8 @@ void MainWindow::documentChanged() {
   }
   // A body the viewport shows that is gone (undone, deleted): the standard mannequin instead.
   if (!shownBody_.isEmpty() && !p.find(shownBody_.toStdString())) showSampleBody();
+  // The pattern shown, as it now is (an edit, an undo), or none.
+  if (!shownPattern_.isEmpty()) showPatternObject(shownPattern_, true);
   updateTitle();
 }
 
@@ -144,6 +146,13 @@ void MainWindow::selectObject(const QString& id) {
   if (!o) return;
   if (tree_->selectedId() != id) tree_->select(id);
   properties_->showObject(p, id);
+  if (o->as<core::Pattern>()) {
+    // A pattern in the pattern view, and the measurements it was drafted from.
+    showPatternObject(id, shownPattern_ == id);
+    const auto& s = o->provenance.sources;
+    measurements_->showSet(p, !s.empty() && p.find(s[0]) && p.find(s[0])->as<core::Measurements>() ? QString::fromStdString(s[0]) : QString());
+    return;
+  }
   const core::BodyResults results = core::resultsOf(p, o->id);
   measurements_->showSet(p, results.measurements ? QString::fromStdString(results.measurements->id) : QString());
   // The body the selection is of, with its landmarks.

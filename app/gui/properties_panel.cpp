@@ -2,6 +2,9 @@
 
 #include <QHeaderView>
 
+#include <map>
+
+#include "sartor/core/pattern_operations.hpp"
 #include "sartor/geom/mesh.hpp"
 
 namespace sartor::gui {
@@ -12,13 +15,23 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QTableWidget(0, 2, parent) {
   horizontalHeader()->setStretchLastSection(true);
   verticalHeader()->hide();
   connect(this, &QTableWidget::cellChanged, this, [this](int row, int column) {
-    if (filling_ || row != 0 || column != 1) return;
-    const QString name = item(row, column)->text().trimmed();
-    if (!name.isEmpty()) emit renameRequested(id_, name);
+    if (filling_ || column != 1) return;
+    const QString text = item(row, column)->text().trimmed();
+    if (row == 0) {
+      if (!text.isEmpty()) emit renameRequested(id_, text);
+      return;
+    }
+    const QString parameter = item(row, column)->data(Qt::UserRole).toString();
+    if (parameter.isEmpty()) return;
+    bool ok = false;
+    const double v = QLocale().toDouble(text, &ok);
+    const double value = ok ? v : text.toDouble(&ok);
+    if (text.isEmpty()) emit draftingParameterRequested(id_, parameter, std::nullopt);
+    else if (ok) emit draftingParameterRequested(id_, parameter, value);
   });
 }
 
-void PropertiesPanel::add(const QString& property, const QString& value, bool editable) {
+void PropertiesPanel::add(const QString& property, const QString& value, bool editable, const QString& parameter) {
   const int r = rowCount();
   insertRow(r);
   auto* p = new QTableWidgetItem(property);
@@ -26,6 +39,7 @@ void PropertiesPanel::add(const QString& property, const QString& value, bool ed
   auto* v = new QTableWidgetItem(value);
   v->setToolTip(value);
   if (!editable) v->setFlags(v->flags() & ~Qt::ItemIsEditable);
+  if (!parameter.isEmpty()) v->setData(Qt::UserRole, parameter);
   setItem(r, 0, p);
   setItem(r, 1, v);
 }
@@ -83,8 +97,37 @@ void PropertiesPanel::showObject(const core::Project& project, const QString& id
   } else if (const auto* m = o->as<core::Measurements>()) {
     add(tr("Measured"), QString::number(m->computed.values.size()));
     add(tr("Entered by hand"), QString::number(m->overrides.size()));
+  } else if (const auto* pattern = o->as<core::Pattern>(); pattern && pattern->pattern) {
+    add(tr("Pieces"), QString::number(pattern->pattern->pieces.size()));
+    add(tr("Seams"), QString::number(pattern->pattern->seams.size()));
+    if (o->provenance.operation == core::operation::kDraft) showDraftingParameters(*o);
   }
   filling_ = false;
+}
+
+// A drafted pattern's parameters, each editable: the ease of each girth the block uses, the
+// sleeve cap's ease and the allowances (mm).
+void PropertiesPanel::showDraftingParameters(const core::ProjectObject& o) {
+  const nlohmann::json& p = o.provenance.parameters;
+  geom::pattern::Block block{};
+  geom::pattern::DraftingOptions options;
+  try {
+    block = core::blockOf(p);
+    options = core::draftingOptionsOf(p);
+  } catch (const std::exception&) {
+    return;  // the state row says why it fails
+  }
+  const auto mm = [](double v) { return QString::number(v, 'f', 1); };
+  add(tr("Block"), QString::fromUtf8(geom::pattern::toString(block).data()));
+  std::map<std::string, double> ease = geom::pattern::defaultEaseMm(block);
+  for (const auto& [key, value] : options.easeMm) ease[key] = value;
+  for (const auto& [key, value] : ease) {
+    add(tr("Ease of %1 (mm)").arg(QString::fromStdString(key)), mm(value), true, QStringLiteral("ease_mm.") + QString::fromStdString(key));
+    if (!options.easeMm.count(key)) item(rowCount() - 1, 1)->setToolTip(tr("the block's default; cleared, it comes back"));
+  }
+  add(tr("Sleeve cap ease (mm)"), mm(options.sleeveCapEaseMm), true, QStringLiteral("sleeve_cap_ease_mm"));
+  add(tr("Seam allowance (mm)"), mm(options.seamAllowanceMm), true, QStringLiteral("seam_allowance_mm"));
+  add(tr("Hem allowance (mm)"), mm(options.hemAllowanceMm), true, QStringLiteral("hem_allowance_mm"));
 }
 
 }  // namespace sartor::gui

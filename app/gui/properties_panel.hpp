@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QTableWidget>
+#include <optional>
 
 #include "sartor/core/project.hpp"
 
@@ -8,7 +9,8 @@ namespace sartor::gui {
 
 /// The properties dock: what the selected object is — name (editable), kind, id, when it was
 /// made, its provenance and state, and its kind's figures (a body's size, a capture's frames,
-/// a customer's consent).
+/// a customer's consent, a pattern's pieces and seams); a drafted pattern's parameters (ease
+/// per girth, sleeve cap ease, seam and hem allowances) can be edited, which drafts it again.
 class PropertiesPanel : public QTableWidget {
   Q_OBJECT
 
@@ -20,9 +22,14 @@ class PropertiesPanel : public QTableWidget {
 
  signals:
   void renameRequested(const QString& id, const QString& name);
+  /// A drafting parameter of a drafted pattern typed in: `parameter` is "ease_mm.<girth key>",
+  /// "sleeve_cap_ease_mm", "seam_allowance_mm" or "hem_allowance_mm"; none when it was cleared
+  /// (the block's default).
+  void draftingParameterRequested(const QString& id, const QString& parameter, std::optional<double> valueMm);
 
  private:
-  void add(const QString& property, const QString& value, bool editable = false);
+  void add(const QString& property, const QString& value, bool editable = false, const QString& parameter = {});
+  void showDraftingParameters(const core::ProjectObject& o);
   QString id_;
   bool filling_ = false;
 };

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <fstream>
 #include <random>
 #include <string>
 #include <system_error>
@@ -42,6 +43,14 @@ void writeFileAtomically(const std::filesystem::path& target,
     fs::remove(temporary, ec);
     throw;
   }
+}
+
+void writeFileAtomically(const std::filesystem::path& target, const std::string& bytes) {
+  writeFileAtomically(target, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out.flush()) throw FileError(target.string() + ": cannot be written");
+  });
 }
 
 }  // namespace sartor::geom

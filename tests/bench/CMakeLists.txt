@@ -30,6 +30,9 @@ target_compile_definitions(bench_body_measurement PRIVATE SARTOR_SHARED_DATA_DIR
 sartor_add_benchmark(bench_mannequin bench_mannequin.cpp)
 target_link_libraries(bench_mannequin PRIVATE sartor::geom)
 
+sartor_add_benchmark(bench_pattern bench_pattern.cpp)
+target_link_libraries(bench_pattern PRIVATE sartor::geom)
+
 sartor_add_benchmark(bench_synthetic_sensor bench_synthetic_sensor.cpp)
 target_link_libraries(bench_synthetic_sensor PRIVATE sartor::scan sartor::geom)
 

@@ -4,6 +4,7 @@ sartor_add_gtest(test_cli cli
   test_cli_calibrate_extrinsics.cpp
   test_cli_curve.cpp
   test_cli_mannequin.cpp
+  test_cli_pattern.cpp
   test_cli_project.cpp
   test_cli_scan.cpp
   test_cli_scan_record.cpp

@@ -3,6 +3,7 @@ sartor_add_gtest(test_core unit
   test_demo.cpp
   test_document.cpp
   test_project_file.cpp
+  test_pattern_document.cpp
   test_recovery.cpp
   test_tape.cpp
   test_turntable_calibration.cpp)

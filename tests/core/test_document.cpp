@@ -9,6 +9,7 @@
 #include "sample_project.hpp"
 #include "sartor/core/customer_data.hpp"
 #include "sartor/core/derivation.hpp"
+#include "sartor/core/pattern_operations.hpp"
 #include "sartor/core/project_file.hpp"
 #include "sartor/core/project_json.hpp"
 #include "sartor/core/recompute.hpp"
@@ -76,12 +77,21 @@ TEST_F(Document, UndoOfEveryCommandRestoresTheDocumentExactly) {
   pushAndCheckUndo(moveLandmark(project_, landmarks, "cervicale", project_.at(landmarks).as<Landmarks>()->set.found.at("cervicale").position +
                                                                    Eigen::Vector3d(0, 6, -2)));
   pushAndCheckUndo(addMannequin(project_, {geom::Sex::Female, measurements, 0.0, {}}));
-  pushAndCheckUndo(overrideMeasurement(project_, measurements, "hip_girth", 1010.0));  // the mannequin goes stale
+  pushAndCheckUndo(draftPattern(project_, measurements, geom::pattern::Block::Skirt));
+  const std::string pattern = last(project_, ObjectKind::Pattern).id;
+  geom::pattern::DraftingOptions wider;
+  wider.easeMm["hip_girth"] = 45.0;
+  pushAndCheckUndo(setDraftingOptions(project_, pattern, wider));
+  const geom::pattern::Piece& front = *patternOf(project_.at(pattern)).findPiece("front");
+  pushAndCheckUndo(movePatternCorner(project_, pattern, "front", 1, front.edge(1).start() + Eigen::Vector2d(3.0, -2.0)));
+  ASSERT_FALSE(patternOf(project_.at(pattern)).findPiece("front")->notches.empty());
+  pushAndCheckUndo(moveNotch(project_, pattern, "front", 0, patternOf(project_.at(pattern)).findPiece("front")->notches[0].positionMm + 5.0));
+  pushAndCheckUndo(overrideMeasurement(project_, measurements, "hip_girth", 1010.0));  // the mannequin and the pattern go stale
   pushAndCheckUndo(recompute(project_));
   pushAndCheckUndo(removeObjects(project_, {last(project_, ObjectKind::Body).id}));
   pushAndCheckUndo(setConsent(project_, customer, std::nullopt));
   pushAndCheckUndo(deleteCustomer(project_, customer));
-  EXPECT_EQ(checked_, 15);
+  EXPECT_EQ(checked_, 19);
   // And all the way back: the empty document.
   while (stack_.canUndo()) stack_.undo();
   EXPECT_TRUE(project_ == Project{});

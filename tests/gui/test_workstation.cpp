@@ -29,10 +29,12 @@
 #include "capture_wizard.hpp"
 #include "main_window.hpp"
 #include "measurements_panel.hpp"
+#include "pattern_view.hpp"
 #include "project_document.hpp"
 #include "project_tree.hpp"
 #include "properties_panel.hpp"
 #include "sartor/core/derivation.hpp"
+#include "sartor/core/pattern_operations.hpp"
 #include "sartor/core/recovery.hpp"
 #include "sartor/core/turntable_calibration.hpp"
 #include "sartor/core/workflow.hpp"
@@ -424,6 +426,103 @@ class WorkstationTest : public QObject {
   // The technician's flow end to end on the synthetic sensor: customer and consent, device,
   // live depth, capture, reconstruction, review; saved, reopened, and measured as
   // `sartor-cli measure` measures the reconstructed body's file.
+  // A block drafted from the imported body's measurements shows in the pattern view beside
+  // the 3D viewport; a notch slides along its edge and a corner moves where it is let go, each
+  // a command; a drafting parameter typed in the properties drafts it again; a sleeve's cap
+  // ease shows as a seam whose sides differ.
+  void aPatternIsDraftedShownAndEditedInThePatternView() {
+    MainWindow window;
+    window.resize(1500, 900);
+    window.show();
+    QVERIFY(importInto(window, body_));
+    const sartor::core::Project& project = window.document()->project();
+    const QString set = QString::fromStdString(project.ofKind(sartor::core::ObjectKind::MeasurementSet).front()->id);
+    QVERIFY(window.draftPattern(set, QStringLiteral("skirt")));
+    const QString id = QString::fromStdString(project.objects().back().id);
+    auto* view = window.patternView();
+    QVERIFY(view->isVisible());
+    QTest::qWait(200);
+    const auto pattern = [&] { return &sartor::core::patternOf(project.at(id.toStdString())); };
+    QCOMPARE(view->pattern(), pattern());
+    QVERIFY(view->grab().save(outputPath(QStringLiteral("pattern_view_skirt.png"))));
+
+    // The front's first notch dragged along its edge.
+    const auto* front = pattern()->findPiece("front");
+    QVERIFY(front && !front->notches.empty());
+    const double before = front->notches[0].positionMm;
+    const auto notch = view->widgetPositionOfNotch(QStringLiteral("front"), 0);
+    QVERIFY(notch.has_value());
+    const Eigen::Vector2d along = front->pointOnEdge(front->notches[0].edge, before + 20.0);
+    const QPoint to = view->mapFromScene(view->mapToScene(*notch) + QPointF(along.x() - front->pointOnEdge(front->notches[0].edge, before).x(),
+                                                                            -(along.y() - front->pointOnEdge(front->notches[0].edge, before).y())));
+    QTest::mousePress(view->viewport(), Qt::LeftButton, Qt::NoModifier, *notch);
+    QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view->viewport(), &move);
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::NoModifier, to);
+    QCOMPARE(window.undoStack()->undoText(), QStringLiteral("Move notch 0 of front"));
+    const double after = pattern()->findPiece("front")->notches[0].positionMm;
+    qInfo("notch dragged 20 mm along its edge: %.2f -> %.2f mm", before, after);
+    QVERIFY(std::abs(after - before - 20.0) < 2.0);  // within a pixel or two of the drag
+    window.undoStack()->undo();
+    QCOMPARE(pattern()->findPiece("front")->notches[0].positionMm, before);
+
+    // A corner of the front dragged 10 px to the right.
+    const Eigen::Vector2d corner = pattern()->findPiece("front")->edge(1).start();
+    const auto at = view->widgetPositionOfCorner(QStringLiteral("front"), 1);
+    QVERIFY(at.has_value());
+    const QPoint there = *at + QPoint(10, 0);
+    const double mmPerPixel = view->mapToScene(there).x() - view->mapToScene(*at).x();
+    QTest::mousePress(view->viewport(), Qt::LeftButton, Qt::NoModifier, *at);
+    QMouseEvent drag(QEvent::MouseMove, there, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view->viewport(), &drag);
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::NoModifier, there);
+    QCOMPARE(window.undoStack()->undoText(), QStringLiteral("Move corner 1 of front"));
+    const Eigen::Vector2d moved = pattern()->findPiece("front")->edge(1).start();
+    qInfo("corner dragged 10 px (%.2f mm): moved by (%.2f, %.2f) mm", mmPerPixel, moved.x() - corner.x(), moved.y() - corner.y());
+    QVERIFY(std::abs(moved.x() - corner.x() - mmPerPixel) < 0.5 * std::abs(mmPerPixel / 10.0) + 0.01);
+    QVERIFY(std::abs(moved.y() - corner.y()) < std::abs(mmPerPixel / 10.0) + 0.01);
+    QVERIFY(view->grab().save(outputPath(QStringLiteral("pattern_view_edited.png"))));
+
+    // The hip's ease typed in the properties: drafted again with it.
+    window.selectObject(id);
+    auto* properties = window.propertiesPanel();
+    int row = -1;
+    for (int r = 0; r < properties->rowCount(); ++r) {
+      if (properties->item(r, 0)->text() == QStringLiteral("Ease of hip_girth (mm)")) row = r;
+    }
+    QVERIFY(row >= 0);
+    properties->item(row, 1)->setText(QStringLiteral("60"));
+    QVERIFY(window.undoStack()->undoText().startsWith(QStringLiteral("Change the drafting of")));
+    QCOMPARE(QString::fromStdString(pattern()->metadata.at("ease.hip_girth")), QStringLiteral("60"));
+    // The corner moved by hand is moved again in the new draft.
+    QVERIFY((pattern()->findPiece("front")->edge(1).start() - moved).norm() < 1e-9);
+
+    // Pattern ▸ Export as DXF-AAMA and a tiled A4 PDF; the DXF imported back is the same pieces.
+    const QString dxf = dir_.filePath(QStringLiteral("skirt.dxf")), pdf = dir_.filePath(QStringLiteral("skirt.pdf"));
+    QVERIFY(window.exportPatternTo(dxf, 0));
+    QVERIFY(window.exportPatternTo(pdf, 2));
+    QVERIFY(QFileInfo(pdf).size() > 1000);
+    const size_t pieces = pattern()->pieces.size();
+    const double area = pattern()->findPiece("front")->area();
+    QVERIFY(window.importPattern(dxf));
+    const auto& imported = sartor::core::patternOf(project.objects().back());
+    QCOMPARE(imported.pieces.size(), pieces);
+    const auto* importedFront = imported.findPiece("front");
+    QVERIFY(importedFront);
+    qInfo("the skirt's front through DXF-AAMA: area %.1f mm², drafted %.1f mm²", importedFront->area(), area);
+    QVERIFY(std::abs(importedFront->area() - area) < 1e-3 * area);  // its curves come back as polylines within 0.005 mm
+
+    // A sleeve: its cap is longer than the armhole by its ease, shown as seams whose sides differ.
+    QVERIFY(window.draftPattern(set, QStringLiteral("sleeve")));
+    QTest::qWait(100);
+    qInfo("sleeve: %s", qPrintable(view->seamDifferences().join(QStringLiteral("; "))));
+    QVERIFY(!view->seamDifferences().isEmpty());
+    QVERIFY(view->seamDifferences().join(QString()).contains(QStringLiteral("sleeve cap")));
+    QVERIFY(window.grab().save(outputPath(QStringLiteral("workstation_pattern.png"))));
+    answerNextMessageBox(QMessageBox::Discard, nullptr);
+    window.close();
+  }
+
   // The turntable calibrated in the wizard from images of a board fixed on it (rendered at
   // known angles about a known axis), kept in the project and checked against the device.
   void theCaptureWizardCalibratesTheTurntable() {

@@ -2,6 +2,7 @@
 
 
 #include "file_bytes.hpp"
+#include "sartor/core/pattern_operations.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin_fit.hpp"
 #include "sartor/scan/reconstruction.hpp"
@@ -134,6 +135,13 @@ ObjectData derive(const Project& project, const ProjectObject& object, Derivatio
                      {}};
     if (const Measurements* was = object.as<Measurements>()) now.overrides = was->overrides;
     return now;
+  }
+  if (op == operation::kDraft) {
+    const Measurements& m = *source(project, object, 0, ObjectKind::MeasurementSet).as<Measurements>();
+    const nlohmann::json& p = object.provenance.parameters;
+    // Drafted again, and what was moved by hand moved again.
+    geom::pattern::Pattern drafted = geom::pattern::draftBlock(blockOf(p), m.withOverrides(), draftingOptionsOf(p));
+    return Pattern{std::make_shared<const geom::pattern::Pattern>(withEdits(std::move(drafted), p.value("edits", nlohmann::json::array())))};
   }
   if (op == operation::kReconstruct) return reconstructed(project, object, progress);
   if (op == operation::kMannequin) return mannequin(project, object, cache, progress);

@@ -7,6 +7,7 @@
 #include "sartor/core/build_info.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mesh_io.hpp"
+#include "sartor/geom/pattern/pattern_json.hpp"
 
 namespace sartor::core {
 namespace {
@@ -147,6 +148,9 @@ json dataJson(const ProjectObject& o) {
           json found = json::object();
           for (const auto& [name, l] : d.set.found) found[name] = landmarkJson(l);
           return {{"landmarks", found}, {"missing", d.set.missing}, {"moved", d.moved}};
+        } else if constexpr (std::is_same_v<T, Pattern>) {
+          const size_t pieces = d.pattern ? d.pattern->pieces.size() : 0, seams = d.pattern ? d.pattern->seams.size() : 0;
+          return {{"file", folderOf(o) + "pattern.json"}, {"pieces", pieces}, {"seams", seams}};
         } else {
           json computed = json::object();
           for (const auto& [key, m] : d.computed.values) {
@@ -229,6 +233,19 @@ ObjectData readData(ObjectKind kind, const Fields& f, const std::string& folder,
       unknown = f.rest({"computed", "not_measured", "overrides"});
       return m;
     }
+    case ObjectKind::Pattern: {
+      const std::string path = f.string("file");
+      const std::string bytes = read(path);
+      json pattern = json::parse(bytes, nullptr, false);
+      if (pattern.is_discarded()) f.fail(path + " is not JSON");
+      auto parsed = std::make_shared<const geom::pattern::Pattern>(geom::pattern::patternFromJson(pattern));
+      if (static_cast<long long>(parsed->pieces.size()) != f.integer("pieces") || static_cast<long long>(parsed->seams.size()) != f.integer("seams")) {
+        f.fail("lists " + std::to_string(f.integer("pieces")) + " pieces and " + std::to_string(f.integer("seams")) + " seams, but " + path + " has " +
+               std::to_string(parsed->pieces.size()) + " and " + std::to_string(parsed->seams.size()));
+      }
+      unknown = f.rest({"file", "pieces", "seams"});
+      return Pattern{std::move(parsed)};
+    }
   }
   f.fail("has an unknown kind");
 }
@@ -268,6 +285,9 @@ std::vector<ArchiveFile> projectFiles(const Project& project) {
     const std::string folder = folderOf(o);
     if (const Body* b = o.as<Body>(); b && b->mesh) {
       files.push_back({folder + "mesh.ply", std::make_shared<const std::string>(geom::plyBytes(*b->mesh)), true});
+    }
+    if (const Pattern* p = o.as<Pattern>(); p && p->pattern) {
+      files.push_back({folder + "pattern.json", std::make_shared<const std::string>(geom::pattern::patternJson(*p->pattern).dump(1) + "\n"), true});
     }
     const ObjectFiles* own = o.as<Calibration>() ? &o.as<Calibration>()->files : o.as<CaptureSession>() ? &o.as<CaptureSession>()->files : nullptr;
     if (!own) continue;

@@ -4,11 +4,13 @@
 #include <chrono>
 #include <ctime>
 
+#include "sartor/geom/pattern/pattern_json.hpp"
+
 namespace sartor::core {
 namespace {
 
-constexpr std::array<std::string_view, 6> kKindNames{"customer", "calibration", "capture_session", "body", "landmark_set", "measurement_set"};
-constexpr std::array<std::string_view, 6> kKindLabels{"Customer", "Calibration", "Capture session", "Body", "Landmarks", "Measurements"};
+constexpr std::array<std::string_view, 7> kKindNames{"customer", "calibration", "capture_session", "body", "landmark_set", "measurement_set", "pattern"};
+constexpr std::array<std::string_view, 7> kKindLabels{"Customer", "Calibration", "Capture session", "Body", "Landmarks", "Measurements", "Pattern"};
 constexpr std::array<std::string_view, 3> kBodyKindNames{"scan", "reconstruction", "mannequin"};
 
 bool sameLandmark(const geom::Landmark& a, const geom::Landmark& b) {
@@ -51,6 +53,25 @@ std::optional<BodyKind> parseBodyKind(std::string_view name) {
 
 bool sameFiles(const ObjectFiles& a, const ObjectFiles& b) {
   return sameMaps(a, b, [](const auto& x, const auto& y) { return x == y || (x && y && *x == *y); });
+}
+
+bool Pattern::operator==(const Pattern& o) const {
+  if (pattern == o.pattern) return true;
+  return pattern && o.pattern && geom::pattern::patternJson(*pattern) == geom::pattern::patternJson(*o.pattern);
+}
+
+geom::MeasurementSet Measurements::withOverrides() const {
+  geom::MeasurementSet set = computed;
+  for (const auto& [key, value] : overrides) {
+    auto it = set.values.find(key);
+    if (it == set.values.end()) {
+      const geom::MeasurementDefinition* d = geom::findMeasurement(key);
+      it = set.values.emplace(key, geom::Measurement{value, d ? d->method : geom::MeasurementMethod::Height, {}, {}}).first;
+      set.notMeasured.erase(key);
+    }
+    it->second.valueMm = value;
+  }
+  return set;
 }
 
 bool Body::operator==(const Body& o) const {

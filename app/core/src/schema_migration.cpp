@@ -44,8 +44,11 @@ void addConsent(json& j) {
   }
 }
 
+// 1.1 → 1.2: a project may hold patterns; a project of 1.1 has none, and nothing else changed.
+void addPatterns(json&) {}
+
 const std::vector<Step>& steps() {
-  static const std::vector<Step> s{{{1, 0}, {1, 1}, addConsent}};
+  static const std::vector<Step> s{{{1, 0}, {1, 1}, addConsent}, {{1, 1}, {1, 2}, addPatterns}};
   return s;
 }
 

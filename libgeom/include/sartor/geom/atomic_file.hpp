@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace sartor::geom {
 
@@ -11,5 +12,8 @@ namespace sartor::geom {
 /// Throws sartor::FileError naming the file when the folder is not writable.
 void writeFileAtomically(const std::filesystem::path& target,
                          const std::function<void(const std::filesystem::path& temporary)>& write);
+
+/// The same for a file whose whole content is `bytes`.
+void writeFileAtomically(const std::filesystem::path& target, const std::string& bytes);
 
 }  // namespace sartor::geom

@@ -16,7 +16,7 @@ namespace sartor::core {
 /// version is read with its unknown fields kept through a save; one of a newer major version
 /// is refused.
 inline constexpr int kSchemaMajor = 1;
-inline constexpr int kSchemaMinor = 1;
+inline constexpr int kSchemaMinor = 2;
 
 /// A file of the project file besides project.json: its path in the archive and its bytes.
 struct ArchiveFile {

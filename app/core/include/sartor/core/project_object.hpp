@@ -13,12 +13,14 @@
 #include "sartor/geom/landmarks.hpp"
 #include "sartor/geom/measurement_set.hpp"
 #include "sartor/geom/mesh.hpp"
+#include "sartor/geom/pattern/pattern.hpp"
 
 namespace sartor::core {
 
-/// The kinds of object a project holds. Patterns and garments join as their issues build them.
-enum class ObjectKind { Customer, Calibration, CaptureSession, Body, LandmarkSet, MeasurementSet };
-/// "customer", "calibration", "capture_session", "body", "landmark_set", "measurement_set".
+/// The kinds of object a project holds. Garments join as they are built.
+enum class ObjectKind { Customer, Calibration, CaptureSession, Body, LandmarkSet, MeasurementSet, Pattern };
+/// "customer", "calibration", "capture_session", "body", "landmark_set", "measurement_set",
+/// "pattern".
 [[nodiscard]] std::string_view toString(ObjectKind kind);
 [[nodiscard]] std::optional<ObjectKind> parseObjectKind(std::string_view name);
 /// For people: "Customer", "Capture session", ...
@@ -103,10 +105,21 @@ struct Measurements {
   std::map<std::string, double> overrides;  ///< by key, mm
   /// The value a report gives: the override where there is one, else the computed value.
   [[nodiscard]] std::optional<double> valueMm(const std::string& key) const;
+  /// The values a report gives, as one set: the computed ones with the overrides in their
+  /// place (an override of a key not computed added with its definition's method).
+  [[nodiscard]] geom::MeasurementSet withOverrides() const;
   bool operator==(const Measurements& o) const;
 };
 
-using ObjectData = std::variant<Customer, Calibration, CaptureSession, Body, Landmarks, Measurements>;
+/// A garment's 2D pattern: its pieces and the seams between them (drafted from a
+/// measurement set, or read from a file). Immutable and shared: a change is a new pattern.
+struct Pattern {
+  std::shared_ptr<const geom::pattern::Pattern> pattern;
+  /// The same one shared, or the same pattern JSON.
+  bool operator==(const Pattern& o) const;
+};
+
+using ObjectData = std::variant<Customer, Calibration, CaptureSession, Body, Landmarks, Measurements, Pattern>;
 
 /// One object of a project: what every kind has, and its kind's data.
 struct ProjectObject {
