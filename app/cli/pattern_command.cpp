@@ -164,7 +164,9 @@ void addGrade(CLI::App& pattern, const Output& output, Action& action) {
   };
   auto args = std::make_shared<Args>();
   command->add_option("pattern", args->input, "A drafted pattern (.json, as `pattern draft` writes it)")->check(CLI::ExistingFile)->required();
-  command->add_option("--sizes", args->sizes, "The multisize table: a Seamly2D .vst")->check(CLI::ExistingFile)->required();
+  command->add_option("--sizes", args->sizes, "The multisize table: a Seamly2D .vst, or the project's own size table (.json, every size it lists)")
+      ->check(CLI::ExistingFile)
+      ->required();
   command->add_option("--range", args->range, "The sizes FROM:TO[:STEP] in the table's size labels (default: 8 sizes from 6 below its base, by 2)");
   command->add_option("--base", args->base, "The sample size the grade rules are relative to (default: the table's base size)");
   command->add_option("-o,--output", args->output, "The graded pattern to write (.json)")->required();
@@ -174,6 +176,14 @@ void addGrade(CLI::App& pattern, const Output& output, Action& action) {
       const gp::Pattern& drafted = one.base();
       const gp::Block block = gp::draftedBlockOf(drafted);
       const gp::DraftingOptions options = gp::draftingOptionsOf(drafted);
+      std::string baseSize = args->base;
+      std::vector<gp::SizeMeasurements> run;
+      if (fs::path(args->sizes).extension() == ".json") {
+        // The project's own size table: every size it lists.
+        std::string tableBase;
+        run = gp::sizeRunFromJson(args->sizes, &tableBase);
+        if (baseSize.empty()) baseSize = tableBase;
+      } else {
       const geom::MeasurementFile table = geom::readVst(args->sizes);
       const double base = table.size.value_or(0.0);
       double from = base - 6.0, to = base + 8.0, step = 2.0;
@@ -190,13 +200,13 @@ void addGrade(CLI::App& pattern, const Output& output, Action& action) {
         if (parts.size() < 2 || parts.size() > 3) throw InvalidInput("--range " + args->range + ": expected FROM:TO[:STEP], e.g. 36:50:2");
         from = parts[0], to = parts[1], step = parts.size() == 3 ? parts[2] : 2.0;
       }
-      const std::vector<gp::SizeMeasurements> run = gp::sizeRunFromVst(args->sizes, from, to, step);
-      std::string baseSize = args->base;
+      run = gp::sizeRunFromVst(args->sizes, from, to, step);
       if (baseSize.empty()) {
         std::ostringstream s;
         s << base;
         baseSize = s.str();
         if (std::none_of(run.begin(), run.end(), [&](const gp::SizeMeasurements& m) { return m.size == baseSize; })) baseSize = run.front().size;
+      }
       }
       const gp::GradedPattern graded = gp::gradeBlock(block, run, baseSize, options);
       const json j = gp::gradedPatternJson(graded);

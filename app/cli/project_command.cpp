@@ -108,6 +108,11 @@ std::string infoText(const core::Project& p, const fs::path& file) {
     for (const core::WorkflowStep& s : w.steps) text << "  " << s.name << " " << core::toString(s.state) << ";";
     text << '\n';
   }
+  for (const core::ProjectObject* m : p.ofKind(core::ObjectKind::MeasurementSet)) {
+    text << "design workflow from " << m->name << ":";
+    for (const core::WorkflowStep& s : core::designWorkflow(p, m->id).steps) text << "  " << s.name << " " << core::toString(s.state) << ";";
+    text << '\n';
+  }
   return text.str();
 }
 
@@ -243,6 +248,13 @@ void addInfo(CLI::App& project, const Output& output, Action& action) {
           steps.push_back({{"step", s.name}, {"state", std::string(core::toString(s.state))}, {"objects", s.objects}, {"detail", s.detail}});
         }
         workflows[c->id] = {{"capture", steps}};
+      }
+      for (const core::ProjectObject* m : p.ofKind(core::ObjectKind::MeasurementSet)) {
+        nlohmann::json steps = nlohmann::json::array();
+        for (const core::WorkflowStep& s : core::designWorkflow(p, m->id).steps) {
+          steps.push_back({{"step", s.name}, {"state", std::string(core::toString(s.state))}, {"objects", s.objects}, {"detail", s.detail}});
+        }
+        workflows[m->id] = {{"design", steps}};
       }
       output.result(infoText(p, *file), {{"file", *file}, {"objects", objects}, {"workflows", workflows}, {"stale", core::recomputeOrder(p)}});
       return 0;

@@ -5,6 +5,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSplitter>
 #include <QStatusBar>
 #include <algorithm>
 
@@ -69,6 +70,16 @@ void MainWindow::connectPatternView() {
       properties_->showObject(document_->project(), id);
     }
   });
+  connect(patternView_, &PatternView::controlPointMoved, this,
+          [this, refused](const QString& piece, int edge, int segment, int point, const Eigen::Vector2d& to) {
+            if (shownPattern_.isEmpty()) return;
+            try {
+              document_->push(core::moveControlPoint(document_->project(), shownPattern_.toStdString(), piece.toStdString(), edge, segment, point, to));
+              statusBar()->showMessage(tr("Reshaped edge %1 of %2").arg(edge).arg(piece), 5000);
+            } catch (const std::exception& e) {
+              refused(tr("Cannot reshape the curve"), e);
+            }
+          });
   connect(patternView_, &PatternView::notchMoved, this, [this, refused](const QString& piece, int notch, double positionMm) {
     if (shownPattern_.isEmpty()) return;
     try {
@@ -91,7 +102,11 @@ void MainWindow::showPatternObject(const QString& id, bool keepView) {
   }
   const bool same = keepView && shownPattern_ == id && patternView_->isVisible();
   shownPattern_ = id;
-  patternView_->show();
+  if (!patternView_->isVisible()) {
+    // Beside the 3D viewport, half the width each.
+    patternView_->show();
+    if (auto* views = qobject_cast<QSplitter*>(centralWidget())) views->setSizes({1, 1});
+  }
   if (patternView_->pattern() != p->pattern.get()) patternView_->showPattern(p->pattern, same);
   if (!patternView_->seamDifferences().isEmpty()) {
     statusBar()->showMessage(tr("Seams whose sides differ: %1").arg(patternView_->seamDifferences().join(QStringLiteral("; "))), 8000);

@@ -50,7 +50,17 @@ void PatternView::showPattern(std::shared_ptr<const geom::pattern::Pattern> patt
   pattern_ = std::move(pattern);
   dragging_.reset();
   rebuild();
-  if (!keepView && pattern_) fitInView(scene()->itemsBoundingRect().adjusted(-20, -20, 20, 20), Qt::KeepAspectRatio);
+  if (!keepView) fitted_ = true;
+  if (fitted_) fitAll();
+}
+
+void PatternView::fitAll() {
+  if (pattern_) fitInView(scene()->itemsBoundingRect().adjusted(-20, -20, 20, 20), Qt::KeepAspectRatio);
+}
+
+void PatternView::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  if (fitted_) fitAll();
 }
 
 void PatternView::rebuild() {
@@ -144,7 +154,26 @@ void PatternView::rebuild() {
       h->setZValue(2);
       h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
       h->setToolTip(tr("Corner %1 of %2: drag to move it").arg(c).arg(QString::fromStdString(piece.id())));
-      handles_.push_back({h, i, c, -1});
+      handles_.push_back({h, i, c, -1, -1, -1, -1});
+    }
+    for (int e = 0; e < piece.nEdges(); ++e) {
+      const auto& segments = piece.edge(e).segments;
+      for (size_t g = 0; g < segments.size(); ++g) {
+        if (segments[g].isLine()) continue;
+        const Eigen::MatrixXd& points = segments[g].nurbs()->controlPoints();
+        std::vector<QPointF> polygon;
+        for (Eigen::Index k = 0; k < points.rows(); ++k) polygon.push_back(toScene(i, points.row(k).head<2>().transpose()));
+        QPen hull(QColor(120, 120, 120, 140), 0, Qt::DotLine);
+        scene()->addPath(polygonPath(polygon, false), hull)->setZValue(1);
+        for (Eigen::Index k = 1; k + 1 < points.rows(); ++k) {
+          auto* h = scene()->addEllipse(-kHandlePx / 2, -kHandlePx / 2, kHandlePx, kHandlePx, QPen(QColor(40, 90, 160), 0), QBrush(Qt::NoBrush));
+          h->setPos(polygon[static_cast<size_t>(k)]);
+          h->setZValue(2);
+          h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+          h->setToolTip(tr("A control point of edge %1 of %2: drag it to reshape the curve").arg(e).arg(QString::fromStdString(piece.id())));
+          handles_.push_back({h, i, -1, -1, e, static_cast<int>(g), static_cast<int>(k)});
+        }
+      }
     }
     for (size_t n = 0; n < piece.notches.size(); ++n) {
       const geom::pattern::Notch& notch = piece.notches[n];
@@ -154,7 +183,7 @@ void PatternView::rebuild() {
       h->setZValue(3);
       h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
       h->setToolTip(tr("Notch %1 of %2 at %3 mm along edge %4: drag it along the edge").arg(n).arg(QString::fromStdString(piece.id())).arg(notch.positionMm, 0, 'f', 1).arg(notch.edge));
-      handles_.push_back({h, i, -1, static_cast<int>(n)});
+      handles_.push_back({h, i, -1, static_cast<int>(n), -1, -1, -1});
     }
   }
   if (!differences_.isEmpty()) {
@@ -179,6 +208,15 @@ std::optional<QPoint> PatternView::widgetPositionOfNotch(const QString& piece, i
   return std::nullopt;
 }
 
+std::optional<QPoint> PatternView::widgetPositionOfControlPoint(const QString& piece, int edge, int segment, int point) const {
+  for (const Handle& h : handles_) {
+    if (h.edge == edge && h.segment == segment && h.point == point && QString::fromStdString(pattern_->pieces[static_cast<size_t>(h.piece)].id()) == piece) {
+      return mapFromScene(h.item->pos());
+    }
+  }
+  return std::nullopt;
+}
+
 const PatternView::Handle* PatternView::handleAt(const QPoint& widget) const {
   const Handle* best = nullptr;
   double nearest = kHandlePx;
@@ -193,7 +231,7 @@ const PatternView::Handle* PatternView::handleAt(const QPoint& widget) const {
 
 void PatternView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::MiddleButton) {
-    panning_ = true, panFrom_ = event->pos();
+    panning_ = true, panFrom_ = event->pos(), fitted_ = false;
     return;
   }
   if (event->button() == Qt::LeftButton && pattern_) {
@@ -243,6 +281,8 @@ void PatternView::mouseReleaseEvent(QMouseEvent* event) {
     if (h.notch >= 0) {
       const geom::pattern::Notch& notch = piece.notches[static_cast<size_t>(h.notch)];
       emit notchMoved(id, h.notch, geom::pattern::arcLengthNearest(piece.edge(notch.edge), at));
+    } else if (h.point >= 0) {
+      emit controlPointMoved(id, h.edge, h.segment, h.point, at);
     } else {
       emit cornerMoved(id, h.corner, at);
     }
@@ -254,6 +294,7 @@ void PatternView::mouseReleaseEvent(QMouseEvent* event) {
 void PatternView::wheelEvent(QWheelEvent* event) {
   const double factor = std::pow(1.0015, event->angleDelta().y());
   scale(factor, factor);
+  fitted_ = false;
 }
 
 }  // namespace sartor::gui

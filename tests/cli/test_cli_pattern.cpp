@@ -140,6 +140,12 @@ TEST(CliPattern, AProjectKeepsABlockDraftedFromABodysMeasurementsAndAPatternFile
     if (o["kind"] == "pattern") operations.push_back(o["operation"]);
   }
   EXPECT_EQ(operations, (std::vector<std::string>{"draft", "import"}));
+  // The body's measurements have their design workflow: the pattern drafted from them done.
+  bool designed = false;
+  for (const auto& [id, w] : info["workflows"].items()) {
+    if (w.contains("design")) designed = designed || (w["design"][1]["step"] == "pattern" && w["design"][1]["state"] == "done");
+  }
+  EXPECT_TRUE(designed) << info["workflows"].dump();
   EXPECT_EQ(cli("project add " + project.string() + " --pattern trousers").exitCode, 1);  // from which measurements?
 }
 

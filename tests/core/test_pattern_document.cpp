@@ -12,10 +12,12 @@
 #include "sartor/core/pattern_operations.hpp"
 #include "sartor/core/project_file.hpp"
 #include "sartor/core/recompute.hpp"
+#include "sartor/core/workflow.hpp"
 #include "sartor/core/zip_archive.hpp"
 #include "sartor/geom/error.hpp"
 #include "sartor/geom/mannequin.hpp"
 #include "sartor/geom/pattern/pattern_json.hpp"
+#include "sartor/geom/pattern/piece_edit.hpp"
 
 namespace fs = std::filesystem;
 using namespace sartor;
@@ -47,11 +49,24 @@ TEST_F(PatternDocument, ADraftedPatternFollowsItsMeasurementsAndKeepsWhatWasMove
   const double bust = *project_.at(measurements_).as<Measurements>()->valueMm("bust_girth");
   EXPECT_DOUBLE_EQ(used("bust_girth"), bust);
   // A corner moved by hand.
-  const Eigen::Vector2d corner = pattern().findPiece("front")->edge(2).start() + Eigen::Vector2d(4.0, 3.0);
+  const Eigen::Vector2d corner = pattern().findPiece("front")->edge(2).start() + Eigen::Vector2d(4.0, 3.0);  // 4 mm out, 3 up
   stack_.push(movePatternCorner(project_, pattern_, "front", 2, corner));
   EXPECT_EQ(pattern().findPiece("front")->edge(2).start(), corner);
+  // And a curve reshaped by hand: its first inner control point moved.
+  int curve = -1;
+  for (int e = 0; e < pattern().findPiece("front")->nEdges() && curve < 0; ++e) {
+    const auto& s = pattern().findPiece("front")->edge(e).segments.front();
+    if (!s.isLine() && s.nurbs()->controlPoints().rows() >= 3) curve = e;
+  }
+  ASSERT_GE(curve, 0);
+  const Eigen::Vector2d control =
+      pattern().findPiece("front")->edge(curve).segments.front().nurbs()->controlPoints().row(1).head<2>().transpose() + Eigen::Vector2d(0.0, -2.0);
+  stack_.push(moveControlPoint(project_, pattern_, "front", curve, 0, 1, control));
+  const auto controlNow = [&] { return Eigen::Vector2d(pattern().findPiece("front")->edge(curve).segments.front().nurbs()->controlPoints().row(1).head<2>().transpose()); };
+  EXPECT_EQ(controlNow(), control);
   // The bust entered by hand: the pattern goes stale, and recompute drafts it from the new
-  // value, the corner moved again where it was put.
+  // value, the corner and the control point moved again by as much from where the new draft
+  // puts them (the truth: the block drafted afresh from the new values).
   stack_.push(overrideMeasurement(project_, measurements_, "bust_girth", bust + 40.0));
   EXPECT_TRUE(project_.at(pattern_).stale);
   RecomputeReport report;
@@ -60,11 +75,32 @@ TEST_F(PatternDocument, ADraftedPatternFollowsItsMeasurementsAndKeepsWhatWasMove
   EXPECT_FALSE(project_.at(pattern_).stale);
   std::printf("bust %.1f mm entered by hand: the bodice drafted from %.1f mm\n", bust + 40.0, used("bust_girth"));
   EXPECT_DOUBLE_EQ(used("bust_girth"), bust + 40.0);
-  EXPECT_EQ(pattern().findPiece("front")->edge(2).start(), corner);
+  const geom::pattern::Pattern fresh = geom::pattern::draftBlock(geom::pattern::Block::Bodice, project_.at(measurements_).as<Measurements>()->withOverrides());
+  const Eigen::Vector2d freshCorner = fresh.findPiece("front")->edge(2).start();
+  // (The corner's move moves the control point next to it, where the curve starts or ends there.)
+  const geom::pattern::Piece freshMoved = geom::pattern::withCornerMoved(*fresh.findPiece("front"), 2, freshCorner + Eigen::Vector2d(4.0, 3.0));
+  const Eigen::Vector2d freshControl = freshMoved.edge(curve).segments.front().nurbs()->controlPoints().row(1).head<2>().transpose();
+  EXPECT_LT((pattern().findPiece("front")->edge(2).start() - (freshCorner + Eigen::Vector2d(4.0, 3.0))).norm(), 1e-9);
+  EXPECT_LT((controlNow() - (freshControl + Eigen::Vector2d(0.0, -2.0))).norm(), 1e-9);
   (void)geom::pattern::checkPattern(pattern());
   // Undone, the pattern of the computed bust comes back.
   stack_.undo(), stack_.undo();
   EXPECT_DOUBLE_EQ(used("bust_girth"), bust);
+}
+
+TEST_F(PatternDocument, TheDesignWorkflowFollowsTheDocument) {
+  const auto states = [&] {
+    std::vector<StepState> s;
+    for (const WorkflowStep& step : designWorkflow(project_, measurements_).steps) s.push_back(step.state);
+    return s;
+  };
+  EXPECT_EQ(states(), (std::vector<StepState>{StepState::Done, StepState::NotStarted}));
+  EXPECT_EQ(designWorkflow(project_, measurements_).next()->name, "pattern");
+  stack_.push(draftPattern(project_, measurements_, geom::pattern::Block::Trousers));
+  EXPECT_EQ(states(), (std::vector<StepState>{StepState::Done, StepState::Done}));
+  stack_.push(overrideMeasurement(project_, measurements_, "hip_girth", 1100.0));
+  EXPECT_EQ(states(), (std::vector<StepState>{StepState::Done, StepState::Stale}));
+  EXPECT_THROW((void)designWorkflow(project_, project_.objects().front().id), InvalidInput);
 }
 
 TEST_F(PatternDocument, SavedAndLoadedItIsTheSameAndFollowsThePublishedSchemas) {

@@ -483,6 +483,26 @@ class WorkstationTest : public QObject {
     QVERIFY(std::abs(moved.y() - corner.y()) < std::abs(mmPerPixel / 10.0) + 0.01);
     QVERIFY(view->grab().save(outputPath(QStringLiteral("pattern_view_edited.png"))));
 
+    // A curve's inner control point dragged 8 px down: the curve reshaped, a command.
+    int curveEdge = -1;
+    for (int e = 0; e < pattern()->findPiece("front")->nEdges() && curveEdge < 0; ++e) {
+      const auto& s = pattern()->findPiece("front")->edge(e).segments.front();
+      if (!s.isLine() && s.nurbs()->controlPoints().rows() >= 3) curveEdge = e;
+    }
+    QVERIFY(curveEdge >= 0);
+    const auto handle = view->widgetPositionOfControlPoint(QStringLiteral("front"), curveEdge, 0, 1);
+    QVERIFY(handle.has_value());
+    const Eigen::Vector2d controlBefore = pattern()->findPiece("front")->edge(curveEdge).segments.front().nurbs()->controlPoints().row(1).head<2>().transpose();
+    QTest::mousePress(view->viewport(), Qt::LeftButton, Qt::NoModifier, *handle);
+    QMouseEvent reshape(QEvent::MouseMove, *handle + QPoint(0, 8), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view->viewport(), &reshape);
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::NoModifier, *handle + QPoint(0, 8));
+    QCOMPARE(window.undoStack()->undoText(), QStringLiteral("Reshape edge %1 of front").arg(curveEdge));
+    const Eigen::Vector2d controlAfter = pattern()->findPiece("front")->edge(curveEdge).segments.front().nurbs()->controlPoints().row(1).head<2>().transpose();
+    qInfo("control point dragged 8 px down: moved by (%.2f, %.2f) mm", controlAfter.x() - controlBefore.x(), controlAfter.y() - controlBefore.y());
+    QVERIFY(controlAfter.y() < controlBefore.y());  // down the screen is down the pattern
+    window.undoStack()->undo();
+
     // The hip's ease typed in the properties: drafted again with it.
     window.selectObject(id);
     auto* properties = window.propertiesPanel();
@@ -494,8 +514,12 @@ class WorkstationTest : public QObject {
     properties->item(row, 1)->setText(QStringLiteral("60"));
     QVERIFY(window.undoStack()->undoText().startsWith(QStringLiteral("Change the drafting of")));
     QCOMPARE(QString::fromStdString(pattern()->metadata.at("ease.hip_girth")), QStringLiteral("60"));
-    // The corner moved by hand is moved again in the new draft.
-    QVERIFY((pattern()->findPiece("front")->edge(1).start() - moved).norm() < 1e-9);
+    // The corner moved by hand is moved again in the new draft, by as much from where it drafts.
+    sartor::geom::pattern::DraftingOptions wider;
+    wider.easeMm["hip_girth"] = 60.0;
+    const auto fresh = sartor::geom::pattern::draftBlock(sartor::geom::pattern::Block::Skirt,
+                                                         project.at(set.toStdString()).as<sartor::core::Measurements>()->withOverrides(), wider);
+    QVERIFY((pattern()->findPiece("front")->edge(1).start() - (fresh.findPiece("front")->edge(1).start() + (moved - corner))).norm() < 1e-9);
 
     // Pattern ▸ Export as DXF-AAMA and a tiled A4 PDF; the DXF imported back is the same pieces.
     const QString dxf = dir_.filePath(QStringLiteral("skirt.dxf")), pdf = dir_.filePath(QStringLiteral("skirt.pdf"));

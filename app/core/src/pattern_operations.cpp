@@ -33,20 +33,43 @@ geom::pattern::Piece& pieceNamed(geom::pattern::Pattern& pattern, const std::str
   throw InvalidInput("the pattern has no piece '" + id + "'");
 }
 
+// A point's move in an edit: by [dx, dy] (mm) from where the draft puts it, so that it
+// follows the draft when a measurement changes.
+Eigen::Vector2d moveOf(const json& edit) {
+  const json& by = edit.at("by");
+  if (!by.is_array() || by.size() != 2 || !by[0].is_number() || !by[1].is_number()) throw InvalidInput("a pattern edit's move is not [dx, dy]: " + edit.dump());
+  return {by[0].get<double>(), by[1].get<double>()};
+}
+
 void applyEdit(geom::pattern::Pattern& pattern, const json& edit) {
   if (!edit.is_object() || !edit.contains("piece") || !edit["piece"].is_string()) throw InvalidInput("a pattern edit names no piece: " + edit.dump());
   geom::pattern::Piece& piece = pieceNamed(pattern, edit["piece"].get<std::string>());
-  if (edit.contains("corner") && edit["corner"].is_number_integer() && edit.contains("to") && edit["to"].is_array() && edit["to"].size() == 2) {
-    piece = geom::pattern::withCornerMoved(piece, edit["corner"].get<int>(), {edit["to"][0].get<double>(), edit["to"][1].get<double>()});
-  } else if (edit.contains("notch") && edit["notch"].is_number_integer() && edit.contains("position_mm") && edit["position_mm"].is_number()) {
-    const int n = edit["notch"].get<int>();
+  const auto integer = [&](const char* key) {
+    if (!edit.contains(key) || !edit[key].is_number_integer()) throw InvalidInput(std::string("a pattern edit has no whole '") + key + "': " + edit.dump());
+    return edit[key].get<int>();
+  };
+  if (edit.contains("corner")) {
+    const int corner = integer("corner");
+    if (corner < 0 || corner >= piece.nEdges()) throw InvalidInput("piece '" + piece.id() + "' has no corner " + std::to_string(corner));
+    piece = geom::pattern::withCornerMoved(piece, corner, piece.edge(corner).start() + moveOf(edit));
+  } else if (edit.contains("point")) {
+    const int e = integer("edge"), g = integer("segment"), k = integer("point");
+    if (e < 0 || e >= piece.nEdges() || g < 0 || g >= static_cast<int>(piece.edge(e).segments.size()) || piece.edge(e).segments[static_cast<size_t>(g)].isLine()) {
+      throw InvalidInput("piece '" + piece.id() + "' has no curve at edge " + std::to_string(e) + ", segment " + std::to_string(g));
+    }
+    const Eigen::MatrixXd& points = piece.edge(e).segments[static_cast<size_t>(g)].nurbs()->controlPoints();
+    if (k < 1 || k > points.rows() - 2) throw InvalidInput("piece '" + piece.id() + "': edge " + std::to_string(e) + "'s curve has no inner control point " + std::to_string(k));
+    piece = geom::pattern::withControlPointMoved(piece, e, g, k, Eigen::Vector2d(points.row(k).head<2>().transpose()) + moveOf(edit));
+  } else if (edit.contains("notch")) {
+    const int n = integer("notch");
     if (n < 0 || n >= static_cast<int>(piece.notches.size())) {
       throw InvalidInput("piece '" + piece.id() + "' has " + std::to_string(piece.notches.size()) + " notches, no notch " + std::to_string(n));
     }
+    if (!edit.contains("by_mm") || !edit["by_mm"].is_number()) throw InvalidInput("a notch's edit has no 'by_mm': " + edit.dump());
     geom::pattern::Notch& notch = piece.notches[static_cast<size_t>(n)];
-    notch.positionMm = std::clamp(edit["position_mm"].get<double>(), 0.0, piece.edgeLength(notch.edge));
+    notch.positionMm = std::clamp(notch.positionMm + edit["by_mm"].get<double>(), 0.0, piece.edgeLength(notch.edge));
   } else {
-    throw InvalidInput("a pattern edit is neither a corner's move nor a notch's: " + edit.dump());
+    throw InvalidInput("a pattern edit is neither a corner's, a control point's nor a notch's move: " + edit.dump());
   }
 }
 
@@ -76,12 +99,36 @@ geom::pattern::Pattern withEdits(geom::pattern::Pattern pattern, const json& edi
 
 std::unique_ptr<Command> movePatternCorner(const Project& project, const std::string& pattern, const std::string& piece, int corner,
                                            const Eigen::Vector2d& to) {
-  return edited(project, pattern, {{"piece", piece}, {"corner", corner}, {"to", {to.x(), to.y()}}},
-                "Move corner " + std::to_string(corner) + " of " + piece);
+  const geom::pattern::Piece* p = patternOf(project.at(pattern)).findPiece(piece);
+  if (!p) throw InvalidInput("the pattern has no piece '" + piece + "'");
+  if (corner < 0 || corner >= p->nEdges()) throw InvalidInput("piece '" + piece + "' has no corner " + std::to_string(corner));
+  const Eigen::Vector2d by = to - p->edge(corner).start();
+  return edited(project, pattern, {{"piece", piece}, {"corner", corner}, {"by", {by.x(), by.y()}}}, "Move corner " + std::to_string(corner) + " of " + piece);
+}
+
+std::unique_ptr<Command> moveControlPoint(const Project& project, const std::string& pattern, const std::string& piece, int edge, int segment,
+                                          int point, const Eigen::Vector2d& to) {
+  const geom::pattern::Piece* p = patternOf(project.at(pattern)).findPiece(piece);
+  if (!p) throw InvalidInput("the pattern has no piece '" + piece + "'");
+  if (edge < 0 || edge >= p->nEdges() || segment < 0 || segment >= static_cast<int>(p->edge(edge).segments.size()) ||
+      p->edge(edge).segments[static_cast<size_t>(segment)].isLine()) {
+    throw InvalidInput("piece '" + piece + "' has no curve at edge " + std::to_string(edge) + ", segment " + std::to_string(segment));
+  }
+  const Eigen::MatrixXd& points = p->edge(edge).segments[static_cast<size_t>(segment)].nurbs()->controlPoints();
+  if (point < 1 || point > points.rows() - 2) throw InvalidInput("piece '" + piece + "': that curve has no inner control point " + std::to_string(point));
+  const Eigen::Vector2d by = to - Eigen::Vector2d(points.row(point).head<2>().transpose());
+  return edited(project, pattern, {{"piece", piece}, {"edge", edge}, {"segment", segment}, {"point", point}, {"by", {by.x(), by.y()}}},
+                "Reshape edge " + std::to_string(edge) + " of " + piece);
 }
 
 std::unique_ptr<Command> moveNotch(const Project& project, const std::string& pattern, const std::string& piece, int notch, double positionMm) {
-  return edited(project, pattern, {{"piece", piece}, {"notch", notch}, {"position_mm", positionMm}}, "Move notch " + std::to_string(notch) + " of " + piece);
+  const geom::pattern::Piece* p = patternOf(project.at(pattern)).findPiece(piece);
+  if (!p) throw InvalidInput("the pattern has no piece '" + piece + "'");
+  if (notch < 0 || notch >= static_cast<int>(p->notches.size())) {
+    throw InvalidInput("piece '" + piece + "' has " + std::to_string(p->notches.size()) + " notches, no notch " + std::to_string(notch));
+  }
+  return edited(project, pattern, {{"piece", piece}, {"notch", notch}, {"by_mm", positionMm - p->notches[static_cast<size_t>(notch)].positionMm}},
+                "Move notch " + std::to_string(notch) + " of " + piece);
 }
 
 json draftingParameters(geom::pattern::Block block, const geom::pattern::DraftingOptions& options) {

@@ -72,4 +72,14 @@ Workflow captureWorkflow(const Project& project, const std::string& customerId) 
   return w;
 }
 
+Workflow designWorkflow(const Project& project, const std::string& measurementsId) {
+  const ProjectObject& set = project.at(measurementsId);
+  if (set.kind() != ObjectKind::MeasurementSet) throw InvalidInput("'" + measurementsId + "' is not a measurement set");
+  Workflow w{"design", {}};
+  w.steps.push_back(stepOf("measurements", "Body measurements", &set, {}));
+  w.steps.push_back(stepOf("pattern", "Draft the pattern", project.newestDerivedFrom(ObjectKind::Pattern, set.id),
+                           "no pattern drafted from " + set.name));
+  return w;
+}
+
 }  // namespace sartor::core

@@ -1,6 +1,7 @@
 #include "sartor/geom/pattern/grading.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "sartor/geom/error.hpp"
@@ -58,6 +59,33 @@ std::vector<SizeMeasurements> sizeRunFromVst(const std::filesystem::path& vst, d
     if (size > to + 1e-9) break;
     run.push_back({label(size), readVst(vst, size).set});
   }
+  return run;
+}
+
+std::vector<SizeMeasurements> sizeRunFromJson(const std::filesystem::path& table, std::string* baseSize) {
+  std::ifstream in(table);
+  if (!in) throw FileError(table.string() + ": cannot be read");
+  const json j = json::parse(in, nullptr, false);
+  const std::string where = table.string();
+  if (j.is_discarded()) throw InvalidInput(where + ": not JSON");
+  if (!j.is_object() || j.value("format", "") != "sartor-size-table") throw InvalidInput(where + ": not a size table (its \"format\" is not \"sartor-size-table\")");
+  if (!j.contains("sizes") || !j["sizes"].is_array() || j["sizes"].empty()) throw InvalidInput(where + ": no \"sizes\"");
+  std::vector<SizeMeasurements> run;
+  for (size_t i = 0; i < j["sizes"].size(); ++i) {
+    const json& s = j["sizes"][i];
+    const std::string at = where + ": sizes[" + std::to_string(i) + "]";
+    if (!s.is_object() || !s.contains("size") || !s["size"].is_string() || s["size"].get<std::string>().empty()) throw InvalidInput(at + " has no \"size\" name");
+    if (!s.contains("measurements") || !s["measurements"].is_object()) throw InvalidInput(at + " has no \"measurements\"");
+    SizeMeasurements m{s["size"].get<std::string>(), {}};
+    for (const auto& [key, value] : s["measurements"].items()) {
+      const MeasurementDefinition* d = findMeasurement(key);
+      if (!d) throw InvalidInput(at + ": '" + key + "' is not a body measurement key");
+      if (!value.is_number() || !(value.get<double>() > 0.0)) throw InvalidInput(at + ": " + key + " is not a positive number of mm");
+      m.measurements.values[key] = Measurement{value.get<double>(), d->method, {}, {}};
+    }
+    run.push_back(std::move(m));
+  }
+  if (baseSize) *baseSize = j.value("base_size", run.front().size);
   return run;
 }
 

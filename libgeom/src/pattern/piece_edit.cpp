@@ -23,7 +23,44 @@ Segment moved(const Segment& s, bool atStart, const Eigen::Vector2d& by) {
   return Segment::curve(nurbs::Curve(c.degree(), c.knots(), points, c.weights()));
 }
 
+// The piece with these edges and `piece`'s markings and cutting instructions.
+Piece withEdges(const Piece& piece, std::vector<Edge> edges) {
+  Piece out(piece.id(), std::move(edges));
+  out.name = piece.name;
+  out.notches = piece.notches;
+  for (Notch& notch : out.notches) {
+    if (notch.edge >= 0 && notch.edge < out.nEdges()) notch.positionMm = std::clamp(notch.positionMm, 0.0, out.edgeLength(notch.edge));
+  }
+  out.grainline = piece.grainline;
+  out.darts = piece.darts;
+  out.drillHoles = piece.drillHoles;
+  out.internalLines = piece.internalLines;
+  out.labels = piece.labels;
+  out.quantity = piece.quantity;
+  out.mirrored = piece.mirrored;
+  return out;
+}
+
 }  // namespace
+
+Piece withControlPointMoved(const Piece& piece, int edge, int segment, int point, const Eigen::Vector2d& to) {
+  const std::string where = "piece '" + piece.id() + "', edge " + std::to_string(edge) + ", segment " + std::to_string(segment);
+  if (edge < 0 || edge >= piece.nEdges()) throw InvalidInput("piece '" + piece.id() + "' has no edge " + std::to_string(edge));
+  std::vector<Edge> edges = piece.edges();
+  auto& segments = edges[static_cast<size_t>(edge)].segments;
+  if (segment < 0 || segment >= static_cast<int>(segments.size())) throw InvalidInput(where + ": the edge has " + std::to_string(segments.size()) + " segments");
+  const Segment& s = segments[static_cast<size_t>(segment)];
+  if (s.isLine()) throw InvalidInput(where + " is straight: it has no control point to move (move a corner)");
+  const nurbs::Curve& c = *s.nurbs();
+  Eigen::MatrixXd points = c.controlPoints();
+  if (point < 1 || point > points.rows() - 2) {
+    throw InvalidInput(where + ": its inner control points are 1 to " + std::to_string(points.rows() - 2) + ", not " + std::to_string(point));
+  }
+  if (!to.allFinite()) throw InvalidInput(where + ": a control point moved to a point that is not finite");
+  points.row(point).head<2>() = to.transpose();
+  segments[static_cast<size_t>(segment)] = Segment::curve(nurbs::Curve(c.degree(), c.knots(), points, c.weights()));
+  return withEdges(piece, std::move(edges));
+}
 
 Piece withCornerMoved(const Piece& piece, int corner, const Eigen::Vector2d& to) {
   const int n = piece.nEdges();
@@ -37,20 +74,7 @@ Piece withCornerMoved(const Piece& piece, int corner, const Eigen::Vector2d& to)
   starting.segments.front() = moved(starting.segments.front(), true, by);
   Edge& ending = edges[static_cast<size_t>((corner + n - 1) % n)];
   ending.segments.back() = moved(ending.segments.back(), false, by);
-  Piece out(piece.id(), std::move(edges));
-  out.name = piece.name;
-  out.notches = piece.notches;
-  for (Notch& notch : out.notches) {
-    if (notch.edge >= 0 && notch.edge < n) notch.positionMm = std::clamp(notch.positionMm, 0.0, out.edgeLength(notch.edge));
-  }
-  out.grainline = piece.grainline;
-  out.darts = piece.darts;
-  out.drillHoles = piece.drillHoles;
-  out.internalLines = piece.internalLines;
-  out.labels = piece.labels;
-  out.quantity = piece.quantity;
-  out.mirrored = piece.mirrored;
-  return out;
+  return withEdges(piece, std::move(edges));
 }
 
 double arcLengthNearest(const Edge& edge, const Eigen::Vector2d& point) {

@@ -112,6 +112,32 @@ TEST(Grading, TheNestDrawsEverySizeOfAPieceAtOnePlace) {
   EXPECT_EQ(apart.size(), nest.items.size());
 }
 
+TEST(Grading, TheProjectsOwnSizeTableGivesItsSizesInItsOrder) {
+  const fs::path file = folder() / "sizes.json";
+  nlohmann::json sizes = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k) {
+    sizes.push_back({{"size", std::string(k == 0 ? "S" : k == 1 ? "M" : "L")},
+                     {"measurements", {{"waist_girth", 700.0 + 50 * k}, {"hip_girth", 950.0 + 50 * k}, {"waist_height", 1020.0}, {"hip_height", 830.0}, {"knee_height", 450.0}}}});
+  }
+  std::ofstream(file) << nlohmann::json{{"format", "sartor-size-table"}, {"base_size", "M"}, {"sizes", sizes}}.dump();
+  std::string base;
+  const std::vector<SizeMeasurements> run = sizeRunFromJson(file, &base);
+  ASSERT_EQ(run.size(), 3u);
+  EXPECT_EQ(base, "M");
+  EXPECT_EQ(run[2].size, "L");
+  EXPECT_EQ(*run[2].measurements.valueMm("hip_girth"), 1050.0);
+  const GradedPattern graded = gradeBlock(Block::Skirt, run, base);
+  EXPECT_EQ(graded.baseIndex(), 1);
+  // Not a size table, an unknown key: named.
+  std::ofstream(folder() / "bad.json") << R"({"format": "sartor-size-table", "sizes": [{"size": "S", "measurements": {"bust": 900}}]})";
+  try {
+    (void)sizeRunFromJson(folder() / "bad.json");
+    FAIL() << "an unknown key was taken";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("'bust'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Grading, WhatCannotBeGradedIsAClearError) {
   EXPECT_THROW((void)sizeRunFromVst(skirtTable(), 44, 36, 2), InvalidInput);
   EXPECT_THROW((void)sizeRunFromVst(skirtTable(), 36, 44, 0), InvalidInput);

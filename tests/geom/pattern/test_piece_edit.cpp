@@ -69,5 +69,28 @@ TEST(PieceEdit, ACurvesEndMovesWithItsNeighbourSoItLeavesTheCornerAsBefore) {
   EXPECT_NEAR(arcLengthNearest(p.edge(0), {37.5, -3.0}), 37.5, 1e-5);
 }
 
+TEST(PieceEdit, ACurvesInnerControlPointReshapesItBetweenItsEnds) {
+  Eigen::MatrixXd points(3, 2);
+  points << 100, 0, 100, 100, 0, 100;
+  Eigen::VectorXd weights(3);
+  weights << 1.0, std::sqrt(0.5), 1.0;
+  const Piece p("quarter", {edgeOf(Segment::line({0, 0}, {100, 0})), edgeOf(Segment::curve(nurbs::Curve(2, {0, 0, 0, 1, 1, 1}, points, weights))),
+                            edgeOf(Segment::line({0, 100}, {0, 0}))});
+  // The middle control point out along the diagonal: the curve's middle moves out with it,
+  // its ends stay. (A rational quadratic's middle is (P0 + 2wP1 + P2) / (2 + 2w).)
+  const Piece moved = withControlPointMoved(p, 1, 0, 1, {120, 120});
+  const double w = std::sqrt(0.5);
+  const Eigen::Vector2d middle = (Eigen::Vector2d(100, 0) + 2 * w * Eigen::Vector2d(120, 120) + Eigen::Vector2d(0, 100)) / (2 + 2 * w);
+  const Eigen::Vector2d at = moved.edge(1).segments.front().point(0.5);
+  std::printf("the arc's middle with its control point at (120, 120): (%.4f, %.4f), the closed form (%.4f, %.4f)\n", at.x(), at.y(), middle.x(), middle.y());
+  EXPECT_LT((at - middle).norm(), 1e-9);
+  EXPECT_EQ(moved.edge(1).start(), Eigen::Vector2d(100, 0));
+  EXPECT_EQ(moved.edge(1).end(), Eigen::Vector2d(0, 100));
+  EXPECT_GT(moved.area(), p.area());
+  EXPECT_THROW((void)withControlPointMoved(p, 0, 0, 1, {50, 5}), InvalidInput);     // a straight edge has none
+  EXPECT_THROW((void)withControlPointMoved(p, 1, 0, 0, {100, 5}), InvalidInput);    // an end is a corner
+  EXPECT_THROW((void)withControlPointMoved(p, 1, 0, 1, {-300, -300}), InvalidInput);  // the curve would cross the piece
+}
+
 }  // namespace
 }  // namespace sartor::geom::pattern

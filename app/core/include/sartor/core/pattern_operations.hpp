@@ -36,12 +36,18 @@ inline constexpr const char* kDraft = "draft";  ///< measurements → pattern (p
 
 /// Moves corner `corner` of piece `piece` of the pattern object `pattern` to `to` (mm), by
 /// hand (geom::pattern::withCornerMoved). The edit is kept in the object's provenance
-/// ("edits"), so that drafting again, after a measurement changed, makes it again. Throws
-/// sartor::InvalidInput when the outline would cross itself.
+/// ("edits") as the move from where the draft put it, so that drafting again, after a
+/// measurement changed, moves the new corner by as much. Throws sartor::InvalidInput when the
+/// outline would cross itself.
 [[nodiscard]] std::unique_ptr<Command> movePatternCorner(const Project& project, const std::string& pattern, const std::string& piece, int corner,
                                                          const Eigen::Vector2d& to);
+/// Moves inner control point `point` of the curve `segment` of edge `edge` of piece `piece`
+/// to `to` (mm), by hand (geom::pattern::withControlPointMoved), kept as movePatternCorner's
+/// edits are.
+[[nodiscard]] std::unique_ptr<Command> moveControlPoint(const Project& project, const std::string& pattern, const std::string& piece, int edge,
+                                                        int segment, int point, const Eigen::Vector2d& to);
 /// Moves notch `notch` of piece `piece` to `positionMm` along its edge (clamped to the
-/// edge), by hand, kept as movePatternCorner's edits are.
+/// edge), by hand, kept as movePatternCorner's edits are (by how far it moved along the edge).
 [[nodiscard]] std::unique_ptr<Command> moveNotch(const Project& project, const std::string& pattern, const std::string& piece, int notch,
                                                  double positionMm);
 /// `pattern` with the edits made by hand (a provenance's "edits") made again, in order.

@@ -38,4 +38,10 @@ struct Workflow {
 /// sartor::InvalidInput when `customer` is not a customer of the project.
 [[nodiscard]] Workflow captureWorkflow(const Project& project, const std::string& customer);
 
+/// The pattern maker's forward design from one measurement set, as far as it is built:
+/// measurements → pattern drafted from them (the newest). The set's step is done when it
+/// exists (stale or failed as it is). Throws sartor::InvalidInput when `measurements` is not
+/// a measurement set of the project.
+[[nodiscard]] Workflow designWorkflow(const Project& project, const std::string& measurements);
+
 }  // namespace sartor::core

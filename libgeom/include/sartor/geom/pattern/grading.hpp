@@ -36,6 +36,14 @@ struct SizeMeasurements {
 /// not positive.
 [[nodiscard]] std::vector<SizeMeasurements> sizeRunFromVst(const std::filesystem::path& vst, double from, double to, double step = 2.0);
 
+/// The sizes of the project's own size table, JSON: {"format": "sartor-size-table",
+/// "base_size": "40", "sizes": [{"size": "36", "measurements": {"bust_girth": 880, ...}}, ...]}
+/// (mm, our measurement keys), in its order; `baseSize` gets the table's base size. Throws
+/// sartor::FileError for a file that cannot be read, sartor::InvalidInput naming what is
+/// wrong (not a size table, a size without a name, a value that is not a positive number, an
+/// unknown key).
+[[nodiscard]] std::vector<SizeMeasurements> sizeRunFromJson(const std::filesystem::path& table, std::string* baseSize = nullptr);
+
 /// The block and drafting options a drafted pattern's metadata records ("block", "ease.<key>",
 /// the allowances), to draft it again in other sizes. Throws sartor::InvalidInput for a
 /// pattern that was not drafted (no "block").

@@ -15,6 +15,13 @@ namespace sartor::geom::pattern {
 /// (as Piece's constructor does) when the outline would cross itself or turn clockwise.
 [[nodiscard]] Piece withCornerMoved(const Piece& piece, int corner, const Eigen::Vector2d& to);
 
+/// The piece with control point `point` of segment `segment` of edge `edge` moved to `to`
+/// (mm): a NURBS curve's inner control point (neither end: the ends are where the segment
+/// meets its neighbours), which reshapes the curve between its ends. Throws
+/// sartor::InvalidInput naming the piece for an edge, segment or point it does not have, a
+/// straight segment (it has no inner control point), or an outline that would cross itself.
+[[nodiscard]] Piece withControlPointMoved(const Piece& piece, int edge, int segment, int point, const Eigen::Vector2d& to);
+
 /// The arc length along `edge` of its point nearest `point` (mm, sampled to 0.01 mm).
 [[nodiscard]] double arcLengthNearest(const Edge& edge, const Eigen::Vector2d& point);
 
