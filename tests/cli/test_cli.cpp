@@ -74,7 +74,18 @@ TEST(Cli, DemoWritesItsOutputsAndNamesTheFolder) {
   ASSERT_EQ(info.exitCode, 0) << info.err;
   const auto project = nlohmann::json::parse(info.out);
   EXPECT_EQ(project["objects"].size(), 8u);  // customer, mannequin + 2, capture, reconstruction + 2
-  for (const auto& [customer, flows] : project["workflows"].items()) EXPECT_EQ(flows["capture"].back()["state"], "done") << customer;
+  size_t designs = 0;
+  for (const auto& [id, flows] : project["workflows"].items()) {
+    if (flows.contains("capture")) {
+      EXPECT_EQ(flows["capture"].back()["state"], "done") << id;
+    }
+    // Each measurement set's design workflow: its measurements done, no pattern drafted yet.
+    if (flows.contains("design")) {
+      EXPECT_EQ(flows["design"].front()["state"], "done") << id;
+      ++designs;
+    }
+  }
+  EXPECT_EQ(designs, 2u);  // the mannequin's and the reconstruction's measurements
   // The body's capture reconstructed: 24 views, about as tall as the body (its crown filled, not seen).
   EXPECT_EQ(json["scan"]["views"], 24);
   EXPECT_NEAR(json["scan"]["stature_mm"].get<double>(), json["body"]["stature_mm"].get<double>(), 10.0);
