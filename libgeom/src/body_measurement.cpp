@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <set>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -169,33 +171,79 @@ class BodyMeasurer {
   /// Every measurement taken again from `start` (the record as find() left it), with each
   /// landmark of `placed` that is not where `found` has it (nor in it) put where it is and
   /// pinned there: the sweep is the one already cut.
-  BodyMeasurement measuredWith(const BodyRecord& start, const LandmarkSet& placed, const LandmarkSet& found) {
+  /// A stage that read none of the landmarks that changed (those pinned, and those an earlier
+  /// stage placed elsewhere) gives what it gave for `found` again, without running: as exact,
+  /// and a drag then costs only the stages its landmark enters.
+  BodyMeasurement measuredWith(const BodyRecord& start, const LandmarkSet& placed, const BodyMeasurement& found, bool everyStage) {
     record_ = start;
     for (const auto& [name, l] : placed.found) {
-      const Landmark* was = found.find(name);
+      const Landmark* was = found.landmarks.find(name);
       if (was && (was->position - l.position).norm() < 1e-6) continue;
       record_.result.landmarks.found[name] = l;
       record_.result.landmarks.missing.erase(name);
       record_.pinned.insert(name);
     }
+    replaying_ = &found;
+    everyStage_ = everyStage;
+    changed_ = record_.pinned;
     measure();
+    replaying_ = nullptr;
     BodyMeasurement out = std::move(record_.result);
     record_ = start;
     return out;
   }
 
-  // The measurements, from the landmarks the record holds (those found, or placed by hand).
+  // The measurements, from the landmarks the record holds (those found, or placed by hand),
+  // stage by stage; the first run traces what each stage reads and writes.
   void measure() {
-    measureHeights();
-    measureBackNeckToWaist();
-    measureTrunkGirths();
-    measureLegGirths();
-    measureBreadths();
     const BodyInputs inputs{mesh_, sweep_, stature_, options_.girth};
-    measureUpperBody(inputs, record_);
-    measureShoulderAndNeck(inputs, record_);
-    measureLowerBody(inputs, record_);
+    stage(0, [&] { measureHeights(); });
+    stage(1, [&] { measureBackNeckToWaist(); });
+    stage(2, [&] { measureTrunkGirths(); });
+    stage(3, [&] { measureLegGirths(); });
+    stage(4, [&] { measureBreadths(); });
+    stage(5, [&] { measureUpperBody(inputs, record_); });
+    stage(6, [&] { measureShoulderAndNeck(inputs, record_); });
+    stage(7, [&] { measureLowerBody(inputs, record_); });
     listTheRest();
+  }
+
+  template <class Run>
+  void stage(size_t i, const Run& run) {
+    if (traces_.size() <= i) traces_.resize(i + 1);
+    if (replaying_ && traces_[i]) {
+      const StageTrace& t = *traces_[i];
+      const bool touched = std::any_of(t.read.begin(), t.read.end(), [&](const std::string& n) { return changed_.count(n) > 0; });
+      if (!touched && !everyStage_) {
+        // What it gave before, as it was.
+        for (const std::string& key : t.values) {
+          if (const auto v = replaying_->measurements.values.find(key); v != replaying_->measurements.values.end()) record_.result.measurements.values[key] = v->second;
+          if (const auto n = replaying_->measurements.notMeasured.find(key); n != replaying_->measurements.notMeasured.end()) {
+            record_.result.measurements.notMeasured[key] = n->second;
+          }
+        }
+        for (const std::string& name : t.landmarks) {
+          if (record_.pinned.count(name)) continue;
+          if (const Landmark* l = replaying_->landmarks.find(name)) record_.result.landmarks.found[name] = *l;
+          if (const auto m = replaying_->landmarks.missing.find(name); m != replaying_->landmarks.missing.end()) record_.result.landmarks.missing[name] = m->second;
+        }
+        return;
+      }
+      record_.trace = nullptr;
+      run();
+      // What it placed elsewhere than before changes the stages after it that read it.
+      for (const std::string& name : t.landmarks) {
+        const Landmark* now = record_.result.landmarks.find(name);
+        const Landmark* was = replaying_->landmarks.find(name);
+        if (!now || !was || (now->position - was->position).norm() > 1e-9) changed_.insert(name);
+      }
+      return;
+    }
+    StageTrace t;
+    record_.trace = &t;
+    run();
+    record_.trace = nullptr;
+    if (!replaying_) traces_[i] = std::move(t);
   }
 
   private:
@@ -934,6 +982,10 @@ class BodyMeasurer {
   TriangleMesh mesh_;
   BodySweep sweep_;
   Section sagittal_{Plane(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), {}};  ///< the cut by the midline plane x = 0
+  std::vector<std::optional<StageTrace>> traces_;  ///< each stage's, from the first measure()
+  const BodyMeasurement* replaying_ = nullptr;     ///< what the first measure() gave, while measuredWith() runs
+  std::set<std::string> changed_;                  ///< landmarks not where they were for it
+  bool everyStage_ = false;                        ///< no stage given again without running
 };
 
 void requireAStandingBody(const BodyMeasurement& result) {
@@ -986,9 +1038,9 @@ const BodyMeasurement& MeasuredBody::found() const { return impl_->found; }
 
 bool MeasuredBody::isOf(const TriangleMesh& mesh) const { return impl_->source == &mesh; }
 
-BodyMeasurement MeasuredBody::remeasured(const LandmarkSet& landmarks) const {
+BodyMeasurement MeasuredBody::remeasured(const LandmarkSet& landmarks, bool everyStage) const {
   const std::lock_guard lock(impl_->mutex);
-  return impl_->measurer.measuredWith(impl_->afterFinding, landmarks, impl_->found.landmarks);
+  return impl_->measurer.measuredWith(impl_->afterFinding, landmarks, impl_->found, everyStage);
 }
 
 }  // namespace sartor::geom

@@ -144,6 +144,27 @@ TEST_F(MeasuredMannequin, ALandmarkThatMeasuringPlacesIsReplacedUnlessMovedItsel
   EXPECT_NEAR(value(lower, "bust_girth"), trunkGirthAt(found().find("bust_point_left")->position.y() - 15.0), 0.01);
 }
 
+// A stage that read no moved landmark is given again without running: for every landmark
+// moved in turn, the same as every stage run again, to the last digit.
+TEST_F(MeasuredMannequin, StagesGivenAgainAreWhatRunningThemGives) {
+  int compared = 0;
+  for (const auto& [name, l] : found().found) {
+    const BodyMeasurement fast = body_->remeasured(moved({{name.c_str(), {3.0, -4.0, 2.0}}}));
+    const BodyMeasurement full = body_->remeasured(moved({{name.c_str(), {3.0, -4.0, 2.0}}}), true);
+    ASSERT_EQ(fast.measurements.values.size(), full.measurements.values.size()) << name;
+    for (const auto& [key, m] : full.measurements.values) {
+      ASSERT_TRUE(fast.measurements.values.count(key)) << name << ": " << key;
+      EXPECT_EQ(fast.measurements.values.at(key).valueMm, m.valueMm) << name << " moved: " << key;
+    }
+    EXPECT_EQ(fast.measurements.notMeasured, full.measurements.notMeasured) << name;
+    ASSERT_EQ(fast.landmarks.found.size(), full.landmarks.found.size()) << name;
+    for (const auto& [n, p] : full.landmarks.found) EXPECT_EQ(fast.landmarks.found.at(n).position, p.position) << name << " moved: " << n;
+    ++compared;
+  }
+  std::printf("%d landmarks moved in turn: every measurement as every stage run again gives it\n", compared);
+  EXPECT_GT(compared, 20);  // every landmark the mannequin has
+}
+
 TEST_F(MeasuredMannequin, AVertexMovedDownIsTheStatureLess) {
   const BodyMeasurement m = body_->remeasured(moved({{"vertex", {0, -4, 0}}}));
   EXPECT_NEAR(value(m, "stature") - found("stature"), -4.0, 1e-9);

@@ -53,8 +53,10 @@ class MeasuredBody {
   [[nodiscard]] bool isOf(const TriangleMesh& mesh) const;
   /// Every measurement taken again with each landmark of `landmarks` that is not where found()
   /// has it put where it is (those `landmarks` lacks stay as found): the landmarks used and
-  /// the measurements. Unmoved, it is found(). O(the measurements' sections), not the sweep.
-  [[nodiscard]] BodyMeasurement remeasured(const LandmarkSet& landmarks) const;
+  /// the measurements. Unmoved, it is found(). O(the measurements' sections), not the sweep:
+  /// a stage of the measuring that read no landmark that moved gives its values of found()
+  /// without running, unless `everyStage` (which takes longer and gives the same).
+  [[nodiscard]] BodyMeasurement remeasured(const LandmarkSet& landmarks, bool everyStage = false) const;
 
  private:
   struct Impl;
