@@ -120,11 +120,11 @@ void addExport(CLI::App& pattern, const Output& output, Action& action) {
   command->add_option("--format", args->format, "dxf-aama, dxf-astm, svg, pdf or plt")
       ->check(CLI::IsMember({"dxf-aama", "dxf-astm", "svg", "pdf", "plt"}))
       ->required();
-  command->add_option("--paper", args->paper, "PDF: a4 or letter (tiled at 1:1), a0 or roll (for large-format plotters)")
+  command->add_option("--paper", args->paper, "PDF: a4 or letter (tiled at 1:1), a0 or roll (one sheet at 1:1, for large-format plotters)")
       ->check(CLI::IsMember({"a4", "letter", "a0", "roll"}))
       ->capture_default_str();
   command->add_option("--overlap", args->overlap, "PDF: how far tiled sheets overlap, e.g. 10mm")->capture_default_str();
-  command->add_flag("--single-sheet", args->single, "PDF: one page as large as the layout (A0 or roll), not tiled");
+  command->add_flag("--single-sheet", args->single, "PDF on a4 or letter: one page as large as the layout, not tiled");
   command->add_flag("--sizes-apart", args->apart, "SVG, PDF: each size of a graded pattern apart, not nested (drawn over each other, piece by piece)");
   command->add_option("-o,--output", args->output, "The file to write")->required();
   command->callback([&output, &action, args] {
@@ -136,8 +136,19 @@ void addExport(CLI::App& pattern, const Output& output, Action& action) {
       auto& print = options.print;
       print.paper = args->paper == "a4" ? gp::Paper::A4 : args->paper == "letter" ? gp::Paper::Letter : args->paper == "a0" ? gp::Paper::A0 : gp::Paper::Roll;
       print.overlapMm = scan::parseLengthMm(args->overlap);
-      print.tiled = !args->single && print.paper != gp::Paper::Roll;
-      const core::PatternExport written = core::exportPattern(graded, args->output, *core::parsePatternFormat(args->format), options);
+      // A4 and Letter are tiled; A0 and a roll are one sheet, for large-format plotters.
+      print.tiled = !args->single && (print.paper == gp::Paper::A4 || print.paper == gp::Paper::Letter);
+      const core::PatternFormat format = *core::parsePatternFormat(args->format);
+      core::PatternExport written;
+      try {
+        written = core::exportPattern(graded, args->output, format, options);
+      } catch (const InvalidInput& e) {
+        // Larger than one A0 sheet: A0 sheets tiled, as A4's are.
+        if (format != core::PatternFormat::Pdf || print.paper != gp::Paper::A0 || print.tiled || args->single) throw;
+        Output::warning(std::string(e.what()) + ": tiled on A0 sheets instead");
+        print.tiled = true;
+        written = core::exportPattern(graded, args->output, format, options);
+      }
       std::ostringstream text;
       text << "wrote " << args->output << " (" << args->format << ", " << graded.sizes.size() << (graded.sizes.size() == 1 ? " size" : " sizes");
       if (written.pages > 0) {
