@@ -100,6 +100,10 @@ class MainWindow : public QMainWindow {
   bool exportPatternTo(const QString& path, int choice);
   /// Adds a pattern file (.json or .dxf) to the project and shows it.
   bool importPattern(const QString& path);
+  /// Drafts the shown pattern's block in every size of a multisize table (a Seamly2D .vst over
+  /// `range` "FROM:TO[:STEP]" of its size labels, or the project's own size table .json) and
+  /// shows the size run nested (Pattern ▸ Grade); Export then writes every size.
+  bool gradeShownPattern(const QString& table, const QString& range = {});
   /// The tape tool (Tools ▸ Tape): two points clicked on the shown body give the straight and
   /// the surface distance; one point, the girth round the body at its height. The result is
   /// drawn and said in the status bar, and tapeMeasured tells it.
@@ -148,6 +152,7 @@ class MainWindow : public QMainWindow {
   void draftPatternDialog();
   void exportPatternDialog();
   void importPatternDialog();
+  void gradeDialog();
   void connectPatternView();
   void showPatternObject(const QString& id, bool keepView);
   void documentChanged();

@@ -1,13 +1,16 @@
 // The main window's pattern work: the Pattern menu, drafting a block from a measurement set,
 // the pattern view beside the 3D viewport and its edits as commands.
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <algorithm>
+#include <cmath>
 
 #include "main_window.hpp"
 #include "measurements_panel.hpp"
@@ -19,6 +22,8 @@
 #include "sartor/core/pattern_export.hpp"
 #include "sartor/core/pattern_operations.hpp"
 #include "sartor/geom/error.hpp"
+#include "sartor/geom/pattern/grading.hpp"
+#include "sartor/geom/seamly_measurements.hpp"
 
 namespace sartor::gui {
 
@@ -27,6 +32,8 @@ void MainWindow::createPatternMenu() {
   QAction* draft = pattern->addAction(tr("&Draft a Block…"), this, &MainWindow::draftPatternDialog);
   draft->setShortcut(QKeySequence(QStringLiteral("Ctrl+D")));
   draft->setToolTip(tr("A bodice, sleeve, skirt or trousers block drafted from the selected body's measurements"));
+  pattern->addAction(tr("&Grade a Size Run…"), this, &MainWindow::gradeDialog)
+      ->setToolTip(tr("The shown block drafted in every size of a multisize table (.vst or a size table), drawn nested"));
   pattern->addAction(tr("&Import Pattern…"), this, &MainWindow::importPatternDialog);
   QAction* exportPattern = pattern->addAction(tr("&Export Pattern…"), this, &MainWindow::exportPatternDialog);
   exportPattern->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+E")));
@@ -137,7 +144,10 @@ bool MainWindow::exportPatternTo(const QString& path, int choice) {
     const ExportChoice& c = kExportChoices[std::clamp(choice, 0, static_cast<int>(std::size(kExportChoices)) - 1)];
     core::PatternExportOptions options;
     options.print.paper = c.paper, options.print.tiled = c.tiled;
-    const core::PatternExport written = core::exportPattern(geom::pattern::singleSize(core::patternOf(*o), "base"), path.toStdString(), c.format, options);
+    // The size run shown, or the pattern's one size.
+    const geom::pattern::GradedPattern graded =
+        patternView_->graded() ? *patternView_->graded() : geom::pattern::singleSize(core::patternOf(*o), "base");
+    const core::PatternExport written = core::exportPattern(graded, path.toStdString(), c.format, options);
     QString message = tr("Wrote %1").arg(path);
     if (written.pages > 0) message += tr(" (%1 pages at 1:1, %2 × %3; check the 10 cm test square)").arg(written.pages).arg(written.rows).arg(written.columns);
     if (written.files.size() > 1) message += tr(" and its grade rules %1").arg(QString::fromStdString(written.files[1].string()));
@@ -162,6 +172,54 @@ void MainWindow::exportPatternDialog() {
   if (path.isEmpty()) return;
   rememberFolder(path);
   exportPatternTo(path, static_cast<int>(filters.indexOf(chosen)));
+}
+
+bool MainWindow::gradeShownPattern(const QString& table, const QString& range) {
+  const core::ProjectObject* o = shownPattern_.isEmpty() ? nullptr : document_->project().find(shownPattern_.toStdString());
+  try {
+    if (!o) throw InvalidInput("no pattern is shown: select a drafted pattern in the project");
+    const geom::pattern::Pattern& drafted = core::patternOf(*o);
+    std::vector<geom::pattern::SizeMeasurements> run;
+    std::string base;
+    if (QFileInfo(table).suffix().toLower() == QLatin1String("json")) {
+      run = geom::pattern::sizeRunFromJson(table.toStdString(), &base);
+    } else {
+      const QStringList parts = range.split(QLatin1Char(':'));
+      bool ok = parts.size() == 2 || parts.size() == 3;
+      const double from = ok ? parts[0].toDouble(&ok) : 0.0;
+      const double to = ok ? parts[1].toDouble(&ok) : 0.0;
+      const double step = ok && parts.size() == 3 ? parts[2].toDouble(&ok) : 2.0;
+      if (!ok) throw InvalidInput("the sizes '" + range.toStdString() + "': give FROM:TO[:STEP] of the table's size labels, e.g. 36:50:2");
+      run = geom::pattern::sizeRunFromVst(table.toStdString(), from, to, step);
+      const auto size = geom::readVst(table.toStdString()).size;
+      base = run.front().size;
+      for (const auto& s : run) {
+        if (size && std::abs(std::stod(s.size) - *size) < 1e-9) base = s.size;
+      }
+    }
+    auto graded = std::make_shared<const geom::pattern::GradedPattern>(
+        geom::pattern::gradeBlock(geom::pattern::draftedBlockOf(drafted), run, base, geom::pattern::draftingOptionsOf(drafted)));
+    patternView_->showGraded(graded);
+    statusBar()->showMessage(tr("Graded over %1 sizes, sample size %2: Pattern ▸ Export writes them all").arg(graded->sizes.size()).arg(QString::fromStdString(base)), 8000);
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cannot grade the pattern"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::gradeDialog() {
+  const QString table = QFileDialog::getOpenFileName(this, tr("Multisize Table"), lastFolder(), tr("Size tables (*.vst *.json);;All files (*)"));
+  if (table.isEmpty()) return;
+  rememberFolder(table);
+  QString range;
+  if (QFileInfo(table).suffix().toLower() != QLatin1String("json")) {
+    bool ok = false;
+    range = QInputDialog::getText(this, tr("Grade a Size Run"), tr("The sizes, FROM:TO:STEP in the table's size labels:"), QLineEdit::Normal,
+                                  QStringLiteral("36:50:2"), &ok);
+    if (!ok) return;
+  }
+  gradeShownPattern(table, range);
 }
 
 bool MainWindow::importPattern(const QString& path) {

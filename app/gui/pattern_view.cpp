@@ -46,7 +46,17 @@ QPointF PatternView::toScene(int piece, const Eigen::Vector2d& p) const { return
 
 Eigen::Vector2d PatternView::fromScene(int piece, const QPointF& p) const { return {p.x() - offsets_[static_cast<size_t>(piece)], -p.y()}; }
 
+void PatternView::showGraded(std::shared_ptr<const geom::pattern::GradedPattern> graded) {
+  graded_ = std::move(graded);
+  pattern_ = graded_ ? std::make_shared<const geom::pattern::Pattern>(graded_->base()) : nullptr;
+  dragging_.reset();
+  fitted_ = true;
+  rebuild();
+  fitAll();
+}
+
 void PatternView::showPattern(std::shared_ptr<const geom::pattern::Pattern> pattern, bool keepView) {
+  graded_.reset();
   pattern_ = std::move(pattern);
   dragging_.reset();
   rebuild();
@@ -97,9 +107,28 @@ void PatternView::rebuild() {
     const std::vector<Eigen::Vector2d> cut = geom::pattern::cuttingLine(piece, {.mitreLimit = 2.0, .toleranceMm = 0.1});
     double lo = 1e300, hi = -1e300;
     for (const auto& p : cut) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+    // A size run: every size of the piece nested at its place, each its own colour.
+    std::vector<std::pair<size_t, std::vector<Eigen::Vector2d>>> sizes;
+    if (graded_) {
+      for (size_t s = 0; s < graded_->sizes.size(); ++s) {
+        if (static_cast<int>(s) == graded_->baseIndex()) continue;
+        for (const geom::pattern::Piece& other : graded_->patterns[s].pieces) {
+          if (other.id() != piece.id()) continue;
+          sizes.emplace_back(s, geom::pattern::cuttingLine(other, {.mitreLimit = 2.0, .toleranceMm = 0.1}));
+          for (const auto& p : sizes.back().second) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+        }
+      }
+    }
     offsets_.push_back(x - lo);
     x += (hi - lo) + kGapMm;
     const int i = static_cast<int>(k);
+    for (const auto& [s, line] : sizes) {
+      std::vector<QPointF> points;
+      for (const auto& p : line) points.push_back(toScene(i, p));
+      QPen pen(QColor::fromHsv(static_cast<int>(300 * s / std::max<size_t>(1, graded_->sizes.size())), 200, 180), 0);
+      auto* item = scene()->addPath(polygonPath(points, true), pen);
+      item->setToolTip(tr("%1, size %2").arg(QString::fromStdString(piece.id()), QString::fromStdString(graded_->sizes[s])));
+    }
     std::vector<QPointF> points;
     for (const auto& p : cut) points.push_back(toScene(i, p));
     scene()->addPath(polygonPath(points, true), cutting, QBrush(QColor(255, 255, 255)));
@@ -146,7 +175,8 @@ void PatternView::rebuild() {
     auto* name = scene()->addSimpleText(tr("%1 — cut %2%3").arg(QString::fromStdString(piece.name.empty() ? piece.id() : piece.name)).arg(piece.quantity).arg(piece.isCutOnFold() ? tr(" on the fold") : QString()));
     name->setPos(toScene(i, {lo + 5.0, 0.0}) + QPointF(0, 20));
     name->setScale(0.8);
-    // The handles: corners (squares) and notches (discs).
+    // The handles: corners (squares) and notches (discs); none on a size run.
+    if (graded_) continue;
     for (int c = 0; c < piece.nEdges(); ++c) {
       const QPointF p = toScene(i, piece.edge(c).start());
       auto* h = scene()->addRect(-kHandlePx / 2, -kHandlePx / 2, kHandlePx, kHandlePx, QPen(QColor(40, 90, 160), 0), QBrush(QColor(40, 90, 160, 160)));
@@ -185,6 +215,13 @@ void PatternView::rebuild() {
       h->setToolTip(tr("Notch %1 of %2 at %3 mm along edge %4: drag it along the edge").arg(n).arg(QString::fromStdString(piece.id())).arg(notch.positionMm, 0, 'f', 1).arg(notch.edge));
       handles_.push_back({h, i, -1, static_cast<int>(n), -1, -1, -1});
     }
+  }
+  if (graded_) {
+    QStringList sizes;
+    for (const std::string& s : graded_->sizes) sizes << QString::fromStdString(s);
+    auto* run = scene()->addSimpleText(tr("Sizes %1 nested; the sample size %2 drawn in full").arg(sizes.join(QStringLiteral(", ")), QString::fromStdString(graded_->baseSize)));
+    const QRectF r = scene()->itemsBoundingRect();
+    run->setPos(r.left(), r.top() - 30);
   }
   if (!differences_.isEmpty()) {
     legend_ = scene()->addSimpleText(tr("Seams whose sides differ:\n%1").arg(differences_.join(QLatin1Char('\n'))));

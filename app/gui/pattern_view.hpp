@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "sartor/geom/pattern/graded_pattern.hpp"
 #include "sartor/geom/pattern/pattern.hpp"
 
 class QGraphicsItem;
@@ -31,6 +32,11 @@ class PatternView : public QGraphicsView {
   /// pattern's pieces come back changed (an edit), and fits the new one otherwise.
   void showPattern(std::shared_ptr<const geom::pattern::Pattern> pattern, bool keepView = false);
   [[nodiscard]] const geom::pattern::Pattern* pattern() const { return pattern_.get(); }
+  /// Shows a size run nested: each piece once, every size's cutting line over each other in
+  /// its own colour, the sample size drawn in full; nothing to drag (the sizes follow the
+  /// drafting). showPattern() goes back to one size.
+  void showGraded(std::shared_ptr<const geom::pattern::GradedPattern> graded);
+  [[nodiscard]] const geom::pattern::GradedPattern* graded() const { return graded_.get(); }
 
   /// Where corner `corner` of piece `piece`, or its notch `notch`, is on the widget (for tests).
   [[nodiscard]] std::optional<QPoint> widgetPositionOfCorner(const QString& piece, int corner) const;
@@ -67,6 +73,7 @@ class PatternView : public QGraphicsView {
   [[nodiscard]] const Handle* handleAt(const QPoint& widget) const;
 
   std::shared_ptr<const geom::pattern::Pattern> pattern_;
+  std::shared_ptr<const geom::pattern::GradedPattern> graded_;  // the size run shown nested, if one is
   std::vector<double> offsets_;  // each piece's x offset in the scene (mm)
   std::vector<Handle> handles_;
   QStringList differences_;

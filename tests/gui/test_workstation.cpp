@@ -521,6 +521,33 @@ class WorkstationTest : public QObject {
                                                          project.at(set.toStdString()).as<sartor::core::Measurements>()->withOverrides(), wider);
     QVERIFY((pattern()->findPiece("front")->edge(1).start() - (fresh.findPiece("front")->edge(1).start() + (moved - corner))).norm() < 1e-9);
 
+    // Pattern ▸ Grade: the skirt over 5 sizes of a multisize table, drawn nested; exported as
+    // DXF-ASTM, every size with its grade rules.
+    const QString vst = dir_.filePath(QStringLiteral("skirt.vst"));
+    {
+      QFile f(vst);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<vst>\n <version>0.4.4</version>\n <read-only>false</read-only>\n <unit>cm</unit>\n"
+              " <pm_system>998</pm_system>\n <size base=\"40\"/>\n <height base=\"168\"/>\n <body-measurements>\n"
+              "  <m name=\"waist_circ\" base=\"76\" height_increase=\"0\" size_increase=\"4\"/>\n"
+              "  <m name=\"hip_circ\" base=\"100\" height_increase=\"0\" size_increase=\"4\"/>\n"
+              "  <m name=\"height_waist_side\" base=\"102\" height_increase=\"0\" size_increase=\"1\"/>\n"
+              "  <m name=\"height_hip\" base=\"83\" height_increase=\"0\" size_increase=\"1\"/>\n"
+              "  <m name=\"height_knee\" base=\"45\" height_increase=\"0\" size_increase=\"0.5\"/>\n"
+              " </body-measurements>\n</vst>\n");
+    }
+    QVERIFY(window.gradeShownPattern(vst, QStringLiteral("36:44:2")));
+    QVERIFY(view->graded() && view->graded()->sizes.size() == 5);
+    QCOMPARE(QString::fromStdString(view->graded()->baseSize), QStringLiteral("40"));
+    QVERIFY(view->grab().save(outputPath(QStringLiteral("pattern_view_graded.png"))));
+    const QString graded = dir_.filePath(QStringLiteral("skirt_graded.dxf"));
+    QVERIFY(window.exportPatternTo(graded, 1));
+    QFile rul(dir_.filePath(QStringLiteral("skirt_graded.rul")));
+    QVERIFY(rul.open(QIODevice::ReadOnly));
+    QVERIFY(rul.readAll().contains("NUMBER OF SIZES: 5"));
+    window.selectObject(id);  // back to the one size
+    QVERIFY(!view->graded());
+
     // Pattern ▸ Export as DXF-AAMA and a tiled A4 PDF; the DXF imported back is the same pieces.
     const QString dxf = dir_.filePath(QStringLiteral("skirt.dxf")), pdf = dir_.filePath(QStringLiteral("skirt.pdf"));
     QVERIFY(window.exportPatternTo(dxf, 0));
