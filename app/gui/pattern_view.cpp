@@ -14,6 +14,7 @@
 #include "sartor/geom/pattern/piece_edit.hpp"
 #include "sartor/geom/pattern/seam.hpp"
 #include "sartor/geom/pattern/seam_allowance.hpp"
+#include "sartor/geom/pattern/sheet_layout.hpp"
 
 namespace sartor::gui {
 namespace {
@@ -114,8 +115,10 @@ void PatternView::rebuild() {
         if (static_cast<int>(s) == graded_->baseIndex()) continue;
         for (const geom::pattern::Piece& other : graded_->patterns[s].pieces) {
           if (other.id() != piece.id()) continue;
+          // Stacked on the sample size at their fold (geom::pattern::nestAnchor).
+          const Eigen::Vector2d shift = geom::pattern::nestAnchor(piece) - geom::pattern::nestAnchor(other);
           sizes.emplace_back(s, geom::pattern::cuttingLine(other, {.mitreLimit = 2.0, .toleranceMm = 0.1}));
-          for (const auto& p : sizes.back().second) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+          for (auto& p : sizes.back().second) p += shift, lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
         }
       }
     }
@@ -127,6 +130,7 @@ void PatternView::rebuild() {
       for (const auto& p : line) points.push_back(toScene(i, p));
       QPen pen(QColor::fromHsv(static_cast<int>(300 * s / std::max<size_t>(1, graded_->sizes.size())), 200, 180), 0);
       auto* item = scene()->addPath(polygonPath(points, true), pen);
+      item->setZValue(0.5);  // over the sample size's white, so that the smaller sizes show
       item->setToolTip(tr("%1, size %2").arg(QString::fromStdString(piece.id()), QString::fromStdString(graded_->sizes[s])));
     }
     std::vector<QPointF> points;

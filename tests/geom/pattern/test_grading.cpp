@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "sartor/geom/error.hpp"
@@ -102,9 +103,18 @@ TEST(Grading, TheNestDrawsEverySizeOfAPieceAtOnePlace) {
   options.nested = true;
   const SheetLayout nest = layOutSheet(graded, options);
   ASSERT_EQ(nest.items.size(), graded.sizes.size() * graded.base().pieces.size());
-  std::set<std::pair<double, double>> places;
-  for (const SheetItem& item : nest.items) places.insert({item.offset.x(), item.offset.y()});
-  EXPECT_EQ(places.size(), graded.base().pieces.size());  // one place per piece
+  // Each piece's sizes stacked at one place: their fold lines' starts (the centre line they
+  // grow from) on one point of the sheet.
+  std::map<std::string, std::vector<Eigen::Vector2d>> anchors;
+  for (const SheetItem& item : nest.items) {
+    const Piece& piece = graded.patterns[static_cast<size_t>(item.size)].pieces[static_cast<size_t>(item.piece)];
+    anchors[piece.id()].push_back(item.offset + nestAnchor(piece));
+  }
+  ASSERT_EQ(anchors.size(), graded.base().pieces.size());
+  for (const auto& [id, points] : anchors) {
+    ASSERT_EQ(points.size(), graded.sizes.size()) << id;
+    for (const auto& p : points) EXPECT_LT((p - points.front()).norm(), 1e-9) << id;
+  }
   // Apart, every size has its own place.
   options.nested = false;
   std::set<std::pair<double, double>> apart;

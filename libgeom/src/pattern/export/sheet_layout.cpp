@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "piece_outline.hpp"
 #include "sartor/geom/error.hpp"
@@ -48,6 +49,13 @@ Eigen::AlignedBox2d pieceBox(const Piece& piece) {
 
 }  // namespace
 
+Eigen::Vector2d nestAnchor(const Piece& piece) {
+  for (const Edge& e : piece.edges()) {
+    if (e.onFold) return e.start();
+  }
+  return piece.edge(0).start();
+}
+
 SheetLayout layOutSheet(const GradedPattern& graded, const SheetLayoutOptions& options) {
   if (!(options.widthMm > 0.0) || !std::isfinite(options.widthMm)) {
     throw InvalidInput("sheet layout: width " + std::to_string(options.widthMm) + " mm; expected > 0");
@@ -84,22 +92,26 @@ SheetLayout layOutSheet(const GradedPattern& graded, const SheetLayoutOptions& o
   std::optional<std::pair<double, double>> square;
   if (options.testSquare) square = place(kTestSquareMm, kTestSquareMm + kCaptionMm);
   const int base = graded.baseIndex();
+  std::vector<V> shifts;  // per placed item: the size's move onto the sample size's anchor
   if (options.nested && !options.baseSizeOnly) {
-    // Each piece of the base size once, as large as its largest size; every size at its place.
+    // Each piece of the base size once, as large as all its sizes stacked at their anchors.
     const Pattern& sample = graded.patterns[static_cast<size_t>(base)];
     for (size_t i = 0; i < sample.pieces.size(); ++i) {
-      std::vector<std::pair<int, int>> sizes;  // (size, piece index in that size)
+      std::vector<std::tuple<int, int, V>> sizes;  // (size, piece index in that size, shift)
       Eigen::AlignedBox2d all;
+      const V anchor = nestAnchor(sample.pieces[i]);
       for (size_t s = 0; s < graded.sizes.size(); ++s) {
         const auto& pieces = graded.patterns[s].pieces;
         for (size_t j = 0; j < pieces.size(); ++j) {
           if (pieces[j].id() != sample.pieces[i].id()) continue;
-          all.extend(pieceBox(pieces[j]));
-          sizes.emplace_back(static_cast<int>(s), static_cast<int>(j));
+          const V shift = anchor - nestAnchor(pieces[j]);
+          const Eigen::AlignedBox2d own = pieceBox(pieces[j]);
+          all.extend(Eigen::AlignedBox2d(own.min() + shift, own.max() + shift));
+          sizes.emplace_back(static_cast<int>(s), static_cast<int>(j), shift);
         }
       }
       const auto [x, down] = place(all.sizes().x(), all.sizes().y());
-      for (const auto& [s, j] : sizes) placed.push_back({s, j, all, x, down});
+      for (const auto& [s, j, shift] : sizes) placed.push_back({s, j, all, x, down}), shifts.push_back(shift);
     }
   }
   for (size_t s = 0; s < graded.sizes.size() && !(options.nested && !options.baseSizeOnly); ++s) {
@@ -119,12 +131,13 @@ SheetLayout layOutSheet(const GradedPattern& graded, const SheetLayoutOptions& o
     const V min(square->first, height - square->second - kTestSquareMm);
     layout.testSquare = Eigen::AlignedBox2d(min, min + V::Constant(kTestSquareMm));
   }
-  for (const Placed& p : placed) {
+  for (size_t k = 0; k < placed.size(); ++k) {
+    const Placed& p = placed[k];
     SheetItem item;
     item.size = p.size;
     item.piece = p.piece;
     const V min(p.x, height - p.down - p.own.sizes().y());
-    item.offset = min - p.own.min();
+    item.offset = min - p.own.min() + (k < shifts.size() ? shifts[k] : V::Zero());
     item.box = Eigen::AlignedBox2d(min, min + p.own.sizes());
     layout.items.push_back(item);
   }

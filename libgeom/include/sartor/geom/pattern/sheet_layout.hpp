@@ -40,10 +40,14 @@ struct SheetLayoutOptions {
   /// Reserve a 10 cm test square (and its caption) at the top left.
   bool testSquare = false;
   /// The graded nest: each piece placed once with every size drawn over each other at that
-  /// place, in their own coordinates (the sizes' common origin), as a pattern maker checks a
-  /// grade; otherwise every size of every piece has a place of its own.
+  /// place, stacked at their nestAnchor() (the fold, where the piece is cut on one), as a
+  /// pattern maker checks a grade; otherwise every size of every piece has a place of its own.
   bool nested = false;
 };
+
+/// Where the sizes of a piece are stacked in a graded nest: the start of its first edge on
+/// the fold (the centre line a cut-on-fold piece grows from), else the start of its first edge.
+[[nodiscard]] Eigen::Vector2d nestAnchor(const Piece& piece);
 
 /// The side of the test square (mm).
 inline constexpr double kTestSquareMm = 100.0;
