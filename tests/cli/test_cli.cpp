@@ -73,19 +73,19 @@ TEST(Cli, DemoWritesItsOutputsAndNamesTheFolder) {
   const CliRun info = cli("project info " + (folder / "demo.sartor").string() + " --json");
   ASSERT_EQ(info.exitCode, 0) << info.err;
   const auto project = nlohmann::json::parse(info.out);
-  EXPECT_EQ(project["objects"].size(), 8u);  // customer, mannequin + 2, capture, reconstruction + 2
+  EXPECT_EQ(project["objects"].size(), 9u);  // customer, mannequin + 2, its bodice block, capture, reconstruction + 2
   size_t designs = 0;
   for (const auto& [id, flows] : project["workflows"].items()) {
     if (flows.contains("capture")) {
       EXPECT_EQ(flows["capture"].back()["state"], "done") << id;
     }
-    // Each measurement set's design workflow: its measurements done, no pattern drafted yet.
+    // Each measurement set's design workflow: its measurements done; the mannequin's bodice drafted.
     if (flows.contains("design")) {
       EXPECT_EQ(flows["design"].front()["state"], "done") << id;
-      ++designs;
+      designs += flows["design"].back()["state"] == "done" ? 10 : 1;
     }
   }
-  EXPECT_EQ(designs, 2u);  // the mannequin's and the reconstruction's measurements
+  EXPECT_EQ(designs, 11u);  // the mannequin's with its pattern, the reconstruction's without
   // The body's capture reconstructed: 24 views, about as tall as the body (its crown filled, not seen).
   EXPECT_EQ(json["scan"]["views"], 24);
   EXPECT_NEAR(json["scan"]["stature_mm"].get<double>(), json["body"]["stature_mm"].get<double>(), 10.0);

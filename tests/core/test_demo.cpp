@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "sartor/core/demo.hpp"
+#include "sartor/core/pattern_export.hpp"
+#include "sartor/core/pattern_operations.hpp"
 #include "sartor/core/project_file.hpp"
 #include "sartor/core/workflow.hpp"
 #include "sartor/geom/body_measurement.hpp"
@@ -22,7 +24,7 @@ TEST(Demo, WritesTheSampleBodyAndAReportThatAgree) {
                                               progress.push_back(f);
                                               return true;
                                             }));
-  ASSERT_EQ(report.outputs.size(), 8u);
+  ASSERT_EQ(report.outputs.size(), 10u);
   EXPECT_GT(report.nSections, 25);
   for (const auto& o : report.outputs) EXPECT_TRUE(fs::is_regular_file(o.path) || fs::is_directory(o.path)) << o.path;
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
@@ -64,6 +66,19 @@ TEST(Demo, WritesTheSampleBodyAndAReportThatAgree) {
   }
   const auto workflow = sartor::core::captureWorkflow(project, project.ofKind(ObjectKind::Customer).front()->id);
   for (size_t s = 0; s < workflow.steps.size(); ++s) EXPECT_EQ(workflow.steps[s].state, sartor::core::StepState::Done) << workflow.steps[s].name;
+  // The bodice block drafted from the mannequin's measurements, and its DXF read back.
+  ASSERT_EQ(project.ofKind(ObjectKind::Pattern).size(), 1u);
+  const auto& bodice = sartor::core::patternOf(*project.ofKind(ObjectKind::Pattern).front());
+  const double bust = *project.ofKind(ObjectKind::MeasurementSet).front()->as<sartor::core::Measurements>()->valueMm("bust_girth");
+  EXPECT_DOUBLE_EQ(std::stod(bodice.metadata.at("measurement.bust_girth")), bust);
+  const auto dxf = sartor::core::readPatternFile(folder / "bodice.dxf");
+  ASSERT_EQ(dxf.base().pieces.size(), bodice.pieces.size());
+  for (const auto& piece : bodice.pieces) {
+    const auto* back = dxf.base().findPiece(piece.id());
+    ASSERT_TRUE(back) << piece.id();
+    EXPECT_NEAR(back->area(), piece.area(), 1e-3 * piece.area()) << piece.id();  // its curves come back as polylines within 0.005 mm
+  }
+  EXPECT_GT(fs::file_size(folder / "bodice.pdf"), 1000u);
 }
 
 TEST(Demo, CancelStopsTheWork) {

@@ -8,6 +8,8 @@
 
 #include "sartor/core/build_info.hpp"
 #include "sartor/core/capture.hpp"
+#include "sartor/core/pattern_export.hpp"
+#include "sartor/core/pattern_operations.hpp"
 #include "sartor/core/derivation.hpp"
 #include "sartor/core/edits.hpp"
 #include "sartor/core/project_file.hpp"
@@ -91,6 +93,16 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
     ProjectObject measurements = measurementsObject(p, mannequin, landmarks, measured);
     p.insert(mannequin), p.insert(std::move(landmarks)), p.insert(std::move(measurements));
   }));
+  // The pattern maker's first step: the close-fitting bodice drafted from the mannequin's
+  // measurements, kept in the project and written for cutting and for printing at 1:1.
+  progress.report(0.325, "drafting the bodice block");
+  edits.push(draftPattern(project, project.ofKind(ObjectKind::MeasurementSet).back()->id, geom::pattern::Block::Bodice, {}, "Bodice block"));
+  const geom::pattern::GradedPattern bodice = geom::pattern::singleSize(patternOf(project.objects().back()), "base");
+  const auto dxfPath = report.folder / "bodice.dxf", pdfPath = report.folder / "bodice.pdf";
+  (void)exportPattern(bodice, dxfPath, PatternFormat::DxfAama);
+  report.outputs.push_back({dxfPath, "the bodice block drafted from the mannequin's measurements, DXF-AAMA for cutting-room CAD (mm)"});
+  const PatternExport printed = exportPattern(bodice, pdfPath, PatternFormat::Pdf);
+  report.outputs.push_back({pdfPath, "the bodice block tiled on " + std::to_string(printed.pages) + " A4 sheets at 1:1, with a 10 cm test square"});
   if (options.scan) {
     // The body standing on a turntable before a column of two synthetic sensors 1.5 m away,
     // and the views fused back into a body.
@@ -122,7 +134,7 @@ DemoReport runDemo(const std::filesystem::path& folder, const DemoOptions& optio
   saveProject(project, projectPath);
   report.outputs.push_back({projectPath, std::string("the demo project: a customer and the standard mannequin") +
                                              (options.scan ? ", the capture and the body reconstructed from it" : "") +
-                                             ", each body with its landmarks and measurements"});
+                                             ", each body with its landmarks and measurements, and the bodice block drafted from the mannequin's"});
 
   progress.report(0.9, "writing the report");
   nlohmann::json json;
