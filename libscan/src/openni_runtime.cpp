@@ -15,7 +15,8 @@ namespace sartor::scan {
 namespace {
 
 std::mutex gRuntimeMutex;
-int gRuntimeUsers = 0;  // OpenNI2 itself is process-wide state; count who holds it.
+int gRuntimeUsers = 0;      // OpenNI2 itself is process-wide state; count who holds it.
+bool gInitialised = false;  // and once initialised it stays so (see ~OpenNIRuntime)
 
 DeviceInfo describe(const openni::DeviceInfo& info) {
   return DeviceInfo{info.getUri(), info.getVendor(), info.getName(), info.getUsbVendorId(), info.getUsbProductId()};
@@ -63,16 +64,23 @@ OpenNIRuntime::OpenNIRuntime() {
   const std::lock_guard lock(gRuntimeMutex);
   if (gRuntimeUsers == 0) {
     linkConfiguredDrivers(driverFolder());
-    if (openni::OpenNI::initialize() != openni::STATUS_OK) {
-      throw DeviceError(std::string("OpenNI2 could not be initialised: ") + openni::OpenNI::getExtendedError());
+    if (!gInitialised) {
+      if (openni::OpenNI::initialize() != openni::STATUS_OK) {
+        throw DeviceError(std::string("OpenNI2 could not be initialised: ") + openni::OpenNI::getExtendedError());
+      }
+      gInitialised = true;
     }
   }
   ++gRuntimeUsers;
 }
 
+// OpenNI2 is not shut down when the last user goes, but left to the end of the process:
+// shutting down, the PrimeSense driver (PS1080) waits a moment for its threads and then
+// cancels those that are late, and on a busy machine the cancelled thread's unwinding through
+// the driver crashed the program (SIGSEGV in _Unwind_ForcedUnwind, 2 runs in 60 under load).
 OpenNIRuntime::~OpenNIRuntime() {
   const std::lock_guard lock(gRuntimeMutex);
-  if (--gRuntimeUsers == 0) openni::OpenNI::shutdown();
+  --gRuntimeUsers;
 }
 
 bool isSyntheticUri(const std::string& uri) { return uri.rfind("synth://", 0) == 0; }

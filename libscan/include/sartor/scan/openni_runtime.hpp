@@ -21,11 +21,12 @@ struct DeviceInfo {
 inline constexpr const char* kOpenNIDriversVariable = "SARTOR_OPENNI2_DRIVERS";
 
 /// Keeps OpenNI2 initialised while alive. OpenNI2 is process-wide; several instances share one
-/// initialisation, and the last one to go shuts it down.
+/// initialisation, which stays until the process ends (shutting OpenNI2 down can crash in a
+/// driver's thread cancellation on a busy machine; see the destructor).
 /// Throws sartor::scan::DeviceError with OpenNI2's own message when initialisation fails.
 ///
-/// OpenNI2 loads drivers from one folder only (driverFolder()), so before the first
-/// initialisation the drivers of the folders $SARTOR_OPENNI2_DRIVERS names are linked into it
+/// OpenNI2 loads drivers from one folder only (driverFolder()), so before the
+/// initialisation (and whenever no instance is alive) the drivers of the folders $SARTOR_OPENNI2_DRIVERS names are linked into it
 /// (lib*.so and lib*.so.0, as lib*.so.0); the links stay until the build is configured again.
 /// Throws DeviceError naming the folder when they cannot be (an installed, read-only runtime:
 /// then configure with SARTOR_OPENNI2_EXTRA_DRIVERS, see cmake/SartorOpenNI2.cmake).
