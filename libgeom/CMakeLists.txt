@@ -80,6 +80,7 @@ add_library(sartor_geom
   src/surface_curve_length.cpp
   src/surface_distance.cpp
   src/shoulder_neck.cpp
+  src/smoothed_extreme.cpp
   src/upper_body.cpp)
 add_library(sartor::geom ALIAS sartor_geom)
 target_include_directories(sartor_geom PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

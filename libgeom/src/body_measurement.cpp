@@ -24,6 +24,7 @@
 #include "kneecap.hpp"
 #include "lower_body.hpp"
 #include "shoulder_neck.hpp"
+#include "smoothed_extreme.hpp"
 #include "upper_body.hpp"
 #include "sartor/geom/convex_envelope.hpp"
 #include "sartor/geom/error.hpp"
@@ -46,91 +47,6 @@ double bisect(double no, double yes, Test test, double tolerance = 0.25) {
     (test(mid) ? yes : no) = mid;
   }
   return yes;
-}
-
-// The lowest (direction < 0) or highest (> 0) height of the surface, and the mean (x, z) of
-// the vertices within 1 mm of it (the middle of a flat crown). A scan's noise pushes the
-// extreme vertex of a dense mesh 2-3 of its standard deviations out (stature +5-6 mm under
-// 1 mm of noise on the mannequin grid), so where the vertices within 25 mm of the extreme
-// are noisy their heights are replaced twice by the mean of each vertex's and its
-// neighbours' (in the band), about 4 times less noisy. Noise is told from curvature by the
-// median second difference of the heights, |r - the neighbours' mean r| with r a vertex's
-// height less its neighbours' mean, away from the band's edge: 0.03-0.12 mm on the clean
-// mannequins and GarmentCode bodies, 0.38 on MakeHuman's feet, 0.72-0.95 under 1 mm of
-// noise. Below 0.45 mm (and on fewer than 50 vertices) the extreme vertex itself, so a clean
-// body keeps it exactly (two rings' mean would lift a GarmentCode heel by 1.4 mm); from 0.65
-// mm the smoothed heights; blended between. O(#F).
-struct SmoothedExtreme {
-  double height;           // mm
-  Eigen::Vector2d middle;  // (x, z)
-  double noisy;            // 0 on a clean mesh, 1 under 0.65 mm or more of second difference
-};
-SmoothedExtreme smoothedExtreme(const TriangleMesh& mesh, int direction) {
-  constexpr double kBand = 25.0, kTop = 1.0;  // mm
-  const auto height = [&](Eigen::Index v) { return direction * mesh.vertices(v, 1); };
-  const double extreme = direction > 0 ? mesh.vertices.col(1).maxCoeff() : -mesh.vertices.col(1).minCoeff();
-  std::vector<int> band;
-  std::vector<int> index(static_cast<size_t>(mesh.nVertices()), -1);
-  for (Eigen::Index v = 0; v < mesh.nVertices(); ++v) {
-    if (height(v) > extreme - kBand) index[static_cast<size_t>(v)] = static_cast<int>(band.size()), band.push_back(static_cast<int>(v));
-  }
-  std::vector<std::vector<int>> neighbours(band.size());
-  std::vector<char> inner(band.size(), 1);  // all its neighbours in the band
-  for (Eigen::Index f = 0; f < mesh.nFaces(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int i = index[static_cast<size_t>(mesh.faces(f, k))];
-      if (i < 0) continue;
-      for (int j = 1; j < 3; ++j) {
-        // (Only its neighbours in the band: a coarse mesh's long edges reach far from it.)
-        if (const int n = index[static_cast<size_t>(mesh.faces(f, (k + j) % 3))]; n >= 0) {
-          neighbours[static_cast<size_t>(i)].push_back(n);
-        } else {
-          inner[static_cast<size_t>(i)] = 0;
-        }
-      }
-    }
-  }
-  std::vector<double> raw(band.size());
-  for (size_t i = 0; i < band.size(); ++i) {
-    std::sort(neighbours[i].begin(), neighbours[i].end());
-    neighbours[i].erase(std::unique(neighbours[i].begin(), neighbours[i].end()), neighbours[i].end());
-    raw[i] = height(band[i]);
-  }
-  // One pass of the neighbours' means over `y`.
-  const auto smoothed = [&](const std::vector<double>& y) {
-    std::vector<double> out(band.size());
-    for (size_t i = 0; i < band.size(); ++i) {
-      double sum = y[i];
-      for (int n : neighbours[i]) sum += y[static_cast<size_t>(n)];
-      out[i] = sum / static_cast<double>(neighbours[i].size() + 1);
-    }
-    return out;
-  };
-  const std::vector<double> once = smoothed(raw), twice = smoothed(once);
-  std::vector<double> second;  // |r - the neighbours' mean r|, r = raw - once
-  for (size_t i = 0; i < band.size(); ++i) {
-    // (Away from the band's edge, whose vertices lack the neighbours below it.)
-    double sum = 0.0;
-    int m = 0;
-    bool inside = inner[i] != 0;
-    for (int n : neighbours[i]) sum += raw[static_cast<size_t>(n)] - once[static_cast<size_t>(n)], ++m, inside = inside && inner[static_cast<size_t>(n)];
-    if (inside && m >= 3) second.push_back(std::abs(raw[i] - once[i] - sum / m));
-  }
-  double noise = 0.0;
-  if (second.size() >= 50) {  // (a coarse synthetic mesh is not a scan)
-    std::nth_element(second.begin(), second.begin() + static_cast<std::ptrdiff_t>(second.size() / 2), second.end());
-    noise = second[second.size() / 2];
-  }
-  const double w = std::clamp((noise - 0.45) / 0.2, 0.0, 1.0);
-  std::vector<double> y(band.size());
-  for (size_t i = 0; i < band.size(); ++i) y[i] = (1.0 - w) * raw[i] + w * twice[i];
-  const double top = *std::max_element(y.begin(), y.end());
-  Eigen::Vector2d middle = Eigen::Vector2d::Zero();
-  int n = 0;
-  for (size_t i = 0; i < band.size(); ++i) {
-    if (y[i] > top - kTop) middle += Eigen::Vector2d(mesh.vertices(band[i], 0), mesh.vertices(band[i], 2)), ++n;
-  }
-  return {direction * top, middle / n, w};
 }
 
 class BodyMeasurer {

@@ -134,8 +134,7 @@ Segment conicArc(const V& a, const V& corner, const V& b, double weight) {
   return Segment::curve(nurbs::Curve(2, {0.0, 0.0, 0.0, 1.0, 1.0, 1.0}, points, weights));
 }
 
-CurveThrough curveThrough(const std::vector<V>& points, const std::optional<V>& startDirection,
-                          const std::optional<V>& endDirection, bool lengths) {
+nurbs::Interpolation interpolateThrough(const std::vector<V>& points, const std::optional<V>& startDirection, const std::optional<V>& endDirection) {
   Eigen::MatrixXd q(static_cast<Eigen::Index>(points.size()), 2);
   double chord = 0.0;
   for (size_t i = 0; i < points.size(); ++i) {
@@ -149,7 +148,12 @@ CurveThrough curveThrough(const std::vector<V>& points, const std::optional<V>& 
   // length, the speed of a curve that runs its chords evenly.
   if (startDirection) options.startDerivative = Eigen::VectorXd(startDirection->normalized() * chord);
   if (endDirection) options.endDerivative = Eigen::VectorXd(endDirection->normalized() * chord);
-  const nurbs::Interpolation fit = nurbs::interpolate(q, options);
+  return nurbs::interpolate(q, options);
+}
+
+CurveThrough curveThrough(const std::vector<V>& points, const std::optional<V>& startDirection,
+                          const std::optional<V>& endDirection, bool lengths) {
+  const nurbs::Interpolation fit = interpolateThrough(points, startDirection, endDirection);
   CurveThrough result{Segment::curve(fit.curve), {}};
   if (lengths) {
     const nurbs::ArcLength arc(fit.curve);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sartor/geom/nurbs/interpolation.hpp"
 #include "sartor/geom/pattern/drafting.hpp"
 #include "sartor/geom/pattern/edge.hpp"
 #include "sartor/geom/pattern/markings.hpp"
@@ -68,6 +69,10 @@ class DraftInputs {
 /// centripetal parameters, averaging knots), cubic where there are points enough, with the
 /// directions of travel at its ends where given. With `lengths`, also the arc length from
 /// the start to each point.
+/// The interpolating curve of curveThrough(), as the kernel gives it (for a solver that needs
+/// only the curve, many times).
+[[nodiscard]] nurbs::Interpolation interpolateThrough(const std::vector<V>& points, const std::optional<V>& startDirection = {},
+                                                      const std::optional<V>& endDirection = {});
 struct CurveThrough {
   Segment segment;
   std::vector<double> lengthToPoint;

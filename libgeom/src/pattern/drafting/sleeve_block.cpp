@@ -56,18 +56,7 @@ Cap capPoints(const V& crown, double biceps) {
 
 const V kAcross(-1.0, 0.0);  // the direction of travel at the underarm points and the crown
 
-nurbs::Curve capCurve(const std::vector<V>& points) {
-  Eigen::MatrixXd q(static_cast<Eigen::Index>(points.size()), 2);
-  double chord = 0.0;
-  for (size_t i = 0; i < points.size(); ++i) {
-    q.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-    if (i > 0) chord += (points[i] - points[i - 1]).norm();
-  }
-  nurbs::InterpolationOptions options;
-  options.startDerivative = Eigen::VectorXd(kAcross * chord);
-  options.endDerivative = Eigen::VectorXd(kAcross * chord);
-  return nurbs::interpolate(q, options).curve;
-}
+nurbs::Curve capCurve(const std::vector<V>& points) { return interpolateThrough(points, kAcross, kAcross).curve; }
 
 // The front and back cap lengths of the cap of height heightAndShift(0) whose crown lies
 // heightAndShift(1) across from the centre line (towards the front for > 0).
